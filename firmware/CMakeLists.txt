@@ -1,0 +1,1 @@
+# Filled in by the firmware work (issue 5).

@@ -1,0 +1,6 @@
+# Each concern folder owns a CMakeLists.txt that defines its library.
+foreach(dir common sim vision control io)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,2 @@
+robocop_add_library(robocop_sim ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(robocop_sim PUBLIC robocop_common yaml-cpp nlohmann_json::nlohmann_json ${OpenCV_LIBS})

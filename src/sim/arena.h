@@ -1,0 +1,148 @@
+// The arena model: a chain of rooms joined by doors, a white line on a dark
+// floor from each room's entrance door to its exit door, red (criminal) and
+// green (hostage) cylinders, optional distractors on the walls, and every
+// parameter of the lighting, camera, robot and scoring rules.
+//
+// This is plain data. Every field has a documented default (docs/arena.md,
+// docs/rules.md); arena_yaml.h reads and writes it, arena_validate.h checks it,
+// arena_geometry.h derives walls, doors and the dense line from it.
+// Units: metres, seconds, degrees where the name says _deg; world frame x east,
+// y north, z up.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/vec2.h"
+
+namespace robocop::sim {
+
+enum class WallSide { West, East, South, North };
+
+// A door is an opening in one wall of a room. `offset_m` is the position of the
+// opening's centre along that wall, measured from the wall's lower-left end
+// (the end with the smaller x for south/north walls, smaller y for west/east).
+struct Door {
+  WallSide wall = WallSide::West;
+  double offset_m = 0.75;
+  double width_m = 0.45;
+};
+
+enum class TargetKind { Criminal, Hostage };
+
+struct Target {
+  TargetKind kind = TargetKind::Criminal;
+  Vec2 position_m;  // centre of the cylinder's base, world frame
+};
+
+enum class PatchKind { RedPatch, GreenPatch, RedLight };
+
+// A flat distractor on a wall: a painted rectangle (red or green) or a small
+// emissive red light, seen by the camera but not a target.
+struct WallPatch {
+  PatchKind kind = PatchKind::RedPatch;
+  WallSide wall = WallSide::North;
+  double offset_m = 1.0;    // centre along the wall, as for Door::offset_m
+  double centre_z_m = 0.15; // centre height above the floor
+  double width_m = 0.10;
+  double height_m = 0.10;
+};
+
+struct Room {
+  Vec2 origin_m;                  // south-west corner
+  Vec2 size_m{2.0, 1.5};          // extent along x and y
+  Door entrance;
+  Door exit;
+  // Control points of the line, from the entrance door's centre to the exit
+  // door's centre; corners are rounded with Arena::line_corner_radius_m.
+  std::vector<Vec2> line_m;
+  std::vector<Target> targets;
+  std::vector<WallPatch> patches;
+};
+
+struct Lighting {
+  double ambient = 0.10;               // 0 pitch dark .. 1 lit
+  double headlight_intensity = 0.6;    // irradiance on axis at 1 m (lit = 1)
+  double headlight_half_angle_deg = 35.0;
+  double read_noise_dn = 2.0;          // sigma of read noise [8-bit levels]
+  double shot_noise_gain = 0.6;        // shot-noise variance per level [DN]
+  std::array<double, 3> colour_cast{1.0, 1.0, 1.0};  // per-channel gain, B G R
+  double vignetting = 0.0;             // relative fall-off at the image corner, 0..1
+};
+
+struct CameraParams {
+  int width_px = 320;
+  int height_px = 240;
+  double hfov_deg = 60.0;
+  double height_m = 0.15;              // optical centre above the floor
+  double tilt_deg = 15.0;              // pitched down from horizontal
+  double forward_m = 0.08;             // ahead of the robot's axle centre
+  double rate_hz = 30.0;
+  bool stereo = false;
+  double baseline_m = 0.06;
+};
+
+struct LineSensorParams {
+  int count = 5;                       // fixed at 5 by the firmware
+  double spacing_m = 0.015;
+  double forward_m = 0.09;             // ahead of the axle centre
+  double spot_radius_m = 0.006;
+  double noise = 12.0;                 // sigma [ADC counts]
+  double white_reading = 900.0;        // reading over the white line
+  double dark_reading = 120.0;         // reading over the dark floor
+};
+
+struct ShooterParams {
+  int magazine = 12;
+  double range_m = 2.5;
+  double dispersion_deg = 0.4;         // sigma of the aim error, truncated at 3 sigma
+  double cooldown_s = 0.5;
+  double muzzle_forward_m = 0.10;
+  double muzzle_height_m = 0.12;
+};
+
+struct RobotParams {
+  double wheel_radius_m = 0.035;
+  double wheel_separation_m = 0.16;
+  double max_wheel_speed_radps = 12.0;
+  double motor_time_constant_s = 0.08; // first-order lag of wheel speed
+  double slip_noise = 0.0;             // relative sigma of wheel-speed slip per tick
+  double length_m = 0.20;
+  double width_m = 0.20;
+  double tackle_speed_mps = 0.15;      // knock a cylinder over above this speed
+  LineSensorParams line_sensors;
+  ShooterParams shooter;
+};
+
+struct Rules {
+  int criminal_down = 100;
+  int hostage_safe = 50;
+  int hostage_harmed = -200;
+  int wall_collision = -10;
+  int per_second_left = 1;
+  double time_limit_s = 300.0;
+};
+
+struct Arena {
+  std::string name = "arena";
+  std::uint64_t seed = 0;              // the generator's seed, if generated
+  double wall_height_m = 0.30;
+  double line_width_m = 0.025;
+  double line_corner_radius_m = 0.15;
+  double target_diameter_m = 0.10;
+  double target_height_m = 0.25;
+  double door_frame_m = 0.08;          // painted door-colour frame beside each opening
+  std::vector<Room> rooms;
+  Lighting lighting;
+  CameraParams camera;
+  RobotParams robot;
+  Rules rules;
+};
+
+const char* to_string(WallSide side);
+const char* to_string(TargetKind kind);
+const char* to_string(PatchKind kind);
+
+}  // namespace robocop::sim

@@ -1,0 +1,34 @@
+// Arena files: YAML text <-> Arena (docs/arena.md is the format reference).
+//
+// The reader is strict: it rejects unknown keys, duplicate keys, missing
+// required keys, wrong types (a string or a 3-element list where a number or a
+// point is expected), quoted numbers and non-finite numbers, and then runs
+// validate_arena(). Every error is a robocop::InputError whose message reads
+//   "<source>:<line>:<column>: <key path>: <what was wrong>, expected <what>"
+// (line/column 1-based; omitted when no position is known, e.g. for a rule
+// about a value that took its default).
+//
+// The writer emits every key (defaults included) and prints doubles in their
+// shortest round-trip form, so parse_arena_yaml(arena_to_yaml(a)) == a field
+// for field. save_arena_file() writes a temporary file in the target's folder
+// and renames it over the target: a reader never sees a half-written file.
+#pragma once
+
+#include <string>
+
+#include "sim/arena.h"
+
+namespace robocop::sim {
+
+inline constexpr int kArenaFormatVersion = 1;
+
+// Parses and validates; `source_name` (usually the file path) prefixes every error.
+Arena parse_arena_yaml(const std::string& text, const std::string& source_name);
+// Reads `path` and parses it; a missing or unreadable file is an InputError.
+Arena load_arena_file(const std::string& path);
+
+std::string arena_to_yaml(const Arena& arena);
+// Atomic write (temp file + rename). Throws std::runtime_error on I/O failure.
+void save_arena_file(const Arena& arena, const std::string& path);
+
+}  // namespace robocop::sim

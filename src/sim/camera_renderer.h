@@ -1,0 +1,101 @@
+// What the robot's camera sees: a pinhole camera in a dark arena.
+//
+// Model. Pinhole with square pixels, principal point at the image centre,
+// focal length f = (width/2) / tan(hfov/2), mounted `forward_m` ahead of the
+// axle at `height_m`, pitched down by `tilt_deg` (stereo: shifted sideways by
+// the eye offset). Surfaces: the floor raster (floor_map.h), vertical walls of
+// height `wall_height_m` with door frames and distractor patches, and upright
+// cylinders (fallen ones are drawn as a stub as high as the cylinder is wide,
+// where they fell). Light: irradiance = ambient + headlight, the headlight
+// sitting at the camera, aimed along its axis, with inverse-square fall-off,
+// Lambert's cosine, and a cone that is full out to 70 % of its half-angle and
+// fades smoothly to nothing at the half-angle. A pixel's level is
+// 255 · albedo · irradiance · colour cast · vignetting (+ emission for the red
+// light), plus noise of variance read² + shot_gain · level, rounded and
+// clamped to 8 bits.
+//
+// Horizontal ray directions are quantised into `3 × width` azimuth bins, which
+// the walls and cylinders are ray-cast against once per frame; each pixel then
+// only tests its bin's few hits against its own elevation. Rendering allocates
+// nothing after the first frame of a given size.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "common/rng.h"
+#include "sim/world.h"
+
+namespace robocop::sim {
+
+// A target as the renderer and physics see it now.
+struct TargetInstance {
+  Vec2 position_m;
+  TargetKind kind = TargetKind::Criminal;
+  bool fallen = false;
+};
+
+class CameraRenderer {
+public:
+  // `eye_offset_m`: sideways shift of this camera (+ = left), for stereo pairs.
+  CameraRenderer(const World& world, const CameraParams& camera, double eye_offset_m = 0.0);
+
+  // Renders into `bgr` (CV_8UC3, reallocated only if its size differs). If
+  // `labels` is given, it gets CV_8UC1 ground truth: 0 = no target, 1 + i for
+  // flat target i.
+  void render(const Pose& pose, const std::vector<TargetInstance>& targets, Rng& rng,
+              cv::Mat& bgr, cv::Mat* labels = nullptr);
+
+  // Where a world point appears, by the pinhole equations; nullopt if behind.
+  std::optional<cv::Point2d> project(const Pose& pose, double x_m, double y_m, double z_m) const;
+
+  double focal_px() const { return focal_px_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+private:
+  struct PixelRay {
+    float slope;        // rise per metre of horizontal travel
+    float floor_dist;   // horizontal distance to the floor hit (inf if none)
+    float floor_x, floor_y;  // floor hit in the robot frame [m]
+    float floor_light;  // headlight irradiance on that floor point
+    float vertical_light;  // headlight factor for vertical surfaces: E = this * cos / t²
+    float gain;         // vignetting
+    std::uint16_t bin;
+  };
+  struct CylinderHit {
+    float t, cos_incidence, top_z;
+    std::uint16_t target;
+  };
+  static constexpr int kMaxCylindersPerBin = 4;
+  struct BinHits {
+    float wall_t, wall_u, wall_cos;
+    std::int32_t wall;
+    int cylinders;
+    CylinderHit cyl[kMaxCylindersPerBin];
+  };
+
+  void cast_bins(const Pose& pose, const std::vector<TargetInstance>& targets);
+  template <bool kLabels>
+  void shade(const Pose& pose, const std::vector<TargetInstance>& targets, Rng& rng,
+             cv::Mat& bgr, cv::Mat* labels);
+
+  const World& world_;
+  CameraParams camera_;
+  double eye_offset_m_;
+  int width_, height_;
+  double focal_px_;
+  double tilt_rad_;
+  int bins_count_;
+  double azimuth_min_, azimuth_step_;
+  std::vector<PixelRay> rays_;
+  std::vector<BinHits> bins_;
+  std::vector<float> bin_cos_, bin_sin_;  // robot-frame direction of each bin
+  std::vector<float> noise_;              // standard normal table
+  float sigma_lut_[257];
+};
+
+}  // namespace robocop::sim

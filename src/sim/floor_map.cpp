@@ -1,0 +1,46 @@
+#include "sim/floor_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace robocop::sim {
+
+FloorMap::FloorMap(const Arena& arena, const DenseLine& line, const Materials& materials) {
+  double min_x = 0, min_y = 0, max_x = 0, max_y = 0;
+  bool first = true;
+  for (const Room& r : arena.rooms) {
+    const double x0 = r.origin_m.x, y0 = r.origin_m.y, x1 = x0 + r.size_m.x, y1 = y0 + r.size_m.y;
+    if (first) { min_x = x0; min_y = y0; max_x = x1; max_y = y1; first = false; }
+    min_x = std::min(min_x, x0); min_y = std::min(min_y, y0);
+    max_x = std::max(max_x, x1); max_y = std::max(max_y, y1);
+  }
+  constexpr double kMargin_m = 0.5;
+  origin_x_ = min_x - kMargin_m;
+  origin_y_ = min_y - kMargin_m;
+  const int cols = static_cast<int>(std::ceil((max_x - min_x + 2 * kMargin_m) / kFloorCell_m));
+  const int rows = static_cast<int>(std::ceil((max_y - min_y + 2 * kMargin_m) / kFloorCell_m));
+  outside_ = materials.outside;
+  const auto level = [](float reflectance) { return cv::Scalar(std::round(reflectance * 255.0f)); };
+  cells_ = cv::Mat(rows, cols, CV_8UC1, level(materials.outside));
+  for (const Room& r : arena.rooms) {
+    const cv::Point p0(static_cast<int>((r.origin_m.x - origin_x_) / kFloorCell_m),
+                       static_cast<int>((r.origin_m.y - origin_y_) / kFloorCell_m));
+    const cv::Point p1(static_cast<int>((r.origin_m.x + r.size_m.x - origin_x_) / kFloorCell_m),
+                       static_cast<int>((r.origin_m.y + r.size_m.y - origin_y_) / kFloorCell_m));
+    cv::rectangle(cells_, p0, p1, level(materials.floor), cv::FILLED);
+  }
+  // The line, with sub-cell precision (shift = 4 bits) and anti-aliased edges.
+  constexpr int kShift = 4;
+  const double scale = (1 << kShift) / kFloorCell_m;
+  std::vector<cv::Point> pts;
+  pts.reserve(line.points.size());
+  for (const Vec2& p : line.points)
+    pts.emplace_back(static_cast<int>(std::lround((p.x - origin_x_) * scale)),
+                     static_cast<int>(std::lround((p.y - origin_y_) * scale)));
+  const int thickness = std::max(1, static_cast<int>(std::lround(arena.line_width_m / kFloorCell_m)));
+  if (pts.size() >= 2)
+    cv::polylines(cells_, pts, false, level(materials.line), thickness, cv::LINE_AA, kShift);
+}
+
+}  // namespace robocop::sim

@@ -1,0 +1,111 @@
+#include "vision/colour_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/errors.h"
+
+namespace robocop::vision {
+
+const char* model_name(ModelKind m) { return m == ModelKind::Chroma ? "chroma" : "tutorial"; }
+
+std::optional<ModelKind> parse_model(const std::string& name) {
+  if (name == "chroma") return ModelKind::Chroma;
+  if (name == "tutorial") return ModelKind::Tutorial;
+  return std::nullopt;
+}
+
+double default_tolerance(ModelKind m) { return m == ModelKind::Chroma ? 0.07 : 10.0; }
+
+ColourSet default_colours(ModelKind model) {
+  ColourSet set;
+  set.model = model;
+  set.tolerance = default_tolerance(model);
+  // Values sampled from rendered frames of the default arena (lit, ambient 1).
+  set.samples = {
+      {ColourClass::Criminal, {40.0, 40.0, 200.0}, std::nullopt},
+      {ColourClass::Hostage, {60.0, 170.0, 50.0}, std::nullopt},
+  };
+  return set;
+}
+
+namespace {
+
+std::uint8_t classify_tutorial(const ColourSet& set, int b, int g, int r) {
+  double best = 2.0;
+  std::uint8_t bit = 0;
+  for (const auto& s : set.samples) {
+    const double tol = s.tolerance.value_or(set.tolerance);
+    const double d = std::max({std::abs(b - s.bgr[0]), std::abs(g - s.bgr[1]), std::abs(r - s.bgr[2])});
+    if (d > tol) continue;
+    const double score = tol > 0.0 ? d / tol : 0.0;
+    if (score < best) {
+      best = score;
+      bit = class_bit(s.cls);
+    }
+  }
+  return bit;
+}
+
+std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
+  if (std::max({b, g, r}) < set.min_value) return 0;
+  const double bl = set.black_level;
+  const double x[3] = {std::max(b - bl, 0.0), std::max(g - bl, 0.0), std::max(r - bl, 0.0)};
+  const double sum = x[0] + x[1] + x[2];
+  if (sum <= 0.0) return 0;
+  double best = 2.0;
+  std::uint8_t bit = 0;
+  for (const auto& s : set.samples) {
+    const double y[3] = {std::max(s.bgr[0] - bl, 0.0), std::max(s.bgr[1] - bl, 0.0),
+                         std::max(s.bgr[2] - bl, 0.0)};
+    const double sy = y[0] + y[1] + y[2];
+    if (sy <= 0.0) continue;
+    double d = 0.0;
+    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(x[k] / sum - y[k] / sy));
+    const double allow = s.tolerance.value_or(set.tolerance) + set.noise_margin / sum;
+    if (d > allow) continue;
+    const double score = d / allow;
+    if (score < best) {
+      best = score;
+      bit = class_bit(s.cls);
+    }
+  }
+  return bit;
+}
+
+}  // namespace
+
+std::uint8_t classify_reference(const ColourSet& set, int b, int g, int r) {
+  return set.model == ModelKind::Chroma ? classify_chroma(set, b, g, r) : classify_tutorial(set, b, g, r);
+}
+
+void validate_colours(const ColourSet& set, const std::string& what) {
+  auto bad = [&](const std::string& msg) { throw InputError(what + ": " + msg); };
+  auto finite = [](double v) { return std::isfinite(v); };
+  if (set.samples.empty()) bad("no colour samples (expected at least one under 'samples')");
+  const double max_tol = set.model == ModelKind::Chroma ? 1.0 : 255.0;
+  auto check_tol = [&](double t, const std::string& where) {
+    if (!finite(t) || t < 0.0 || t > max_tol)
+      bad(where + " = " + std::to_string(t) + " is out of range (expected 0.." +
+          (set.model == ModelKind::Chroma ? std::string("1 for the chroma model")
+                                          : std::string("255 for the tutorial model")) + ")");
+  };
+  check_tol(set.tolerance, "tolerance");
+  if (!finite(set.noise_margin) || set.noise_margin < 0.0 || set.noise_margin > 255.0)
+    bad("noise_margin = " + std::to_string(set.noise_margin) + " is out of range (expected 0..255)");
+  if (!finite(set.min_value) || set.min_value < 0.0 || set.min_value > 255.0)
+    bad("min_value = " + std::to_string(set.min_value) + " is out of range (expected 0..255)");
+  if (!finite(set.black_level) || set.black_level < 0.0 || set.black_level > 254.0)
+    bad("black_level = " + std::to_string(set.black_level) + " is out of range (expected 0..254)");
+  for (std::size_t i = 0; i < set.samples.size(); ++i) {
+    const auto& s = set.samples[i];
+    const std::string where = "samples[" + std::to_string(i) + "]";
+    for (int k = 0; k < 3; ++k)
+      if (!finite(s.bgr[k]) || s.bgr[k] < 0.0 || s.bgr[k] > 255.0)
+        bad(where + ".bgr[" + std::to_string(k) + "] = " + std::to_string(s.bgr[k]) +
+            " is out of range (expected 0..255)");
+    if (s.tolerance) check_tol(*s.tolerance, where + ".tolerance");
+  }
+}
+
+}  // namespace robocop::vision

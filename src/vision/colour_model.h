@@ -1,0 +1,69 @@
+// Colour models: which class, if any, a BGR pixel belongs to.
+//
+// A ColourSet is what calibration produces and a colours file stores: the
+// model kind, its tolerances and the calibrated samples (a BGR value per class,
+// several allowed). classify_reference() is the exact, slow definition of the
+// model; ColourLut (colour_lut.h) compiles it into a table for the hot path.
+//
+// Two models:
+//  * Tutorial — the tutorial's box: a pixel matches a sample when each of B, G,
+//    R is within ±tolerance (default 10) of the sample's value.
+//  * Chroma — darkness-robust: with S = B+G+R (after subtracting black_level),
+//    the chromaticity (B,G,R)/S must lie within an L∞ distance of
+//    tolerance + noise_margin/S of the sample's chromaticity, and the brightest
+//    channel must reach min_value. Dimming the light scales B, G and R together,
+//    which leaves chromaticity unchanged; sensor noise of a fixed number of
+//    levels moves chromaticity by about noise/S, which the noise_margin/S term
+//    absorbs, so bounds widen exactly as fast as darkness makes colours
+//    uncertain, and pixels too dark to carry colour are left unclassified.
+// When several samples match, the nearest (distance relative to its bound)
+// wins, so classes never overlap: the result is one one-hot bit or 0.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vision/colour_class.h"
+
+namespace robocop::vision {
+
+enum class ModelKind { Chroma, Tutorial };
+
+const char* model_name(ModelKind m);
+std::optional<ModelKind> parse_model(const std::string& name);
+
+struct ColourSample {
+  ColourClass cls = ColourClass::Criminal;
+  std::array<double, 3> bgr{0.0, 0.0, 0.0};  // [levels 0..255], B G R
+  std::optional<double> tolerance;           // overrides the set's tolerance
+};
+
+struct ColourSet {
+  ModelKind model = ModelKind::Chroma;
+  // Tutorial: half-width of the BGR box [levels]. Chroma: L∞ half-width in
+  // chromaticity (a fraction, 0..1).
+  double tolerance = 0.07;
+  double noise_margin = 6.0;  // Chroma: [levels]; bound widens by noise_margin/S
+  double min_value = 24.0;    // Chroma: darkest max(B,G,R) given a class [levels]
+  double black_level = 0.0;   // Chroma: sensor offset subtracted first [levels]
+  std::vector<ColourSample> samples;
+};
+
+// Default tolerance of each model (tutorial: 10 levels; chroma: 0.07).
+double default_tolerance(ModelKind m);
+
+// Defaults tuned on the simulated arena (red criminals, green hostages, white
+// line, door frames), for the given model.
+ColourSet default_colours(ModelKind model = ModelKind::Chroma);
+
+// The model's definition: class_bit() of the winning class, or 0.
+std::uint8_t classify_reference(const ColourSet& set, int b, int g, int r);
+
+// Throws InputError naming `what` if the set is unusable (no samples, a
+// tolerance or value out of range, a non-finite number).
+void validate_colours(const ColourSet& set, const std::string& what);
+
+}  // namespace robocop::vision
