@@ -1,5 +1,6 @@
 // Entry point of the `robocop` executable: builds the subcommand tree and maps
 // errors to exit codes (0 ok, 1 runtime failure, 2 bad input / usage).
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
@@ -15,8 +16,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "robocop 0.1.0");
   int exit_code = 0;
-  robocop::cli::add_sim_command(app, exit_code);
-  robocop::cli::add_arena_command(app, exit_code);
+  auto commands = robocop::cli::command_registry();
+  std::sort(commands.begin(), commands.end(),
+            [](const auto& a, const auto& b) { return a.key < b.key; });
+  for (const auto& c : commands) c.add(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
