@@ -15,6 +15,7 @@
 
 #include "common/errors.h"
 #include "sim/arena_validate.h"
+#include "sim/atomic_file.h"
 
 namespace robocop::sim {
 
@@ -64,7 +65,7 @@ std::string index(const std::string& path, size_t i) {
 const std::string& plain_scalar(Ctx& c, const YAML::Node& n, const std::string& path,
                                 const std::string& expected) {
   c.marks.emplace(path, n.Mark());
-  if (!n.IsScalar() || n.Tag() == "!") fail(c, n.Mark(), path, "expected " + expected + ", got " + describe(n));
+  if (!n.IsScalar() || n.Tag() != "?") fail(c, n.Mark(), path, "expected " + expected + ", got " + describe(n));
   return n.Scalar();
 }
 
@@ -80,7 +81,7 @@ double read_double(Ctx& c, const YAML::Node& n, const std::string& path) {
   if (looks_non_finite(s)) fail(c, n.Mark(), path, "expected a finite number, got '" + s + "'");
   const char* first = s.data();
   const char* last = s.data() + s.size();
-  if (first != last && *first == '+') ++first;
+  if (first != last && *first == '+' && last - first > 1 && first[1] != '-') ++first;
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(first, last, v, std::chars_format::general);
   if (ec == std::errc::result_out_of_range || (ec == std::errc() && !std::isfinite(v)))
@@ -95,7 +96,7 @@ long long read_integer(Ctx& c, const YAML::Node& n, const std::string& path, lon
   const std::string& s = plain_scalar(c, n, path, "an integer");
   const char* first = s.data();
   const char* last = s.data() + s.size();
-  if (first != last && *first == '+') ++first;
+  if (first != last && *first == '+' && last - first > 1 && first[1] != '-') ++first;
   long long v = 0;
   const auto [ptr, ec] = std::from_chars(first, last, v);
   if (ec != std::errc() || ptr != last || first == last || v < lo || v > hi)
@@ -161,7 +162,7 @@ constexpr std::array<std::pair<const char*, PatchKind>, 3> kPatchNames{{
 class MapView {
 public:
   MapView(Ctx& c, const YAML::Node& node, std::string path, std::initializer_list<const char*> keys)
-      : c_(c), node_(node), path_(std::move(path)), keys_(keys) {
+      : c_(c), node_(node), path_(std::move(path)), keys_(keys.begin(), keys.end()) {
     c_.marks.emplace(path_, node.Mark());
     if (!node.IsMap()) fail(c_, node.Mark(), path_, "expected a map, got " + describe(node));
     std::set<std::string> seen;
@@ -201,7 +202,7 @@ public:
 
 private:
   Ctx& c_;
-  const YAML::Node& node_;
+  YAML::Node node_;  // a handle (cheap to copy): callers pass temporaries such as list[i]
   std::string path_;
   std::vector<std::string> keys_;
   std::map<std::string, YAML::Node> values_;
@@ -422,7 +423,14 @@ std::string num(double v) {
   if (ec != std::errc()) throw std::runtime_error("cannot format a number");
   return std::string(buf, ptr);
 }
-std::string point(Vec2 p) { return "[" + num(p.x) + ", " + num(p.y) + "]"; }
+std::string point(Vec2 p) {
+  std::string s(1, '[');  // built by appending: GCC 12 warns (-Wrestrict) on "[" + std::string
+  s += num(p.x);
+  s += ", ";
+  s += num(p.y);
+  s += ']';
+  return s;
+}
 
 std::string quoted(const std::string& s) {
   std::string out = "\"";
@@ -453,7 +461,11 @@ Arena parse_arena_yaml(const std::string& text, const std::string& source_name) 
   Ctx c{source_name, {}};
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      throw InputError(where(source_name, docs[1].Mark()) +
+                       ": a second YAML document, expected one arena per file");
+    if (!docs.empty()) root = docs[0];
   } catch (const YAML::Exception& e) {
     throw InputError(where(source_name, e.mark) + ": YAML syntax error: " + e.msg);
   }
@@ -565,6 +577,10 @@ std::string arena_to_yaml(const Arena& a) {
         << ", width_m: " << num(p.width_m) << ", height_m: " << num(p.height_m) << "}\n";
   }
   return o.str();
+}
+
+void save_arena_file(const Arena& arena, const std::string& path) {
+  write_file_atomically(path, arena_to_yaml(arena));
 }
 
 }  // namespace robocop::sim
