@@ -1,0 +1,57 @@
+#include "vision/camera_model.h"
+
+#include <cmath>
+
+namespace robocop::vision {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+double rad(double deg) { return deg * kPi / 180.0; }
+}  // namespace
+
+double CameraModel::focal_px() const { return (width_px / 2.0) / std::tan(rad(hfov_deg) / 2.0); }
+
+std::optional<double> CameraModel::row_of(double dist_m, double z_m) const {
+  if (!(dist_m > 0.0)) return std::nullopt;
+  const double below_axis = std::atan((height_m - z_m) / dist_m) - rad(tilt_deg);
+  if (std::abs(below_axis) >= kPi / 2 - 1e-6) return std::nullopt;
+  return cy() + focal_px() * std::tan(below_axis);
+}
+
+std::optional<double> CameraModel::distance_from_floor(double y) const {
+  const double depression = std::atan((y - cy()) / focal_px()) + rad(tilt_deg);
+  if (depression <= 1e-6) return std::nullopt;
+  return height_m / std::tan(depression);
+}
+
+double CameraModel::height_rows_at(double near_m) const {
+  const auto top = row_of(near_m, target_height_m);
+  const auto bottom = row_of(near_m, 0.0);
+  if (!top || !bottom) return 0.0;
+  return *bottom - *top;
+}
+
+std::optional<double> CameraModel::distance_from_height(double height_rows) const {
+  if (!(height_rows > 0.0)) return std::nullopt;
+  // height_rows_at() decreases with distance: bisect on a log scale.
+  double lo = 0.02, hi = 100.0;
+  if (height_rows_at(hi) > height_rows) return std::nullopt;
+  if (height_rows_at(lo) < height_rows) return lo;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (height_rows_at(mid) > height_rows ? lo : hi) = mid;
+  }
+  return std::sqrt(lo * hi);
+}
+
+double CameraModel::width_rows_at(double near_m) const {
+  // Depth along the optical axis of the cylinder's axis at mid-height.
+  const double axis = near_m + target_diameter_m / 2.0;
+  const double t = rad(tilt_deg);
+  const double depth = axis * std::cos(t) + (height_m - target_height_m / 2.0) * std::sin(t);
+  return depth > 0.0 ? focal_px() * target_diameter_m / depth : 0.0;
+}
+
+double CameraModel::bearing(double x) const { return std::atan((cx() - x) / focal_px()); }
+
+}  // namespace robocop::vision

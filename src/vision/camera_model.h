@@ -1,0 +1,51 @@
+// Where an upright cylinder standing on the floor appears to the robot's camera.
+//
+// Model: the simulator's pinhole (sim/camera_renderer.h) — square pixels,
+// principal point at the image centre, f = (width/2) / tan(hfov/2), optical
+// centre `height_m` above the floor, pitched down by `tilt_deg`. Image rows are
+// continuous coordinates (row boundary y; pixel row v spans [v, v+1)).
+//
+// For a cylinder of height H and radius r whose nearest surface point is at
+// horizontal distance `near_m` from the camera, the silhouette's top is the near
+// point of the top rim and its bottom the near point of the base, so
+//   top_row(near)    = cy + f·tan(−atan((H − h_c)/near) + tilt)
+//   bottom_row(near) = cy + f·tan( atan(h_c/near)       + tilt)
+// (rows grow downwards). distance_from_floor() inverts bottom_row(),
+// distance_from_height() inverts bottom_row − top_row (monotone in near).
+// All functions are pure, allocation-free and return nullopt where the
+// geometry has no answer (a floor row at or above the horizon, …).
+#pragma once
+
+#include <optional>
+
+namespace robocop::vision {
+
+struct CameraModel {
+  int width_px = 640;
+  int height_px = 480;
+  double hfov_deg = 60.0;
+  double height_m = 0.15;   // optical centre above the floor
+  double tilt_deg = 15.0;   // pitched down from horizontal
+  double target_height_m = 0.25;
+  double target_diameter_m = 0.10;
+
+  double focal_px() const;
+  double cx() const { return width_px / 2.0; }
+  double cy() const { return height_px / 2.0; }
+
+  // Row (continuous) where a point at horizontal distance `dist_m` and height
+  // `z_m` above the floor appears; nullopt if behind or outside ±90°.
+  std::optional<double> row_of(double dist_m, double z_m) const;
+  // Horizontal distance to the floor point seen at row `y`; nullopt above the horizon.
+  std::optional<double> distance_from_floor(double y) const;
+  // Near-surface distance of an upright target whose silhouette spans `height_rows`.
+  std::optional<double> distance_from_height(double height_rows) const;
+  // Pixel width of the target whose near surface is at `near_m` (its diameter
+  // seen at the distance of its axis).
+  double width_rows_at(double near_m) const;
+  double height_rows_at(double near_m) const;
+  // Bearing of image column x [rad], + = left of the optical axis.
+  double bearing(double x) const;
+};
+
+}  // namespace robocop::vision

@@ -1,0 +1,24 @@
+// Reading images at the edge, with the checks the CLI needs.
+//
+// load_bgr_image() reads a file with cv::IMREAD_UNCHANGED and accepts only
+// 8-bit, 3-channel images; anything else — a missing or unreadable file, an
+// undecodable or empty image, another channel count or depth — is an
+// InputError naming the file and what was found versus expected. No silent
+// conversion: a grey or 16-bit image is rejected, not reinterpreted.
+// load_grey_or_bgr_image() also accepts 8-bit single-channel images.
+#pragma once
+
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace robocop::vision {
+
+cv::Mat load_bgr_image(const std::string& path);
+cv::Mat load_grey_or_bgr_image(const std::string& path);
+// Checks an in-memory frame the same way; `what` names it in the message.
+void check_bgr_image(const cv::Mat& image, const std::string& what);
+// Writes an image, InputError when the extension is unknown or writing fails.
+void save_image(const cv::Mat& image, const std::string& path);
+
+}  // namespace robocop::vision

@@ -1,0 +1,80 @@
+// vision::Perception — one object that turns a BGR frame into targets and the
+// line/door blobs, reusable frame after frame without allocating.
+//
+// Construct once with the colours (a ColourSet, compiled here into a
+// ColourLut) and the camera model; then call process(bgr) per frame:
+//
+//   vision::Perception perception(vision::default_colours(), camera);
+//   for (;;) {
+//     auto targets = perception.process(frame);      // span, valid until the next process()
+//     for (const vision::Target& t : targets)        // kind, box, centroid, area,
+//       aim(t.bearing_rad, t.distance_m);            // confidence, distance_m, bearing_rad
+//     auto line = perception.blobs_of(vision::ColourClass::Line);  // for a line follower
+//     const cv::Mat& classes = perception.classes(); // per-pixel class bits (CV_8UC1)
+//   }
+//
+// Pipeline per frame: classify (LUT, AVX2 when available) fused with run
+// extraction and union-find labelling (blobs.h), then for each criminal or
+// hostage blob its outline (shapes.h) and the target decision (targets.h).
+// Guarantees: after the first frame of a given size, process() performs no heap
+// allocation (tested with a counting operator new); results depend only on the
+// frame and the construction arguments. Input must be CV_8UC3 with the size in
+// the camera model — anything else throws std::invalid_argument (check images
+// at the edge with vision::check_bgr_image(), image_io.h).
+#pragma once
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vision/blobs.h"
+#include "vision/camera_model.h"
+#include "vision/colour_lut.h"
+#include "vision/colour_model.h"
+#include "vision/shapes.h"
+#include "vision/targets.h"
+
+namespace robocop::vision {
+
+struct PerceptionOptions {
+  SegmentOptions segment{8, false};  // min_area [px], 3×3 opening
+  TargetOptions targets;
+};
+
+class Perception {
+public:
+  Perception(const ColourSet& colours, const CameraModel& camera, const PerceptionOptions& options = {});
+
+  // Processes one frame; the returned span stays valid until the next call.
+  std::span<const Target> process(const cv::Mat& bgr);
+
+  std::span<const Target> targets() const { return {targets_.data(), targets_.size()}; }
+  // Blobs (after min_area) of every class, raster order, and of one class.
+  std::span<const Blob> blobs() const { return segmenter_.blobs(); }
+  std::span<const Blob> blobs_of(ColourClass c) const {
+    const auto& v = by_class_[static_cast<std::size_t>(c)];
+    return {v.data(), v.size()};
+  }
+  // Per-pixel class bits of the last frame (CV_8UC1; 0 or class_bit()).
+  const cv::Mat& classes() const { return segmenter_.classes(); }
+  // 255 where the last frame's pixel is of class `c`, else 0 (allocates `out` once).
+  void mask(ColourClass c, cv::Mat& out) const;
+
+  const Segmenter& segmenter() const { return segmenter_; }
+  const ColourLut& lut() const { return lut_; }
+  const CameraModel& camera() const { return camera_; }
+  const PerceptionOptions& options() const { return options_; }
+
+private:
+  ColourLut lut_;
+  CameraModel camera_;
+  PerceptionOptions options_;
+  Segmenter segmenter_;
+  ShapeAnalyser shapes_;
+  std::vector<Target> targets_;
+  std::array<std::vector<Blob>, kNumClasses> by_class_;
+};
+
+}  // namespace robocop::vision

@@ -1,0 +1,86 @@
+#include "vision/targets.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace robocop::vision {
+
+const char* shape_filter_name(ShapeFilter f) { return f == ShapeFilter::Cylinder ? "cylinder" : "any"; }
+
+bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& camera,
+                     const TargetOptions& options, Target& out) {
+  if (blob.cls != ColourClass::Criminal && blob.cls != ColourClass::Hostage) return false;
+  if (blob.area < options.min_area) return false;
+  out = Target{};
+  out.kind = blob.cls;
+  out.x = blob.x;
+  out.y = blob.y;
+  out.w = blob.w;
+  out.h = blob.h;
+  out.cx = blob.cx;
+  out.cy = blob.cy;
+  out.area = blob.area;
+  out.bearing_rad = camera.bearing(blob.cx + 0.5);
+  out.shape = shape;
+
+  const bool cut_top = blob.y <= 0;
+  const bool cut_bottom = blob.y + blob.h >= camera.height_px;
+  const bool cut_side = blob.x <= 0 || blob.x + blob.w >= camera.width_px;
+  std::optional<double> d_floor, d_height, d_width;
+  if (!cut_bottom) d_floor = camera.distance_from_floor(blob.y + blob.h);
+  if (!cut_top && !cut_bottom) d_height = camera.distance_from_height(blob.h);
+  if (!cut_side && blob.w > 0) {
+    // Invert width_rows_at() by bisection (it decreases with distance).
+    double lo = 0.01, hi = 100.0;
+    if (camera.width_rows_at(hi) < blob.w && camera.width_rows_at(lo) > blob.w) {
+      for (int i = 0; i < 50; ++i) {
+        const double mid = std::sqrt(lo * hi);
+        (camera.width_rows_at(mid) > blob.w ? lo : hi) = mid;
+      }
+      d_width = std::sqrt(lo * hi);
+    }
+  }
+  double near = 0.0;
+  if (d_height) {
+    near = *d_height;
+    out.distance_source = DistanceSource::Height;
+  } else if (d_floor) {
+    near = *d_floor;
+    out.distance_source = DistanceSource::Floor;
+  } else if (d_width) {
+    near = *d_width;
+    out.distance_source = DistanceSource::Width;
+  }
+  out.distance_m = out.distance_source == DistanceSource::None ? 0.0 : near + camera.target_diameter_m / 2.0;
+
+  if (options.filter == ShapeFilter::Any) {
+    out.confidence = 1.0;
+    return true;
+  }
+  if (!shape.rectangle) return false;
+  double agreement = 1.0;
+  if (d_height && d_floor) {
+    const double err = std::abs(std::log(*d_height / *d_floor));
+    const double tol = std::log(1.0 + options.distance_tol);
+    if (err > tol) return false;
+    agreement = 1.0 - 0.5 * err / tol;
+  } else if (!cut_bottom && !d_floor) {
+    return false;  // its bottom is above the horizon: not standing on the floor
+  }
+  if (out.distance_source != DistanceSource::None) {
+    const double expected_w = camera.width_rows_at(near);
+    if (blob.w > expected_w * (1.0 + options.width_tol) + 2.0) return false;
+    if (!cut_side && blob.w < expected_w * options.min_width_frac) return false;
+    if (!cut_top && !cut_bottom) {
+      const double expected_h = camera.height_rows_at(near);
+      if (blob.h > expected_h * (1.0 + options.distance_tol) + 2.0) return false;
+    }
+  } else {
+    return false;  // no way to tell its size
+  }
+  const double fit = std::clamp(shape.solidity, 0.0, 1.0) * (1.0 - shape.max_angle_error_deg / 90.0);
+  out.confidence = std::clamp(fit * agreement, 0.0, 1.0);
+  return true;
+}
+
+}  // namespace robocop::vision

@@ -1,0 +1,65 @@
+// Targets: which criminal/hostage blobs are upright cylinders, and where they are.
+//
+// The tutorial finds a rectangle, then looks at its colour; here the colour
+// comes first (blobs of the Criminal and Hostage classes) and each blob must
+// then pass the shape filter:
+//  * ShapeFilter::Any — every blob of at least `min_area` pixels is a target
+//    (the tutorial's plain colour blobs, `--shape any`).
+//  * ShapeFilter::Cylinder — the blob's outline must be a rectangle
+//    (shapes.h), and it must be the size a 0.25 m × 0.10 m cylinder standing
+//    on the floor would be: the distance implied by its bottom row (the floor
+//    contact, camera_model.h) and the distance implied by its height in rows
+//    must agree within `distance_tol`, and its width must not exceed the
+//    expected width by more than `width_tol` (narrower is allowed: a target may
+//    be partly hidden). Edges cut by the image border are not used as
+//    evidence. Flat wall patches (wrong height for their floor row), the red
+//    light (small, high) and slivers fail.
+// Distance: from the 0.25 m height when the whole height is seen, else from
+// the floor contact, else from the width; reported to the cylinder's axis,
+// horizontally from the camera. Confidence in [0, 1]: how well the blob fits
+// (solidity, right angles, agreement of the two distances); 1 for Any.
+// Targets are numbered 1, 2, … from left to right, as the tutorial numbers
+// its rectangles.
+#pragma once
+
+#include <vector>
+
+#include "vision/blobs.h"
+#include "vision/camera_model.h"
+#include "vision/shapes.h"
+
+namespace robocop::vision {
+
+enum class ShapeFilter { Cylinder, Any };
+const char* shape_filter_name(ShapeFilter f);
+
+enum class DistanceSource { Height, Floor, Width, None };
+
+struct TargetOptions {
+  ShapeFilter filter = ShapeFilter::Cylinder;
+  int min_area = 60;          // [px] (at 640×480; scale with the frame)
+  double distance_tol = 0.30; // allowed |ln(d_height / d_floor)| is ln(1 + this)
+  double width_tol = 0.40;    // width may exceed the expected one by this fraction
+  double min_width_frac = 0.15; // and must reach this fraction of it (rejects slivers)
+  ShapeOptions shape;
+};
+
+struct Target {
+  ColourClass kind = ColourClass::Criminal;  // Criminal or Hostage
+  int number = 0;                // 1-based, left to right
+  int x = 0, y = 0, w = 0, h = 0;  // bounding box [px]
+  double cx = 0.0, cy = 0.0;     // centroid [px]
+  int area = 0;                  // [px]
+  double confidence = 0.0;       // 0..1
+  double distance_m = 0.0;       // camera to cylinder axis, horizontal [m]; 0 if unknown
+  DistanceSource distance_source = DistanceSource::None;
+  double bearing_rad = 0.0;      // of the centroid, + = left
+  int blob = -1;                 // index into Segmenter::blobs()
+  Shape shape;
+};
+
+// Decides whether one blob is a target; fills `out` and returns true if so.
+bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& camera,
+                     const TargetOptions& options, Target& out);
+
+}  // namespace robocop::vision
