@@ -95,7 +95,7 @@ struct LineSensorParams {
 };
 
 struct ShooterParams {
-  int magazine = 12;
+  int magazine = 20;
   double range_m = 2.5;
   double dispersion_deg = 0.4;         // sigma of the aim error, truncated at 3 sigma
   double cooldown_s = 0.5;

@@ -58,33 +58,35 @@ public:
 
 private:
   struct PixelRay {
-    float slope;        // rise per metre of horizontal travel
-    float floor_dist;   // horizontal distance to the floor hit (inf if none)
+    float slope;             // rise per metre of horizontal travel
+    float floor_dist;        // horizontal distance to the floor hit (inf if none)
     float floor_x, floor_y;  // floor hit in the robot frame [m]
-    float floor_light;  // headlight irradiance on that floor point
-    float vertical_light;  // headlight factor for vertical surfaces: E = this * cos / t²
-    float gain;         // vignetting
+    float floor_scale;       // 255 · (ambient + headlight on that floor point) · vignetting
+    float vertical_light;    // headlight on a vertical surface: E = this · cos / t²
+    float gain;              // 255 · vignetting
     std::uint16_t bin;
   };
   struct CylinderHit {
-    float t, cos_incidence, top_z;
+    float t, light, top_z;   // light = cos(incidence) / t²
     std::uint16_t target;
   };
   static constexpr int kMaxCylindersPerBin = 4;
   struct BinHits {
-    float wall_t, wall_u, wall_cos;
+    float wall_t, wall_u, wall_light;
     std::int32_t wall;
     int cylinders;
     CylinderHit cyl[kMaxCylindersPerBin];
   };
 
   void cast_bins(const Pose& pose, const std::vector<TargetInstance>& targets);
-  template <bool kLabels>
-  void shade(const Pose& pose, const std::vector<TargetInstance>& targets, Rng& rng,
-             cv::Mat& bgr, cv::Mat* labels);
+  void shade_surfaces(const Pose& pose, const std::vector<TargetInstance>& targets,
+                      cv::Mat* labels);
+  void add_noise_and_quantise(Rng& rng, cv::Mat& bgr);
+  Vec2 eye_position(const Pose& pose) const;
 
   const World& world_;
   CameraParams camera_;
+  Lighting light_;
   double eye_offset_m_;
   int width_, height_;
   double focal_px_;
@@ -93,9 +95,10 @@ private:
   double azimuth_min_, azimuth_step_;
   std::vector<PixelRay> rays_;
   std::vector<BinHits> bins_;
-  std::vector<float> bin_cos_, bin_sin_;  // robot-frame direction of each bin
-  std::vector<float> noise_;              // standard normal table
-  float sigma_lut_[257];
+  std::vector<float> bin_fwd_, bin_left_;   // robot-frame unit direction of each bin
+  std::vector<float> luminance_;            // 3 floats per pixel, noise-free level
+  std::vector<float> noise_;                // standard normal table
+  std::vector<std::vector<int>> wall_patches_;  // per wall segment: indices into patches
 };
 
 }  // namespace robocop::sim

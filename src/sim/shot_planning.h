@@ -7,7 +7,8 @@
 // shot aimed at the criminal's axis from the planned pose hits the criminal and
 // nothing else: no standing target other than the aim lies within the cone
 // widened by a safety margin, and at the criminal's distance the cone stays
-// inside the criminal's radius.
+// inside the criminal's radius — from the planned point and from 1.5 cm around
+// it (ahead, behind, left, right), since a robot stops only that precisely.
 #pragma once
 
 #include <optional>
@@ -27,9 +28,17 @@ struct ShotPlan {
   double distance_m = 0.0;   // muzzle to the criminal's axis
 };
 
-// `standing[i]` tells whether flat target i still stands (fallen ones do not block).
+// Whether a shot from a robot whose axle stands at `axle_m`, aimed at the
+// target's axis, is safe and sure: range within [0.30, range − 0.4] m, the 3σ
+// cone inside the target's radius, and every other standing target clear of
+// the cone by a margin (4 cm for hostages). `distance_m` gets muzzle-to-axis.
+bool line_of_fire_clear(const Arena& arena, const std::vector<FlatTarget>& targets, int target_index,
+                        const std::vector<bool>& standing, Vec2 axle_m, double* distance_m = nullptr);
+
+// `standing[i]` tells whether flat target i still stands (fallen ones do not
+// block). Only line points at arc length >= min_s_m are considered.
 std::optional<ShotPlan> plan_shot(const Arena& arena, const DenseLine& line,
                                   const std::vector<FlatTarget>& targets, int target_index,
-                                  const std::vector<bool>& standing);
+                                  const std::vector<bool>& standing, double min_s_m = 0.0);
 
 }  // namespace robocop::sim

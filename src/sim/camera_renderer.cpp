@@ -1,0 +1,321 @@
+#include "sim/camera_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace robocop::sim {
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr int kNoiseTableSize = 1 << 16;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+
+// Headlight cone: full out to 70 % of the half-angle, smooth fade to zero at it.
+double cone_factor(double angle_rad, double half_angle_rad) {
+  const double inner = 0.7 * half_angle_rad;
+  if (angle_rad <= inner) return 1.0;
+  if (angle_rad >= half_angle_rad) return 0.0;
+  const double x = (half_angle_rad - angle_rad) / (half_angle_rad - inner);  // 1 -> 0
+  return x * x * (3.0 - 2.0 * x);
+}
+
+const Albedo& albedo_of(const Materials& m, TargetKind k) {
+  return k == TargetKind::Criminal ? m.criminal : m.hostage;
+}
+
+}  // namespace
+
+CameraRenderer::CameraRenderer(const World& world, const CameraParams& camera, double eye_offset_m)
+    : world_(world),
+      camera_(camera),
+      light_(world.arena().lighting),
+      eye_offset_m_(eye_offset_m),
+      width_(camera.width_px),
+      height_(camera.height_px) {
+  focal_px_ = (width_ / 2.0) / std::tan(camera.hfov_deg * kDegToRad / 2.0);
+  tilt_rad_ = camera.tilt_deg * kDegToRad;
+  const double cx = width_ / 2.0, cy = height_ / 2.0;
+  const double ct = std::cos(tilt_rad_), st = std::sin(tilt_rad_);
+  const double half_angle = light_.headlight_half_angle_deg * kDegToRad;
+  const double r_max = std::hypot(cx, cy);
+
+  // Azimuth range of all pixels: the extreme columns at the extreme rows.
+  azimuth_min_ = 1e9;
+  double azimuth_max = -1e9;
+  for (int v : {0, height_ - 1})
+    for (int u : {0, width_ - 1}) {
+      const double xr = (u + 0.5 - cx) / focal_px_, yd = (v + 0.5 - cy) / focal_px_;
+      const double az = std::atan2(-xr, ct - yd * st);
+      azimuth_min_ = std::min(azimuth_min_, az);
+      azimuth_max = std::max(azimuth_max, az);
+    }
+  bins_count_ = 3 * width_;
+  azimuth_step_ = (azimuth_max - azimuth_min_) / (bins_count_ - 1);
+  azimuth_min_ -= azimuth_step_ / 2;  // bin k covers [min + k·step, min + (k+1)·step)
+  bins_.resize(static_cast<size_t>(bins_count_));
+  bin_fwd_.resize(static_cast<size_t>(bins_count_));
+  bin_left_.resize(static_cast<size_t>(bins_count_));
+  for (int k = 0; k < bins_count_; ++k) {
+    const double az = azimuth_min_ + (k + 0.5) * azimuth_step_;
+    bin_fwd_[static_cast<size_t>(k)] = static_cast<float>(std::cos(az));
+    bin_left_[static_cast<size_t>(k)] = static_cast<float>(std::sin(az));
+  }
+
+  rays_.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_));
+  for (int v = 0; v < height_; ++v)
+    for (int u = 0; u < width_; ++u) {
+      PixelRay& ray = rays_[static_cast<size_t>(v) * static_cast<size_t>(width_) + static_cast<size_t>(u)];
+      const double xr = (u + 0.5 - cx) / focal_px_, yd = (v + 0.5 - cy) / focal_px_;
+      const double fwd = ct - yd * st, left = -xr, up = -st - yd * ct;
+      const double h = std::hypot(fwd, left);
+      const double slope = up / h;
+      ray.slope = static_cast<float>(slope);
+      const double off_axis = std::acos(1.0 / std::sqrt(xr * xr + yd * yd + 1.0));
+      const double cone = light_.headlight_intensity * cone_factor(off_axis, half_angle);
+      const double r = std::hypot(u + 0.5 - cx, v + 0.5 - cy) / r_max;
+      const double vignette = 1.0 - light_.vignetting * r * r;
+      ray.gain = static_cast<float>(255.0 * vignette);
+      ray.vertical_light = static_cast<float>(cone / std::pow(1.0 + slope * slope, 1.5));
+      if (slope < 0) {
+        const double t = camera_.height_m / -slope;
+        ray.floor_dist = static_cast<float>(t);
+        // Floor point relative to the axle centre, robot frame.
+        ray.floor_x = static_cast<float>(camera_.forward_m + t * fwd / h);
+        ray.floor_y = static_cast<float>(eye_offset_m_ + t * left / h);
+        const double d = t * std::sqrt(1.0 + slope * slope);  // 3-D distance
+        const double e_head = cone * camera_.height_m / (d * d * d);
+        ray.floor_scale = static_cast<float>(255.0 * vignette * (light_.ambient + e_head));
+      } else {
+        ray.floor_dist = kInf;
+        ray.floor_x = ray.floor_y = 0;
+        ray.floor_scale = 0;
+      }
+      const double az = std::atan2(left, fwd);
+      const int bin = static_cast<int>(std::floor((az - azimuth_min_) / azimuth_step_));
+      ray.bin = static_cast<std::uint16_t>(std::clamp(bin, 0, bins_count_ - 1));
+    }
+
+  luminance_.resize(rays_.size() * 3);
+  Rng noise_rng(0x5eedc0ffee ^ static_cast<std::uint64_t>(width_ * 7919 + height_));
+  noise_.resize(static_cast<size_t>(kNoiseTableSize + 3 * width_));
+  for (float& n : noise_) n = static_cast<float>(noise_rng.normal());
+
+  const auto& patches = world_.patches();
+  wall_patches_.assign(world_.walls().size(), {});
+  for (size_t i = 0; i < patches.size(); ++i)
+    wall_patches_[static_cast<size_t>(patches[i].segment)].push_back(static_cast<int>(i));
+}
+
+Vec2 CameraRenderer::eye_position(const Pose& pose) const {
+  const Vec2 f = unit(pose.theta_rad), l{-f.y, f.x};
+  return Vec2{pose.x_m, pose.y_m} + f * camera_.forward_m + l * eye_offset_m_;
+}
+
+std::optional<cv::Point2d> CameraRenderer::project(const Pose& pose, double x_m, double y_m,
+                                                   double z_m) const {
+  const Vec2 eye = eye_position(pose);
+  const Vec2 f = unit(pose.theta_rad), l{-f.y, f.x};
+  const Vec2 rel = Vec2{x_m, y_m} - eye;
+  const double fr = dot(rel, f), lr = dot(rel, l), ur = z_m - camera_.height_m;
+  const double ct = std::cos(tilt_rad_), st = std::sin(tilt_rad_);
+  const double zc = fr * ct - ur * st;
+  if (zc <= 1e-9) return std::nullopt;
+  const double xr = -lr, yd = -fr * st - ur * ct;
+  return cv::Point2d(width_ / 2.0 + focal_px_ * xr / zc, height_ / 2.0 + focal_px_ * yd / zc);
+}
+
+void CameraRenderer::cast_bins(const Pose& pose, const std::vector<TargetInstance>& targets) {
+  for (BinHits& b : bins_) {
+    b.wall_t = kInf;
+    b.wall = -1;
+    b.cylinders = 0;
+  }
+  const Vec2 eye = eye_position(pose);
+  const Vec2 f = unit(pose.theta_rad), l{-f.y, f.x};
+  const auto to_local = [&](Vec2 p) { const Vec2 r = p - eye; return Vec2{dot(r, f), dot(r, l)}; };
+  const auto bin_range = [&](double az_lo, double az_hi, int& k0, int& k1) {
+    k0 = std::max(0, static_cast<int>(std::floor((az_lo - azimuth_min_) / azimuth_step_)));
+    k1 = std::min(bins_count_ - 1, static_cast<int>(std::floor((az_hi - azimuth_min_) / azimuth_step_)));
+  };
+  constexpr double kNear = 0.01;
+
+  const auto& walls = world_.walls();
+  for (size_t w = 0; w < walls.size(); ++w) {
+    Vec2 a = to_local(walls[w].a), b = to_local(walls[w].b);
+    if (a.x < kNear && b.x < kNear) continue;
+    // Clip the part behind the camera (forward < kNear).
+    Vec2 ca = a, cb = b;
+    if (ca.x < kNear) ca = a + (b - a) * ((kNear - a.x) / (b.x - a.x));
+    if (cb.x < kNear) cb = b + (a - b) * ((kNear - b.x) / (a.x - b.x));
+    double az0 = std::atan2(ca.y, ca.x), az1 = std::atan2(cb.y, cb.x);
+    if (az0 > az1) std::swap(az0, az1);
+    int k0, k1;
+    bin_range(az0, az1, k0, k1);
+    const Vec2 e = b - a;
+    const double len = norm(e);
+    // Walls are one-sided: seen only from inside their room (joined rooms
+    // share a wall line, and the shared segments must not fight).
+    const Vec2 inward = inward_normal(walls[w].side);
+    const Vec2 n{dot(inward, f), dot(inward, l)};
+    for (int k = k0; k <= k1; ++k) {
+      const Vec2 d{bin_fwd_[static_cast<size_t>(k)], bin_left_[static_cast<size_t>(k)]};
+      // Solve a + s·e = t·d.
+      const double den = cross(d, e);
+      if (std::fabs(den) < 1e-12 || dot(d, n) >= 0) continue;
+      const double t = cross(a, e) / den;
+      const double s = cross(a, d) / den;
+      if (t <= 0 || s < 0 || s > 1) continue;
+      BinHits& bh = bins_[static_cast<size_t>(k)];
+      if (t < bh.wall_t) {
+        bh.wall_t = static_cast<float>(t);
+        bh.wall_u = static_cast<float>(s * len);
+        bh.wall = static_cast<std::int32_t>(w);
+        bh.wall_light = static_cast<float>(std::fabs(dot(d, n)) / (t * t));
+      }
+    }
+  }
+
+  const double r = world_.arena().target_diameter_m / 2;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const Vec2 c = to_local(targets[i].position_m);
+    const double dist = norm(c);
+    if (c.x < -r || dist <= r + 1e-6) continue;
+    const double centre_az = std::atan2(c.y, c.x), half = std::asin(r / dist);
+    int k0, k1;
+    bin_range(centre_az - half, centre_az + half, k0, k1);
+    const float top = static_cast<float>(targets[i].fallen ? world_.arena().target_diameter_m
+                                                           : world_.arena().target_height_m);
+    for (int k = k0; k <= k1; ++k) {
+      const Vec2 d{bin_fwd_[static_cast<size_t>(k)], bin_left_[static_cast<size_t>(k)]};
+      const double along = dot(c, d);
+      const double perp2 = dist * dist - along * along;
+      if (perp2 >= r * r || along <= 0) continue;
+      const double t = along - std::sqrt(r * r - perp2);
+      if (t <= 0) continue;
+      BinHits& bh = bins_[static_cast<size_t>(k)];
+      CylinderHit hit{static_cast<float>(t),
+                      static_cast<float>(std::sqrt(1.0 - perp2 / (r * r)) / (t * t)), top,
+                      static_cast<std::uint16_t>(i)};
+      // Keep the nearest kMaxCylindersPerBin, sorted by distance.
+      int pos = bh.cylinders;
+      if (pos == kMaxCylindersPerBin) {
+        if (hit.t >= bh.cyl[pos - 1].t) continue;
+        --pos;
+      } else {
+        ++bh.cylinders;
+      }
+      while (pos > 0 && bh.cyl[pos - 1].t > hit.t) {
+        bh.cyl[pos] = bh.cyl[pos - 1];
+        --pos;
+      }
+      bh.cyl[pos] = hit;
+    }
+  }
+}
+
+__attribute__((target_clones("avx2", "default")))
+void CameraRenderer::shade_surfaces(const Pose& pose, const std::vector<TargetInstance>& targets,
+                                    cv::Mat* labels) {
+  const Materials& mat = world_.materials();
+  const auto& walls = world_.walls();
+  const auto& patches = world_.patches();
+  const FloorMap& floor = world_.floor();
+  const float cam_h = static_cast<float>(camera_.height_m);
+  const float wall_h = static_cast<float>(world_.arena().wall_height_m);
+  const float ambient = static_cast<float>(light_.ambient);
+  const float cast[3] = {static_cast<float>(light_.colour_cast[0]), static_cast<float>(light_.colour_cast[1]),
+                         static_cast<float>(light_.colour_cast[2])};
+  const float fc = static_cast<float>(std::cos(pose.theta_rad)), fs = static_cast<float>(std::sin(pose.theta_rad));
+  const float px = static_cast<float>(pose.x_m), py = static_cast<float>(pose.y_m);
+  const float sky = mat.sky * ambient;
+
+  for (int v = 0; v < height_; ++v) {
+    const PixelRay* ray = &rays_[static_cast<size_t>(v) * static_cast<size_t>(width_)];
+    float* lum = &luminance_[static_cast<size_t>(v) * static_cast<size_t>(width_) * 3];
+    std::uint8_t* lab = labels ? labels->ptr<std::uint8_t>(v) : nullptr;
+    for (int u = 0; u < width_; ++u, ++ray, lum += 3) {
+      const BinHits& bh = bins_[ray->bin];
+      std::uint8_t label = 0;
+      const float limit = std::min(ray->floor_dist, bh.wall_t);
+      bool done = false;
+      for (int c = 0; c < bh.cylinders; ++c) {
+        const CylinderHit& hit = bh.cyl[c];
+        if (hit.t >= limit) break;
+        const float z = cam_h + ray->slope * hit.t;
+        if (z > hit.top_z) continue;
+        const Albedo& al = albedo_of(mat, targets[hit.target].kind);
+        const float e = ray->gain * (ambient + ray->vertical_light * hit.light);
+        for (int ch = 0; ch < 3; ++ch) lum[ch] = al[static_cast<size_t>(ch)] * e * cast[ch];
+        label = static_cast<std::uint8_t>(1 + hit.target);
+        done = true;
+        break;
+      }
+      if (!done && bh.wall_t < ray->floor_dist) {
+        const float z = cam_h + ray->slope * bh.wall_t;
+        if (z <= wall_h) {
+          const WallSegment& w = walls[static_cast<size_t>(bh.wall)];
+          const Albedo* al = w.material == WallMaterial::DoorFrame ? &mat.door_frame : &mat.wall;
+          bool emissive = false;
+          for (int pi : wall_patches_[static_cast<size_t>(bh.wall)]) {
+            const PlacedPatch& p = patches[static_cast<size_t>(pi)];
+            if (bh.wall_u < p.u0_m || bh.wall_u > p.u1_m || z < p.z0_m || z > p.z1_m) continue;
+            if (p.kind == PatchKind::RedLight) emissive = true;
+            al = p.kind == PatchKind::GreenPatch ? &mat.green_patch : &mat.red_patch;
+          }
+          if (emissive) {
+            for (int ch = 0; ch < 3; ++ch)
+              lum[ch] = mat.red_light_dn[static_cast<size_t>(ch)] * ray->gain * (1.0f / 255.0f);
+          } else {
+            const float e = ray->gain * (ambient + ray->vertical_light * bh.wall_light);
+            for (int ch = 0; ch < 3; ++ch) lum[ch] = (*al)[static_cast<size_t>(ch)] * e * cast[ch];
+          }
+          done = true;
+        }
+      }
+      if (!done) {
+        if (ray->floor_dist < kInf) {
+          const float wx = px + fc * ray->floor_x - fs * ray->floor_y;
+          const float wy = py + fs * ray->floor_x + fc * ray->floor_y;
+          const float e = floor.reflectance(wx, wy) * ray->floor_scale;
+          for (int ch = 0; ch < 3; ++ch) lum[ch] = e * cast[ch];
+        } else {
+          for (int ch = 0; ch < 3; ++ch) lum[ch] = sky * ray->gain * cast[ch];
+        }
+      }
+      if (lab) lab[u] = label;
+    }
+  }
+}
+
+// Built for AVX2 as well as the baseline; the loader picks the best the CPU has.
+__attribute__((target_clones("avx2", "default")))
+void CameraRenderer::add_noise_and_quantise(Rng& rng, cv::Mat& bgr) {
+  const float read2 = static_cast<float>(light_.read_noise_dn * light_.read_noise_dn);
+  const float shot = static_cast<float>(light_.shot_noise_gain);
+  const int n = width_ * 3;
+  for (int v = 0; v < height_; ++v) {
+    const float* lum = &luminance_[static_cast<size_t>(v) * static_cast<size_t>(n)];
+    const float* noise = &noise_[static_cast<size_t>(rng.uniform_int(0, kNoiseTableSize - 1))];
+    std::uint8_t* out = bgr.ptr<std::uint8_t>(v);
+    for (int i = 0; i < n; ++i) {
+      const float l = lum[i];
+      const float value = l + std::sqrt(read2 + shot * std::max(l, 0.0f)) * noise[i] + 0.5f;
+      out[i] = static_cast<std::uint8_t>(std::clamp(value, 0.0f, 255.0f));
+    }
+  }
+}
+
+void CameraRenderer::render(const Pose& pose, const std::vector<TargetInstance>& targets, Rng& rng,
+                            cv::Mat& bgr, cv::Mat* labels) {
+  if (bgr.rows != height_ || bgr.cols != width_ || bgr.type() != CV_8UC3) bgr.create(height_, width_, CV_8UC3);
+  if (labels && (labels->rows != height_ || labels->cols != width_ || labels->type() != CV_8UC1))
+    labels->create(height_, width_, CV_8UC1);
+  cast_bins(pose, targets);
+  shade_surfaces(pose, targets, labels);
+  add_noise_and_quantise(rng, bgr);
+}
+
+}  // namespace robocop::sim
