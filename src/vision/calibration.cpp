@@ -48,7 +48,7 @@ void add_sample(ColourSet& set, ColourClass cls, const std::array<double, 3>& bg
     set.samples.erase(std::remove_if(set.samples.begin(), set.samples.end(),
                                      [&](const ColourSample& s) { return s.cls == cls; }),
                       set.samples.end());
-  set.samples.push_back(ColourSample{cls, bgr, std::nullopt});
+  set.samples.push_back(ColourSample{cls, bgr, std::nullopt, std::nullopt});
 }
 
 }  // namespace robocop::vision

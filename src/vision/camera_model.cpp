@@ -34,7 +34,7 @@ double CameraModel::height_rows_at(double near_m) const {
 std::optional<double> CameraModel::distance_from_height(double height_rows) const {
   if (!(height_rows > 0.0)) return std::nullopt;
   // height_rows_at() decreases with distance: bisect on a log scale.
-  double lo = 0.02, hi = 100.0;
+  double lo = 0.05, hi = 100.0;
   if (height_rows_at(hi) > height_rows) return std::nullopt;
   if (height_rows_at(lo) < height_rows) return lo;
   for (int i = 0; i < 60; ++i) {

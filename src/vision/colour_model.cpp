@@ -21,11 +21,27 @@ ColourSet default_colours(ModelKind model) {
   ColourSet set;
   set.model = model;
   set.tolerance = default_tolerance(model);
-  // Values sampled from rendered frames of the default arena (lit, ambient 1).
-  set.samples = {
-      {ColourClass::Criminal, {40.0, 40.0, 200.0}, std::nullopt},
-      {ColourClass::Hostage, {60.0, 170.0, 50.0}, std::nullopt},
-  };
+  // The simulated arena's paints (sim/materials.h) at full light: criminal
+  // albedo (0.08, 0.09, 0.72), hostage (0.12, 0.58, 0.14), door frame
+  // (0.72, 0.38, 0.08), line 0.85 grey — times 255.
+  // The line and the walls are both neutral grey; the line's higher min_value
+  // keeps most of the dim walls out, and a line follower should look at the
+  // floor rows of the image anyway.
+  if (model == ModelKind::Chroma) {
+    set.samples = {
+        {ColourClass::Criminal, {20.0, 23.0, 184.0}, std::nullopt, std::nullopt},
+        {ColourClass::Hostage, {31.0, 148.0, 36.0}, std::nullopt, std::nullopt},
+        {ColourClass::Line, {200.0, 200.0, 200.0}, 0.05, 90.0},
+        {ColourClass::Door, {184.0, 97.0, 20.0}, std::nullopt, std::nullopt},
+    };
+  } else {
+    set.samples = {
+        {ColourClass::Criminal, {20.0, 23.0, 184.0}, std::nullopt, std::nullopt},
+        {ColourClass::Hostage, {31.0, 148.0, 36.0}, std::nullopt, std::nullopt},
+        {ColourClass::Line, {200.0, 200.0, 200.0}, std::nullopt, std::nullopt},
+        {ColourClass::Door, {184.0, 97.0, 20.0}, std::nullopt, std::nullopt},
+    };
+  }
   return set;
 }
 
@@ -48,7 +64,8 @@ std::uint8_t classify_tutorial(const ColourSet& set, int b, int g, int r) {
 }
 
 std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
-  if (std::max({b, g, r}) < set.min_value) return 0;
+  const int brightest = std::max({b, g, r});
+  if (brightest < set.min_value) return 0;
   const double bl = set.black_level;
   const double x[3] = {std::max(b - bl, 0.0), std::max(g - bl, 0.0), std::max(r - bl, 0.0)};
   const double sum = x[0] + x[1] + x[2];
@@ -60,6 +77,7 @@ std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
                          std::max(s.bgr[2] - bl, 0.0)};
     const double sy = y[0] + y[1] + y[2];
     if (sy <= 0.0) continue;
+    if (s.min_value && brightest < *s.min_value) continue;
     double d = 0.0;
     for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(x[k] / sum - y[k] / sy));
     const double allow = s.tolerance.value_or(set.tolerance) + set.noise_margin / sum;
@@ -105,6 +123,8 @@ void validate_colours(const ColourSet& set, const std::string& what) {
         bad(where + ".bgr[" + std::to_string(k) + "] = " + std::to_string(s.bgr[k]) +
             " is out of range (expected 0..255)");
     if (s.tolerance) check_tol(*s.tolerance, where + ".tolerance");
+    if (s.min_value && (!finite(*s.min_value) || *s.min_value < 0.0 || *s.min_value > 255.0))
+      bad(where + ".min_value = " + std::to_string(*s.min_value) + " is out of range (expected 0..255)");
   }
 }
 

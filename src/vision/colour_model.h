@@ -39,6 +39,7 @@ struct ColourSample {
   ColourClass cls = ColourClass::Criminal;
   std::array<double, 3> bgr{0.0, 0.0, 0.0};  // [levels 0..255], B G R
   std::optional<double> tolerance;           // overrides the set's tolerance
+  std::optional<double> min_value;           // chroma: overrides the set's min_value
 };
 
 struct ColourSet {

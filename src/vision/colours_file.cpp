@@ -89,7 +89,7 @@ ColourSet parse_colours_yaml(const std::string& content, const std::string& src)
     const YAML::Node s = samples[i];
     const std::string where = "samples[" + std::to_string(i) + "]";
     if (!s.IsMap()) fail(src, s, where, "expected a mapping with 'class' and 'bgr'");
-    check_keys(src, s, {"class", "bgr", "tolerance"}, where);
+    check_keys(src, s, {"class", "bgr", "tolerance", "min_value"}, where);
     if (!s["class"]) fail(src, s, where + ".class", "missing, expected criminal, hostage, line or door");
     const auto cls = parse_class(text(src, s["class"], where + ".class"));
     if (!cls) fail(src, s["class"], where + ".class", "got '" + s["class"].Scalar() + "', expected criminal, hostage, line or door");
@@ -100,6 +100,7 @@ ColourSet parse_colours_yaml(const std::string& content, const std::string& src)
     sample.cls = *cls;
     for (std::size_t k = 0; k < 3; ++k) sample.bgr[k] = number(src, bgr[k], where + ".bgr[" + std::to_string(k) + "]");
     if (s["tolerance"]) sample.tolerance = number(src, s["tolerance"], where + ".tolerance");
+    if (s["min_value"]) sample.min_value = number(src, s["min_value"], where + ".min_value");
     set.samples.push_back(sample);
   }
   validate_colours(set, src);
@@ -138,6 +139,7 @@ std::string colours_to_yaml(const ColourSet& set) {
     o << "  - class: " << class_name(s.cls) << "\n    bgr: [" << num(s.bgr[0]) << ", " << num(s.bgr[1]) << ", "
       << num(s.bgr[2]) << "]\n";
     if (s.tolerance) o << "    tolerance: " << num(*s.tolerance) << "\n";
+    if (s.min_value) o << "    min_value: " << num(*s.min_value) << "\n";
   }
   return o.str();
 }

@@ -11,6 +11,7 @@
 //     - class: criminal      # criminal | hostage | line | door
 //       bgr: [40, 40, 200]
 //       tolerance: 0.05      # optional, overrides the set's
+//       min_value: 90        # optional (chroma), overrides the set's
 //
 // The reader is strict: unknown or duplicate keys, wrong types, missing
 // `samples` or `model`, values out of range (validate_colours()) are

@@ -90,10 +90,7 @@ Shape ShapeAnalyser::analyse(const Blob& blob, std::span<const Run> runs, const 
         best = i;
       }
     }
-    // Stop at four corners unless the fourth itself is negligible; never go
-    // below a triangle.
     if (best_cost > budget) break;
-    if (n == 4 && best_cost > 0.02 * shape.hull_area) break;
     poly_.erase(poly_.begin() + static_cast<std::ptrdiff_t>(best));
   }
   shape.corners = static_cast<int>(poly_.size());

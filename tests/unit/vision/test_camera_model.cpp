@@ -1,0 +1,33 @@
+// The pinhole model's inverses agree with its forward projection.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "vision/camera_model.h"
+
+using namespace robocop::vision;
+
+TEST(CameraModel, FloorAndHeightDistancesInvertProjection) {
+  CameraModel cam;
+  EXPECT_NEAR(cam.focal_px(), 320.0 / std::tan(30.0 * 3.14159265358979323846 / 180.0), 1e-9);
+  for (double d : {0.3, 0.5, 1.0, 2.0, 3.5}) {
+    const auto bottom = cam.row_of(d, 0.0);
+    ASSERT_TRUE(bottom);
+    EXPECT_NEAR(*cam.distance_from_floor(*bottom), d, 1e-9 * d);
+    const double h = *bottom - *cam.row_of(d, cam.target_height_m);
+    EXPECT_NEAR(cam.height_rows_at(d), h, 1e-9);
+    EXPECT_NEAR(*cam.distance_from_height(h), d, 1e-6 * d);
+  }
+  // The horizon row (tilt 15° above the centre) has no floor distance.
+  EXPECT_FALSE(cam.distance_from_floor(cam.cy() - cam.focal_px() * std::tan(15.0 * 3.14159265358979323846 / 180.0) - 1.0));
+  EXPECT_NEAR(cam.bearing(cam.cx()), 0.0, 1e-12);
+  EXPECT_GT(cam.bearing(0.0), 0.0);  // left is positive
+}
+
+TEST(CameraModel, WidthShrinksWithDistance) {
+  CameraModel cam;
+  // At 1 m to the axis (0.95 near), the 0.10 m cylinder spans about f·0.1/depth.
+  const double w = cam.width_rows_at(0.95);
+  EXPECT_NEAR(w, cam.focal_px() * 0.1 / (1.0 * std::cos(0.2617993877991494) + 0.025 * std::sin(0.2617993877991494)), 1e-9);
+  EXPECT_GT(cam.width_rows_at(0.5), cam.width_rows_at(1.0));
+}

@@ -1,0 +1,67 @@
+// The lookup table against the model's reference definition, and the AVX2
+// row classifier against the scalar loop.
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "common/rng.h"
+#include "vision/colour_lut.h"
+
+using namespace robocop;
+using namespace robocop::vision;
+
+TEST(ColourLut, EveryCellHoldsTheReferenceAtItsRepresentative) {
+  for (const auto model : {ModelKind::Chroma, ModelKind::Tutorial}) {
+    const ColourSet set = default_colours(model);
+    const ColourLut lut(set);
+    for (int b = 0; b < 256; b += 4)
+      for (int g = 0; g < 256; g += 4)
+        for (int r = 0; r < 256; r += 4) {
+          const auto want = classify_reference(set, ColourLut::representative(b), ColourLut::representative(g),
+                                               ColourLut::representative(r));
+          for (int k = 0; k < 4; k += 3)  // both ends of each cell
+            ASSERT_EQ(lut.lookup(b + k, g + k, r + k), want) << b << "," << g << "," << r;
+        }
+  }
+}
+
+TEST(ColourLut, VectorRowEqualsScalarRowOnAllColours) {
+  const ColourSet set = default_colours();
+  const ColourLut lut(set);
+  // All 2^24 colours, as rows of 4096 pixels with odd lengths and offsets mixed in.
+  std::vector<std::uint8_t> row(3 * 4096 + 64), a(4096 + 32), b(4096 + 32);
+  for (int hi = 0; hi < 4096; ++hi) {
+    for (int lo = 0; lo < 4096; ++lo) {
+      const int c = (hi << 12) | lo;
+      row[static_cast<std::size_t>(3 * lo)] = static_cast<std::uint8_t>(c & 255);
+      row[static_cast<std::size_t>(3 * lo + 1)] = static_cast<std::uint8_t>((c >> 8) & 255);
+      row[static_cast<std::size_t>(3 * lo + 2)] = static_cast<std::uint8_t>(c >> 16);
+    }
+    const int n = 4096 - (hi % 37);
+    lut.classify_row(row.data(), a.data(), n);
+    lut.classify_row_scalar(row.data(), b.data(), n);
+    ASSERT_EQ(0, std::memcmp(a.data(), b.data(), static_cast<std::size_t>(n))) << "block " << hi;
+  }
+}
+
+TEST(ColourLut, QuantisationRarelyChangesTheAnswer) {
+  const ColourSet set = default_colours();
+  const ColourLut lut(set);
+  Rng rng(1);
+  int differ = 0;
+  const int n = 2000000;
+  for (int i = 0; i < n; ++i) {
+    const int b = rng.uniform_int(0, 255), g = rng.uniform_int(0, 255), r = rng.uniform_int(0, 255);
+    differ += lut.lookup(b, g, r) != classify_reference(set, b, g, r);
+  }
+  // Measured: see docs/vision.md; a cell boundary moves a bound by < 2 levels.
+  EXPECT_LT(differ, n / 100);
+  RecordProperty("quantisation_differences_per_million", differ / 2);
+}
+
+TEST(ColourLut, DarkPixelsAreNeverClassified) {
+  const ColourSet set = default_colours();
+  const ColourLut lut(set);
+  EXPECT_GT(lut.dark_below(), 0);
+  for (int v = 0; v < lut.dark_below(); ++v) EXPECT_EQ(lut.lookup(v, v / 2, v), 0);
+}

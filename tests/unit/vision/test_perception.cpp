@@ -1,0 +1,142 @@
+// Perception on synthetic frames: drawn cylinders at known distances, flat
+// patches that must be rejected, and no heap allocation after warm-up.
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "common/rng.h"
+#include "vision/perception.h"
+
+using namespace robocop;
+using namespace robocop::vision;
+
+// Counting global operator new (for this test binary only).
+namespace {
+std::atomic<long> g_allocations{0};
+}
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+// Draws what an upright 0.25 × 0.10 m cylinder whose near surface is `near_m`
+// ahead and `lateral_px` right of the centre would fill, as a rectangle.
+cv::Rect draw_cylinder(cv::Mat& img, const CameraModel& cam, double near_m, int centre_x, cv::Scalar bgr) {
+  const double top = *cam.row_of(near_m, cam.target_height_m), bottom = *cam.row_of(near_m, 0.0);
+  const double w = cam.width_rows_at(near_m);
+  const cv::Rect r(static_cast<int>(std::lround(centre_x - w / 2)), static_cast<int>(std::lround(top)),
+                   static_cast<int>(std::lround(w)), static_cast<int>(std::lround(bottom - top)));
+  cv::rectangle(img, r, bgr, -1);
+  return r;
+}
+
+void add_noise(cv::Mat& img, Rng& rng, double sigma) {
+  for (int y = 0; y < img.rows; ++y) {
+    auto* p = img.ptr<std::uint8_t>(y);
+    for (int i = 0; i < 3 * img.cols; ++i)
+      p[i] = static_cast<std::uint8_t>(std::clamp(p[i] + std::lround(rng.normal(0.0, sigma)), 0l, 255l));
+  }
+}
+
+}  // namespace
+
+TEST(Perception, FindsDrawnCylindersWithTheirDistance) {
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  Rng rng(9);
+  for (double near : {0.7, 1.0, 1.5, 2.2}) {
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+    draw_cylinder(img, cam, near, 200, cv::Scalar(20, 22, 160));
+    draw_cylinder(img, cam, near + 0.3, 450, cv::Scalar(30, 140, 35));
+    add_noise(img, rng, 3.0);
+    const auto targets = perception.process(img);
+    ASSERT_EQ(targets.size(), 2u) << "near " << near;
+    EXPECT_EQ(targets[0].kind, ColourClass::Criminal);
+    EXPECT_EQ(targets[0].number, 1);
+    EXPECT_EQ(targets[1].kind, ColourClass::Hostage);
+    EXPECT_EQ(targets[0].distance_source, DistanceSource::Height);
+    EXPECT_NEAR(targets[0].distance_m, near + 0.05, 0.04 * near);
+    EXPECT_NEAR(targets[1].distance_m, near + 0.35, 0.04 * near);
+    EXPECT_GT(targets[0].bearing_rad, 0.0);
+    EXPECT_LT(targets[1].bearing_rad, 0.0);
+    EXPECT_GT(targets[0].confidence, 0.5);
+  }
+}
+
+TEST(Perception, RejectsFlatPatchesLightsAndSlivers) {
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  PerceptionOptions any;
+  any.targets.filter = ShapeFilter::Any;
+  Perception plain(default_colours(), cam, any);
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+  // A 0.12 × 0.10 m red patch on a wall 1.5 m away, 0.05 m above the floor.
+  const double top = *cam.row_of(1.5, 0.15), bottom = *cam.row_of(1.5, 0.05);
+  const double w = cam.focal_px() * 0.12 / 1.5;
+  cv::rectangle(img, cv::Rect(100, static_cast<int>(top), static_cast<int>(w), static_cast<int>(bottom - top)),
+                cv::Scalar(20, 22, 160), -1);
+  // A small red light and a tall thin sliver.
+  cv::circle(img, {400, 150}, 5, cv::Scalar(70, 60, 255), -1);
+  cv::rectangle(img, cv::Rect(500, 200, 3, 120), cv::Scalar(30, 140, 35), -1);
+  EXPECT_EQ(perception.process(img).size(), 0u);
+  EXPECT_GE(plain.process(img).size(), 2u);  // the patch and the sliver as plain colour blobs
+}
+
+TEST(Perception, NoHeapAllocationAfterWarmUp) {
+  CameraModel cam;
+  PerceptionOptions opened;
+  opened.segment.open3x3 = true;
+  for (const auto& options : {PerceptionOptions{}, opened}) {
+    Perception perception(default_colours(), cam, options);
+    Rng rng(4);
+    std::vector<cv::Mat> frames;
+    for (int i = 0; i < 4; ++i) {
+      cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+      for (int k = 0; k < 6; ++k)
+        draw_cylinder(img, cam, rng.uniform(0.6, 2.5), rng.uniform_int(40, 600),
+                      rng.chance(0.5) ? cv::Scalar(20, 22, 160) : cv::Scalar(30, 140, 35));
+      add_noise(img, rng, 4.0 + 10.0 * i);  // the last frames are mostly noise blobs
+      frames.push_back(img);
+    }
+    perception.process(frames[0]);
+    const long before = g_allocations.load();
+    std::size_t seen = 0;
+    for (int rep = 0; rep < 3; ++rep)
+      for (const auto& f : frames) seen += perception.process(f).size();
+    EXPECT_EQ(g_allocations.load() - before, 0) << "allocations during 12 frames";
+    EXPECT_GT(seen, 0u);
+  }
+}
+
+TEST(Perception, RejectsFramesOfTheWrongKind) {
+  Perception perception(default_colours(), CameraModel{});
+  EXPECT_THROW(perception.process(cv::Mat(480, 640, CV_8UC1)), std::invalid_argument);
+  EXPECT_THROW(perception.process(cv::Mat(240, 320, CV_8UC3)), std::invalid_argument);
+}
+
+TEST(Perception, LineAndDoorMasksAreExposed) {
+  ColourSet set = default_colours();
+  Perception perception(set, CameraModel{});
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+  cv::rectangle(img, cv::Rect(300, 300, 30, 180), cv::Scalar(200, 200, 200), -1);
+  cv::rectangle(img, cv::Rect(10, 100, 40, 150), cv::Scalar(180, 95, 20), -1);
+  perception.process(img);
+  ASSERT_EQ(perception.blobs_of(ColourClass::Line).size(), 1u);
+  EXPECT_EQ(perception.blobs_of(ColourClass::Line)[0].area, 30 * 180);
+  ASSERT_EQ(perception.blobs_of(ColourClass::Door).size(), 1u);
+  cv::Mat mask;
+  perception.mask(ColourClass::Line, mask);
+  EXPECT_EQ(cv::countNonZero(mask), 30 * 180);
+}
