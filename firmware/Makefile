@@ -23,7 +23,7 @@ CFLAGS = -mmcu=$(MCU) -DF_CPU=$(F_CPU) -Os -std=gnu99 -Wall -Wextra -Wpedantic -
   -Wconversion -Werror -ffunction-sections -fdata-sections \
   -DROBOCOP_SIMAVR_SECTION -DROBOCOP_MCU_NAME=\"$(MCU)\" -I/usr/include/simavr \
   -I$(ROOT) -I$(ROOT)/protocol -I$(FW)
-LDFLAGS = -Wl,--gc-sections
+LDFLAGS = -Wl,--gc-sections -Wl,--undefined=_mmcu,--section-start=.mmcu=0x910000
 
 FW_SRCS = $(FW)/main.c $(FW)/usart.c $(FW)/clock.c $(FW)/motors.c $(FW)/shooter.c \
   $(FW)/ldr.c $(FW)/fw_link.c $(ROOT)/protocol/rp_crc16.c $(ROOT)/protocol/rp_frame.c \
@@ -34,10 +34,12 @@ HDRS = $(wildcard $(FW)/*.h) $(wildcard $(ROOT)/protocol/*.h)
 FW_ELF = $(OUT)/robocop_fw_$(MCU).elf
 SAMPLE_ELF = $(OUT)/examples/usart_sample_$(MCU).elf
 
-# Flash = .text + .data, static RAM = .data + .bss (stack not included).
+# Flash = .text + .data, static RAM = .data + .bss (stack not included);
+# the .mmcu section is simavr metadata and is neither flashed nor counted.
 define check_size
-	@$(SIZE) $(1)
-	@$(SIZE) $(1) | awk 'NR==2 { f=$$1+$$2; r=$$2+$$3; \
+	@$(SIZE) -C --mcu=$(MCU) $(1) | grep -E "Program|Data" || true
+	@$(SIZE) -A $(1) | awk '$$1==".text"{t=$$2} $$1==".data"{d=$$2} $$1==".bss"{b=$$2} END { \
+	  f=t+d; r=d+b; \
 	  printf "%s: flash %d / $(FLASH_BUDGET) B, static RAM %d / $(RAM_BUDGET) B\n", "$(notdir $(1))", f, r; \
 	  if (f > $(FLASH_BUDGET) || r > $(RAM_BUDGET)) { print "size budget exceeded"; exit 1 } }'
 endef
@@ -45,12 +47,12 @@ endef
 .PHONY: all flash flash-sample clean
 all: $(FW_ELF) $(FW_ELF:.elf=.hex) $(SAMPLE_ELF) $(SAMPLE_ELF:.elf=.hex)
 
-$(FW_ELF): $(FW_SRCS) $(HDRS)
+$(FW_ELF): $(FW_SRCS) $(HDRS) $(FW)/Makefile
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(FW_SRCS)
 	$(call check_size,$@)
 
-$(SAMPLE_ELF): $(SAMPLE_SRCS) $(HDRS)
+$(SAMPLE_ELF): $(SAMPLE_SRCS) $(HDRS) $(FW)/Makefile
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(SAMPLE_SRCS)
 	$(call check_size,$@)
