@@ -132,12 +132,11 @@ control::Command OracleController::step(const control::Observation& obs) {
           set_phase(Phase::Realign);
           return drive(0, 0);
         }
-        rounds_before_ = sim_.rounds_left();
         ++shots_at_[static_cast<size_t>(*stop_target_)];
         set_phase(Phase::AwaitHit);
-        control::Command c = drive(0, 0);
-        c.fire = true;
-        return c;
+        control::Command shoot = drive(0, 0);
+        shoot.fire = true;
+        return shoot;
       }
       const double omega = std::clamp(kTurnGain * err, -kMaxTurn_radps, kMaxTurn_radps);
       // Small errors: a floor on the turn rate beats the motors' dead time.

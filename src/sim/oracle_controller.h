@@ -46,7 +46,6 @@ private:
   Phase phase_ = Phase::Follow;
   double phase_since_s_ = 0.0;
   double now_s_ = 0.0;
-  int rounds_before_ = 0;
 };
 
 }  // namespace robocop::sim

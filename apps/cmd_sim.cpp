@@ -1,0 +1,131 @@
+// `robocop sim`: one simulated mission, scored, optionally recorded.
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "apps/commands.h"
+#include "apps/controller_factory.h"
+#include "common/errors.h"
+#include "sim/arena_generator.h"
+#include "sim/arena_yaml.h"
+#include "sim/run_json.h"
+#include "sim/run_recorder.h"
+
+namespace robocop::cli {
+
+namespace {
+
+struct SimArgs {
+  std::string arena_file;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> ambient;
+  std::optional<std::uint64_t> noise_seed;
+  std::string record_dir;
+  int frame_every = 15;
+  bool video = false;
+  bool json = false;
+  std::string controller = "oracle";
+};
+
+std::string controllers_help() {
+  std::string s = "Who drives the robot. Available:";
+  for (const auto& c : controller_catalogue()) s += "\n  " + c.name + ": " + c.help;
+  return s;
+}
+
+int run_sim(const SimArgs& a) {
+  sim::Arena arena;
+  std::string arena_desc;
+  if (!a.arena_file.empty()) {
+    arena = sim::load_arena_file(a.arena_file);
+    arena_desc = a.arena_file;
+  } else if (a.seed) {
+    arena = sim::generate_arena(*a.seed);
+    arena_desc = "generated from seed " + std::to_string(*a.seed);
+  } else {
+    arena = sim::default_arena();
+    arena_desc = "built-in default arena";
+  }
+  if (a.ambient) {
+    if (!(*a.ambient >= 0.0 && *a.ambient <= 1.0)) throw InputError("--ambient: expected 0..1");
+    arena.lighting.ambient = *a.ambient;
+  }
+  const ControllerInfo& info = controller_info(a.controller);
+  sim::SimOptions options;
+  options.seed = a.noise_seed ? *a.noise_seed : arena.seed + 1;
+  options.render = info.needs_camera || !a.record_dir.empty();
+  sim::Simulation simulation(arena, options);
+  auto controller = make_controller(a.controller, simulation);
+  sim::DirectActuation actuation;
+
+  std::unique_ptr<sim::RunRecorder> recorder;
+  if (!a.record_dir.empty()) {
+    try {
+      recorder = std::make_unique<sim::RunRecorder>(sim::RecordOptions{a.record_dir, a.frame_every, a.video});
+    } catch (const std::runtime_error& e) {
+      throw InputError(std::string("--record: ") + e.what());
+    }
+  }
+  const sim::RunResult result = simulation.run(*controller, actuation, [&](const sim::TickInfo& t, const sim::Simulation& s) {
+    if (recorder) recorder->on_tick(t, s);
+  });
+  std::vector<std::string> written;
+  if (recorder) written = recorder->finish(simulation, result);
+
+  if (a.json) {
+    auto j = sim::result_to_json(result);
+    j["arena"] = arena_desc;
+    j["controller"] = a.controller;
+    if (!a.record_dir.empty()) j["record_dir"] = a.record_dir;
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    const auto& o = result.outcome;
+    const auto& s = result.score;
+    std::printf("arena: %s (%d rooms, ambient %.2f), controller: %s\n", arena_desc.c_str(), result.rooms_total,
+                arena.lighting.ambient, a.controller.c_str());
+    std::printf("result: %s after %.1f s simulated (%.2f s wall, %.0fx real time)\n", result.end_reason.c_str(),
+                o.sim_time_s, result.wall_time_s, o.sim_time_s / std::max(result.wall_time_s, 1e-9));
+    std::printf("score: %d\n", s.total());
+    std::printf("  criminals neutralised %d/%d  %+d\n", o.criminals_down, o.criminals_total, s.criminals);
+    std::printf("  hostages safe %d/%d         %+d\n", o.hostages_total - o.hostages_harmed, o.hostages_total,
+                s.hostages_safe);
+    std::printf("  hostages harmed %d          %+d\n", o.hostages_harmed, s.hostages_harmed);
+    std::printf("  wall collisions %d          %+d\n", o.collisions, s.collisions);
+    std::printf("  time bonus                 %+d\n", s.time_bonus);
+    std::printf("  rooms %d/%d, shots fired %d\n", result.rooms_completed, result.rooms_total, result.shots_fired);
+    if (!written.empty()) {
+      std::printf("wrote:\n");
+      for (const auto& w : written) std::printf("  %s\n", w.c_str());
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_sim_command(CLI::App& root, int& exit_code) {
+  auto args = std::make_shared<SimArgs>();
+  auto* cmd = root.add_subcommand("sim", "Run one simulated mission in a dark arena and score it");
+  cmd->footer(
+      "Without --arena or --seed the built-in default arena is used (dark, distractors on).\n"
+      "Examples:\n"
+      "  robocop sim --record out/            # default arena; map, frames and tick log in out/\n"
+      "  robocop sim --seed 42 --json         # a random arena, results as one JSON object");
+  auto* arena = cmd->add_option("--arena", args->arena_file, "Arena YAML file (see docs/arena.md)")->check(CLI::ExistingFile);
+  auto* seed = cmd->add_option("--seed", args->seed, "Generate a random arena from this seed instead");
+  arena->excludes(seed);
+  cmd->add_option("--ambient", args->ambient, "Override the arena's ambient light, 0 (pitch dark) .. 1 (lit)");
+  cmd->add_option("--noise-seed", args->noise_seed, "Seed of the camera/sensor/aim noise (default: arena seed + 1)");
+  cmd->add_option("--record", args->record_dir, "Write map.png, camera frames, contact_sheet.png and ticks.jsonl here");
+  cmd->add_option("--frame-every", args->frame_every, "With --record: save every Nth camera frame as PNG (0: none)")
+      ->check(CLI::Range(0, 1000000))->capture_default_str();
+  cmd->add_flag("--video", args->video, "With --record: also write every camera frame to frames.avi (MJPG)");
+  cmd->add_flag("--json", args->json, "Print the result as one JSON object");
+  cmd->add_option("--controller", args->controller, controllers_help())->capture_default_str();
+  cmd->callback([args, &exit_code] { exit_code = run_sim(*args); });
+}
+
+ROBOCOP_COMMAND(add_sim_command);
+
+}  // namespace robocop::cli

@@ -1,0 +1,32 @@
+#include "apps/controller_factory.h"
+
+#include "common/errors.h"
+#include "sim/oracle_controller.h"
+
+namespace robocop::cli {
+
+const std::vector<ControllerInfo>& controller_catalogue() {
+  static const std::vector<ControllerInfo> catalogue = {
+      {"oracle",
+       "ground-truth autopilot: reads the arena and the true pose (no real robot can), to prove an "
+       "arena solvable; not a robot brain",
+       false},
+  };
+  return catalogue;
+}
+
+const ControllerInfo& controller_info(const std::string& name) {
+  for (const auto& c : controller_catalogue())
+    if (c.name == name) return c;
+  std::string known;
+  for (const auto& c : controller_catalogue()) known += (known.empty() ? "" : ", ") + c.name;
+  throw InputError("--controller: unknown controller '" + name + "', expected one of: " + known);
+}
+
+std::unique_ptr<control::Controller> make_controller(const std::string& name, const sim::Simulation& sim) {
+  controller_info(name);  // validates
+  if (name == "oracle") return std::make_unique<sim::OracleController>(sim);
+  throw InputError("--controller: '" + name + "' is not available in this build");
+}
+
+}  // namespace robocop::cli

@@ -1,0 +1,26 @@
+// The controllers `robocop sim` (and later `robocop eval`) can run, by name.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/controller.h"
+#include "sim/simulation.h"
+
+namespace robocop::cli {
+
+struct ControllerInfo {
+  std::string name;
+  std::string help;
+  bool needs_camera = false;
+};
+
+const std::vector<ControllerInfo>& controller_catalogue();
+
+// Throws InputError naming the unknown controller and listing the known ones.
+std::unique_ptr<control::Controller> make_controller(const std::string& name, const sim::Simulation& sim);
+
+const ControllerInfo& controller_info(const std::string& name);
+
+}  // namespace robocop::cli
