@@ -69,11 +69,15 @@ static void execute(fw_link_t *l, const rp_frame_t *f, uint16_t now_ms) {
       m.type = RP_T_PONG;
       reply(f->seq, &m);
       break;
-    case RP_T_READ_SENSORS:
+    case RP_T_READ_SENSORS: {
+      uint16_t v[RP_SENSOR_COUNT];
+      uint8_t i;
+      fw_hw_read_sensors(v);
       m.type = RP_T_SENSORS;
-      fw_hw_read_sensors(m.u.sensors.value);
+      for (i = 0; i < RP_SENSOR_COUNT; ++i) m.u.sensors.value[i] = v[i];
       reply(f->seq, &m);
       break;
+    }
     case RP_T_GET_STATUS: {
       uint16_t overruns = fw_hw_rx_overruns();
       m.type = RP_T_STATUS;
