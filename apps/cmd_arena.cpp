@@ -64,8 +64,8 @@ std::string summary(const sim::Arena& a) {
   const sim::DenseLine line = sim::build_dense_line(a);
   char buf[256];
   std::snprintf(buf, sizeof buf,
-                "\"%s\", %zu rooms, %d criminals, %d hostages, %d wall patches, line %.2f m, ambient %.2f",
-                a.name.c_str(), a.rooms.size(), criminals, hostages, patches, line.length_m(),
+                "\"%s\", %zu room%s, %d criminals, %d hostages, %d wall patches, line %.2f m, ambient %.2f",
+                a.name.c_str(), a.rooms.size(), a.rooms.size() == 1 ? "" : "s", criminals, hostages, patches, line.length_m(),
                 a.lighting.ambient);
   return buf;
 }

@@ -1,7 +1,7 @@
 #include "sim/arena_validate.h"
 
-#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "common/errors.h"
@@ -21,10 +21,11 @@ constexpr size_t kMaxPatches = 16;
 constexpr int kMaxTargetsOfAKind = 4;
 constexpr int kMaxImageSide_px = 4096;
 
+// Nine significant digits: what a file says, without binary noise (0.1 + 0.2 -> 0.3).
 std::string num(double v) {
   char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, ptr) : std::string("?");
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
 }
 std::string pt(Vec2 p) {
   std::string s(1, '[');
@@ -269,7 +270,8 @@ Issue check_line(const Arena& a, const Room& room, const std::string& rp) {
       const double d = (side == WallSide::West || side == WallSide::East) ? std::abs(p.x - line_c)
                                                                            : std::abs(p.y - line_c);
       if (d < half && !in_door_opening(room, side, p))
-        return issue(lp, "the line runs into the " + std::string(to_string(side)) + " wall near " + pt(p) +
+        return issue(lp, "the line runs into the " + std::string(to_string(side)) + " wall near " +
+                             pt({std::round(p.x * 1000) / 1000, std::round(p.y * 1000) / 1000}) +
                              ", expected it to keep half its width (" + num(half) +
                              " m) from the walls except in the door openings");
     }

@@ -99,9 +99,13 @@ long long read_integer(Ctx& c, const YAML::Node& n, const std::string& path, lon
   if (first != last && *first == '+' && last - first > 1 && first[1] != '-') ++first;
   long long v = 0;
   const auto [ptr, ec] = std::from_chars(first, last, v);
-  if (ec != std::errc() || ptr != last || first == last || v < lo || v > hi)
+  if (ec != std::errc() || ptr != last || first == last || v < lo || v > hi) {
+    const bool any_int = lo == std::numeric_limits<int>::min() && hi == std::numeric_limits<int>::max();
     fail(c, n.Mark(), path,
-         "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + s + "'");
+         (any_int ? std::string("expected an integer")
+                  : "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]") +
+             ", got '" + s + "'");
+  }
   return v;
 }
 
@@ -174,7 +178,7 @@ public:
         for (const std::string& k : keys_) allowed += (allowed.empty() ? "" : ", ") + k;
         fail(c_, key.Mark(), join(path_, name), "unknown key, expected one of: " + allowed);
       }
-      if (!seen.insert(name).second) fail(c_, key.Mark(), join(path_, name), "duplicate key");
+      if (!seen.insert(name).second) fail(c_, key.Mark(), join(path_, name), "duplicate key, expected each key once per map");
       values_.emplace(name, kv.second);
     }
   }
@@ -467,7 +471,7 @@ Arena parse_arena_yaml(const std::string& text, const std::string& source_name) 
                        ": a second YAML document, expected one arena per file");
     if (!docs.empty()) root = docs[0];
   } catch (const YAML::Exception& e) {
-    throw InputError(where(source_name, e.mark) + ": YAML syntax error: " + e.msg);
+    throw InputError(where(source_name, e.mark) + ": YAML syntax error: " + e.msg + ", expected a YAML map (docs/arena.md)");
   }
   Arena arena;
   try {

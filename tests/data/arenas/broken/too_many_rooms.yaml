@@ -1,0 +1,137 @@
+robocop_arena: 1
+rooms:
+  - origin: [0, 0]
+    size: [2, 1.5]
+    entrance: {wall: west, offset_m: 0.789, width_m: 0.45}
+    exit: {wall: east, offset_m: 0.847, width_m: 0.45}
+    line:
+      - [0, 0.789]
+      - [0.3, 0.789]
+      - [1.363, 1.28]
+      - [1.7, 0.847]
+      - [2, 0.847]
+    targets:
+      - {kind: hostage, at: [1.703, 1.335]}
+      - {kind: hostage, at: [0.389, 0.501]}
+      - {kind: hostage, at: [0.423, 1.3]}
+      - {kind: criminal, at: [1.677, 0.357]}
+  - origin: [0, 0]
+    size: [2, 1.5]
+    entrance: {wall: west, offset_m: 0.789, width_m: 0.45}
+    exit: {wall: east, offset_m: 0.847, width_m: 0.45}
+    line:
+      - [0, 0.789]
+      - [0.3, 0.789]
+      - [1.363, 1.28]
+      - [1.7, 0.847]
+      - [2, 0.847]
+    targets:
+      - {kind: hostage, at: [1.703, 1.335]}
+      - {kind: hostage, at: [0.389, 0.501]}
+      - {kind: hostage, at: [0.423, 1.3]}
+      - {kind: criminal, at: [1.677, 0.357]}
+  - origin: [0, 0]
+    size: [2, 1.5]
+    entrance: {wall: west, offset_m: 0.789, width_m: 0.45}
+    exit: {wall: east, offset_m: 0.847, width_m: 0.45}
+    line:
+      - [0, 0.789]
+      - [0.3, 0.789]
+      - [1.363, 1.28]
+      - [1.7, 0.847]
+      - [2, 0.847]
+    targets:
+      - {kind: hostage, at: [1.703, 1.335]}
+      - {kind: hostage, at: [0.389, 0.501]}
+      - {kind: hostage, at: [0.423, 1.3]}
+      - {kind: criminal, at: [1.677, 0.357]}
+  - origin: [0, 0]
+    size: [2, 1.5]
+    entrance: {wall: west, offset_m: 0.789, width_m: 0.45}
+    exit: {wall: east, offset_m: 0.847, width_m: 0.45}
+    line:
+      - [0, 0.789]
+      - [0.3, 0.789]
+      - [1.363, 1.28]
+      - [1.7, 0.847]
+      - [2, 0.847]
+    targets:
+      - {kind: hostage, at: [1.703, 1.335]}
+      - {kind: hostage, at: [0.389, 0.501]}
+      - {kind: hostage, at: [0.423, 1.3]}
+      - {kind: criminal, at: [1.677, 0.357]}
+  - origin: [0, 0]
+    size: [2, 1.5]
+    entrance: {wall: west, offset_m: 0.789, width_m: 0.45}
+    exit: {wall: east, offset_m: 0.847, width_m: 0.45}
+    line:
+      - [0, 0.789]
+      - [0.3, 0.789]
+      - [1.363, 1.28]
+      - [1.7, 0.847]
+      - [2, 0.847]
+    targets:
+      - {kind: hostage, at: [1.703, 1.335]}
+      - {kind: hostage, at: [0.389, 0.501]}
+      - {kind: hostage, at: [0.423, 1.3]}
+      - {kind: criminal, at: [1.677, 0.357]}
+  - origin: [0, 0]
+    size: [2, 1.5]
+    entrance: {wall: west, offset_m: 0.789, width_m: 0.45}
+    exit: {wall: east, offset_m: 0.847, width_m: 0.45}
+    line:
+      - [0, 0.789]
+      - [0.3, 0.789]
+      - [1.363, 1.28]
+      - [1.7, 0.847]
+      - [2, 0.847]
+    targets:
+      - {kind: hostage, at: [1.703, 1.335]}
+      - {kind: hostage, at: [0.389, 0.501]}
+      - {kind: hostage, at: [0.423, 1.3]}
+      - {kind: criminal, at: [1.677, 0.357]}
+  - origin: [0, 0]
+    size: [2, 1.5]
+    entrance: {wall: west, offset_m: 0.789, width_m: 0.45}
+    exit: {wall: east, offset_m: 0.847, width_m: 0.45}
+    line:
+      - [0, 0.789]
+      - [0.3, 0.789]
+      - [1.363, 1.28]
+      - [1.7, 0.847]
+      - [2, 0.847]
+    targets:
+      - {kind: hostage, at: [1.703, 1.335]}
+      - {kind: hostage, at: [0.389, 0.501]}
+      - {kind: hostage, at: [0.423, 1.3]}
+      - {kind: criminal, at: [1.677, 0.357]}
+  - origin: [0, 0]
+    size: [2, 1.5]
+    entrance: {wall: west, offset_m: 0.789, width_m: 0.45}
+    exit: {wall: east, offset_m: 0.847, width_m: 0.45}
+    line:
+      - [0, 0.789]
+      - [0.3, 0.789]
+      - [1.363, 1.28]
+      - [1.7, 0.847]
+      - [2, 0.847]
+    targets:
+      - {kind: hostage, at: [1.703, 1.335]}
+      - {kind: hostage, at: [0.389, 0.501]}
+      - {kind: hostage, at: [0.423, 1.3]}
+      - {kind: criminal, at: [1.677, 0.357]}
+  - origin: [0, 0]
+    size: [2, 1.5]
+    entrance: {wall: west, offset_m: 0.789, width_m: 0.45}
+    exit: {wall: east, offset_m: 0.847, width_m: 0.45}
+    line:
+      - [0, 0.789]
+      - [0.3, 0.789]
+      - [1.363, 1.28]
+      - [1.7, 0.847]
+      - [2, 0.847]
+    targets:
+      - {kind: hostage, at: [1.703, 1.335]}
+      - {kind: hostage, at: [0.389, 0.501]}
+      - {kind: hostage, at: [0.423, 1.3]}
+      - {kind: criminal, at: [1.677, 0.357]}

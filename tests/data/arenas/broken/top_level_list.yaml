@@ -1,0 +1,2 @@
+- robocop_arena: 1
+- rooms: []
