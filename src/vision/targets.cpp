@@ -9,9 +9,13 @@ const char* shape_filter_name(ShapeFilter f) { return f == ShapeFilter::Cylinder
 
 bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& camera,
                      const TargetOptions& options, Target& out) {
-  if (blob.cls != ColourClass::Criminal && blob.cls != ColourClass::Hostage) return false;
-  if (blob.area < options.min_area) return false;
   out = Target{};
+  auto reject = [&out](const char* why) {
+    out.rejected = why;
+    return false;
+  };
+  if (blob.cls != ColourClass::Criminal && blob.cls != ColourClass::Hostage) return reject("not a target colour");
+  if (blob.area < options.min_area) return reject("smaller than min_area");
   out.kind = blob.cls;
   out.x = blob.x;
   out.y = blob.y;
@@ -57,26 +61,26 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
     out.confidence = 1.0;
     return true;
   }
-  if (!shape.rectangle) return false;
+  if (!shape.rectangle) return reject(shape.corners != 4 ? "outline is not four-sided" : "not a rectangle (angles or solidity)");
   double agreement = 1.0;
   if (d_height && d_floor) {
     const double err = std::abs(std::log(*d_height / *d_floor));
     const double tol = std::log(1.0 + options.distance_tol);
-    if (err > tol) return false;
+    if (err > tol) return reject("height does not match the floor distance");
     agreement = 1.0 - 0.5 * err / tol;
   } else if (!cut_bottom && !d_floor) {
-    return false;  // its bottom is above the horizon: not standing on the floor
+    return reject("bottom above the horizon: not on the floor");
   }
   if (out.distance_source != DistanceSource::None) {
     const double expected_w = camera.width_rows_at(near);
-    if (blob.w > expected_w * (1.0 + options.width_tol) + 2.0) return false;
-    if (!cut_side && blob.w < expected_w * options.min_width_frac) return false;
+    if (blob.w > expected_w * (1.0 + options.width_tol) + 2.0) return reject("wider than a target at its distance");
+    if (!cut_side && blob.w < expected_w * options.min_width_frac) return reject("a sliver: too narrow for its distance");
     if (!cut_top && !cut_bottom) {
       const double expected_h = camera.height_rows_at(near);
-      if (blob.h > expected_h * (1.0 + options.distance_tol) + 2.0) return false;
+      if (blob.h > expected_h * (1.0 + options.distance_tol) + 2.0) return reject("taller than a target at its distance");
     }
   } else {
-    return false;  // no way to tell its size
+    return reject("no way to tell its size (cut on every side)");
   }
   const double fit = std::clamp(shape.solidity, 0.0, 1.0) * (1.0 - shape.max_angle_error_deg / 90.0);
   out.confidence = std::clamp(fit * agreement, 0.0, 1.0);

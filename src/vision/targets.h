@@ -56,6 +56,7 @@ struct Target {
   double bearing_rad = 0.0;      // of the centroid, + = left
   int blob = -1;                 // index into Segmenter::blobs()
   Shape shape;
+  const char* rejected = nullptr;  // why evaluate_target() said no (static string)
 };
 
 // Decides whether one blob is a target; fills `out` and returns true if so.

@@ -1,0 +1,246 @@
+// `robocop vision-eval`: accuracy of target detection on rendered frames with
+// the renderer's per-pixel ground truth, by darkness level, for the chroma
+// model and the tutorial's BGR ± 10 box on the same frames.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "apps/commands.h"
+#include "common/errors.h"
+#include "common/rng.h"
+#include "sim/arena_generator.h"
+#include "sim/camera_renderer.h"
+#include "sim/world.h"
+#include "vision/colours_file.h"
+#include "vision/evaluation.h"
+#include "vision/overlay.h"
+#include "vision/perception.h"
+
+namespace robocop::cli {
+
+namespace {
+
+struct EvalArgs {
+  int frames = 2200;
+  int levels = 11;
+  std::uint64_t seed = 1;
+  int width = 640, height = 480;
+  int min_px = 200;
+  int rooms = 3;
+  int frames_per_arena = 20;
+  double max_yaw_deg = 40.0;
+  bool no_distractors = false;
+  bool json = false;
+  bool explain = false;
+  std::string colours;
+  std::string dump;
+  std::string shape = "cylinder";
+};
+
+vision::CameraModel camera_model(const sim::Arena& arena, const sim::CameraParams& cam) {
+  vision::CameraModel m;
+  m.width_px = cam.width_px;
+  m.height_px = cam.height_px;
+  m.hfov_deg = cam.hfov_deg;
+  m.height_m = cam.height_m;
+  m.tilt_deg = cam.tilt_deg;
+  m.target_height_m = arena.target_height_m;
+  m.target_diameter_m = arena.target_diameter_m;
+  return m;
+}
+
+// For each missed target, the largest blob on it and why it was not a target.
+void explain_misses(const vision::Perception& p, const cv::Mat& labels, const std::vector<int>& missed,
+                    double ambient, int frame) {
+  vision::ShapeAnalyser sa;
+  for (int m : missed) {
+    const auto label = static_cast<std::uint8_t>(m + 1);
+    int best = -1, best_overlap = 0;
+    const auto blobs = p.blobs();
+    for (std::size_t i = 0; i < blobs.size(); ++i) {
+      int ov = 0;
+      for (const auto& r : p.segmenter().runs_of(blobs[i])) {
+        const std::uint8_t* row = labels.ptr<std::uint8_t>(r.y);
+        for (int x = r.x0; x < r.x1; ++x) ov += row[x] == label;
+      }
+      if (ov > best_overlap) {
+        best_overlap = ov;
+        best = static_cast<int>(i);
+      }
+    }
+    const int px = cv::countNonZero(labels == label);
+    if (best < 0) {
+      std::printf("miss amb %.2f frame %d target %d (%d px): no blob on it\n", ambient, frame, m, px);
+      continue;
+    }
+    const auto& b = blobs[static_cast<std::size_t>(best)];
+    const auto shape = sa.analyse(b, p.segmenter().runs_of(b), p.options().targets.shape);
+    vision::Target t;
+    vision::evaluate_target(b, shape, p.camera(), p.options().targets, t);
+    const auto df = p.camera().distance_from_floor(b.y + b.h);
+    const auto dh = p.camera().distance_from_height(b.h);
+    std::printf("miss amb %.2f frame %d target %d (%d px): blob %s area %d (%d on target) box %d,%d %dx%d corners %d "
+                "solidity %.2f angle_err %.1f d_floor %.2f d_height %.2f exp_w %.1f: %s\n",
+                ambient, frame, m, px, vision::class_name(b.cls), b.area, best_overlap, b.x, b.y, b.w, b.h,
+                shape.corners, shape.solidity, shape.max_angle_error_deg, df.value_or(-1), dh.value_or(-1),
+                df ? p.camera().width_rows_at(*df) : -1.0, t.rejected ? t.rejected : "accepted");
+  }
+}
+
+struct Model {
+  std::string name;
+  vision::ColourSet colours;
+  std::vector<vision::Score> by_level;
+  std::unique_ptr<vision::Perception> perception;
+};
+
+void run(const EvalArgs& a) {
+  if (a.frames < 1 || a.levels < 1 || a.levels > 101) throw InputError("vision-eval: --frames must be >= 1 and --levels 1..101");
+  if (a.width < 32 || a.height < 24 || a.width > 4096 || a.height > 4096)
+    throw InputError("vision-eval: --width/--height out of range (expected 32..4096 x 24..4096)");
+  if (a.min_px < 1) throw InputError("vision-eval: --min-px must be >= 1");
+  if (a.shape != "cylinder" && a.shape != "any") throw InputError("vision-eval: --shape must be 'cylinder' or 'any'");
+  std::vector<Model> models;
+  if (!a.colours.empty()) {
+    models.push_back({"file", vision::load_colours_file(a.colours), {}, {}});
+  } else {
+    models.push_back({"chroma", vision::default_colours(vision::ModelKind::Chroma), {}, {}});
+    models.push_back({"tutorial", vision::default_colours(vision::ModelKind::Tutorial), {}, {}});
+  }
+  if (!a.dump.empty()) std::filesystem::create_directories(a.dump);
+  const int per_level = (a.frames + a.levels - 1) / a.levels;
+  cv::Mat bgr, labels;
+  long dumped = 0;
+  for (auto& m : models) m.by_level.assign(static_cast<std::size_t>(a.levels), {});
+  for (int level = 0; level < a.levels; ++level) {
+    const double ambient = a.levels == 1 ? 0.0 : 1.0 - static_cast<double>(level) / (a.levels - 1);
+    for (int f0 = 0; f0 < per_level; f0 += a.frames_per_arena) {
+      sim::GeneratorOptions go;
+      go.rooms = a.rooms;
+      go.ambient = ambient;
+      go.distractors = !a.no_distractors;
+      const std::uint64_t arena_seed = a.seed * 1000003ull + static_cast<std::uint64_t>(level) * 1009ull +
+                                       static_cast<std::uint64_t>(f0);
+      sim::Arena arena = sim::generate_arena(arena_seed, go);
+      sim::World world(arena);
+      sim::CameraParams cam = arena.camera;
+      cam.width_px = a.width;
+      cam.height_px = a.height;
+      sim::CameraRenderer renderer(world, cam);
+      const vision::CameraModel cm = camera_model(arena, cam);
+      vision::PerceptionOptions po;
+      po.targets.filter = a.shape == "any" ? vision::ShapeFilter::Any : vision::ShapeFilter::Cylinder;
+      po.targets.min_area = std::max(1, static_cast<int>(std::lround(60.0 * a.width * a.height / (640.0 * 480.0))));
+      for (auto& m : models) m.perception = std::make_unique<vision::Perception>(m.colours, cm, po);
+      std::vector<sim::TargetInstance> targets;
+      std::vector<vision::ColourClass> kinds;
+      for (const auto& t : world.targets()) {
+        targets.push_back({t.target.position_m, t.target.kind, false});
+        kinds.push_back(t.target.kind == sim::TargetKind::Criminal ? vision::ColourClass::Criminal
+                                                                   : vision::ColourClass::Hostage);
+      }
+      Rng rng(arena_seed ^ 0x5eedULL);
+      const auto& pts = world.line().points;
+      for (int f = f0; f < std::min(per_level, f0 + a.frames_per_arena); ++f) {
+        const int i = rng.uniform_int(0, static_cast<int>(pts.size()) - 2);
+        const Vec2 p = pts[static_cast<std::size_t>(i)], q = pts[static_cast<std::size_t>(i + 1)];
+        const double heading = std::atan2(q.y - p.y, q.x - p.x) +
+                               rng.uniform(-a.max_yaw_deg, a.max_yaw_deg) * 3.14159265358979323846 / 180.0;
+        renderer.render(sim::Pose{p.x, p.y, heading}, targets, rng, bgr, &labels);
+        for (auto& m : models) {
+          const auto found = m.perception->process(bgr);
+          std::vector<int> missed;
+          const vision::Score s = vision::score_frame(found, m.perception->segmenter(), labels, kinds, a.min_px, &missed);
+          m.by_level[static_cast<std::size_t>(level)] += s;
+          if (a.explain && &m == &models.front()) explain_misses(*m.perception, labels, missed, ambient, f);
+          if (!a.dump.empty() && &m == &models.front() && (s.found < s.visible || s.false_positives || s.confusions) &&
+              dumped < 200) {
+            cv::Mat shot = bgr.clone();
+            vision::draw_targets(shot, found);
+            char name[256];
+            std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_miss%ld_fp%ld.png", a.dump.c_str(), ambient,
+                          static_cast<unsigned long long>(arena_seed), f, s.visible - s.found, s.false_positives);
+            cv::imwrite(name, shot);
+            ++dumped;
+          }
+        }
+      }
+    }
+  }
+  nlohmann::json out = nlohmann::json::object();
+  for (auto& m : models) {
+    vision::Score total;
+    nlohmann::json rows = nlohmann::json::array();
+    if (!a.json) {
+      std::printf("model %s (%dx%d, visible = at least %d px)\n", m.name.c_str(), a.width, a.height, a.min_px);
+      std::printf("  darkness  frames  visible  recall    detections  precision  confusions  false\n");
+    }
+    for (int level = 0; level < a.levels; ++level) {
+      const auto& s = m.by_level[static_cast<std::size_t>(level)];
+      total += s;
+      const double darkness = a.levels == 1 ? 1.0 : static_cast<double>(level) / (a.levels - 1);
+      if (!a.json)
+        std::printf("  %8.2f  %6ld  %7ld  %6.2f %%  %10ld  %7.2f %%  %10ld  %5ld\n", darkness, s.frames, s.visible,
+                    100.0 * s.recall(), s.detections, 100.0 * s.precision(), s.confusions, s.false_positives);
+      rows.push_back({{"darkness", darkness}, {"frames", s.frames}, {"visible", s.visible}, {"found", s.found},
+                      {"detections", s.detections}, {"correct", s.correct}, {"duplicates", s.duplicates},
+                      {"confusions", s.confusions}, {"false_positives", s.false_positives},
+                      {"recall", s.recall()}, {"precision", s.precision()}});
+    }
+    if (!a.json)
+      std::printf("  %8s  %6ld  %7ld  %6.2f %%  %10ld  %7.2f %%  %10ld  %5ld\n", "all", total.frames, total.visible,
+                  100.0 * total.recall(), total.detections, 100.0 * total.precision(), total.confusions,
+                  total.false_positives);
+    out[m.name] = {{"levels", rows},
+                   {"total", {{"frames", total.frames}, {"visible", total.visible}, {"found", total.found},
+                              {"recall", total.recall()}, {"precision", total.precision()},
+                              {"confusions", total.confusions}, {"false_positives", total.false_positives},
+                              {"duplicates", total.duplicates}}}};
+  }
+  if (a.json) std::printf("%s\n", out.dump(2).c_str());
+}
+
+}  // namespace
+
+void add_vision_eval_command(CLI::App& root, int& exit_code) {
+  auto args = std::make_shared<EvalArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "vision-eval",
+      "Measure target detection on rendered frames against the renderer's ground truth.\n"
+      "Frames are spread evenly over darkness levels 0 (lit) .. 1 (pitch dark), with a new random\n"
+      "arena every --frames-per-arena frames, the camera on the line facing along it ± --max-yaw.\n"
+      "Without --colours both the chroma model and the tutorial's BGR ± 10 box run on the same frames.\n"
+      "  robocop vision-eval --frames 2200            the table in docs/vision.md\n"
+      "  robocop vision-eval --frames 110 --json      quick check, machine-readable");
+  cmd->add_option("--frames", args->frames, "Number of frames in all")->capture_default_str();
+  cmd->add_option("--levels", args->levels, "Darkness levels, evenly spaced from 0 to 1")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Base seed of arenas and poses")->capture_default_str();
+  cmd->add_option("--width", args->width, "Frame width [px]")->capture_default_str();
+  cmd->add_option("--height", args->height, "Frame height [px]")->capture_default_str();
+  cmd->add_option("--min-px", args->min_px, "A target is visible with at least this many pixels")->capture_default_str();
+  cmd->add_option("--rooms", args->rooms, "Rooms per generated arena")->capture_default_str();
+  cmd->add_option("--frames-per-arena", args->frames_per_arena, "Frames rendered in each arena")->capture_default_str();
+  cmd->add_option("--max-yaw", args->max_yaw_deg, "Largest yaw offset from the line's direction [deg]")->capture_default_str();
+  cmd->add_option("--shape", args->shape, "Shape filter: cylinder or any")->capture_default_str();
+  cmd->add_flag("--no-distractors", args->no_distractors, "Arenas without wall patches and the red light");
+  cmd->add_option("--colours", args->colours, "Evaluate this colours file instead of the two default models");
+  cmd->add_option("--dump", args->dump, "Write annotated frames with misses or false detections here (first model)");
+  cmd->add_flag("--json", args->json, "Print JSON instead of a table");
+  cmd->add_flag("--explain", args->explain, "Print, for each missed target, the blob on it and why it was rejected");
+  cmd->callback([args, &exit_code] {
+    if (args->frames_per_arena < 1) throw InputError("vision-eval: --frames-per-arena must be >= 1");
+    if (args->rooms < 1 || args->rooms > 8) throw InputError("vision-eval: --rooms must be 1..8");
+    run(*args);
+    exit_code = 0;
+  });
+}
+
+ROBOCOP_COMMAND(add_vision_eval_command);
+
+}  // namespace robocop::cli

@@ -1,0 +1,65 @@
+#include "vision/evaluation.h"
+
+#include <stdexcept>
+
+namespace robocop::vision {
+
+Score& Score::operator+=(const Score& o) {
+  frames += o.frames;
+  visible += o.visible;
+  found += o.found;
+  detections += o.detections;
+  correct += o.correct;
+  duplicates += o.duplicates;
+  confusions += o.confusions;
+  false_positives += o.false_positives;
+  return *this;
+}
+
+Score score_frame(std::span<const Target> detections, const Segmenter& segmenter, const cv::Mat& labels,
+                  std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed) {
+  if (labels.type() != CV_8UC1) throw std::invalid_argument("score_frame: labels must be CV_8UC1");
+  const std::size_t n = kinds.size();
+  std::vector<long> pixels(n + 1, 0);
+  for (int y = 0; y < labels.rows; ++y) {
+    const std::uint8_t* p = labels.ptr<std::uint8_t>(y);
+    for (int x = 0; x < labels.cols; ++x)
+      if (p[x] && p[x] <= n) ++pixels[p[x]];
+  }
+  Score s;
+  s.frames = 1;
+  std::vector<int> hits(n + 1, 0);
+  std::vector<long> overlap(n + 1, 0);
+  const auto blobs = segmenter.blobs();
+  for (const Target& t : detections) {
+    ++s.detections;
+    std::fill(overlap.begin(), overlap.end(), 0);
+    for (const Run& r : segmenter.runs_of(blobs[static_cast<std::size_t>(t.blob)])) {
+      const std::uint8_t* p = labels.ptr<std::uint8_t>(r.y);
+      for (int x = r.x0; x < r.x1; ++x)
+        if (p[x] <= n) ++overlap[p[x]];
+    }
+    std::size_t best = 0;
+    for (std::size_t i = 1; i <= n; ++i)
+      if (overlap[i] > overlap[best] || (best == 0 && overlap[i] > 0)) best = i;
+    if (best == 0 || 2 * overlap[best] < t.area) {
+      ++s.false_positives;
+      continue;
+    }
+    if (kinds[best - 1] != t.kind) {
+      ++s.confusions;
+      continue;
+    }
+    if (hits[best]++ > 0) ++s.duplicates;
+    else ++s.correct;
+  }
+  for (std::size_t i = 1; i <= n; ++i) {
+    if (pixels[i] < min_visible_px) continue;
+    ++s.visible;
+    if (hits[i] > 0) ++s.found;
+    else if (missed) missed->push_back(static_cast<int>(i - 1));
+  }
+  return s;
+}
+
+}  // namespace robocop::vision

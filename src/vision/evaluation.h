@@ -1,0 +1,49 @@
+// Scoring detections against per-pixel ground truth (the simulator's label
+// image), so accuracy can be measured on rendered frames.
+//
+// Ground truth: a CV_8UC1 label image (0 = no target, 1 + i = target i) and
+// the kind (Criminal/Hostage) of each target i. A target is *visible* when at
+// least `min_visible_px` pixels carry its label. A detection *lands on* target
+// i when at least half of its blob's pixels carry label 1 + i; it is *correct*
+// when it lands on a target of its own kind (visible or not), a *confusion*
+// when it lands on a target of the other kind, and *false* when it lands on no
+// target. Recall counts visible targets with at least one correct detection;
+// precision is correct detections over all detections. A second correct
+// detection of the same target (a target split in two by an occluder) is
+// counted as a `duplicate`, neither correct nor false.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vision/blobs.h"
+#include "vision/targets.h"
+
+namespace robocop::vision {
+
+struct Score {
+  long frames = 0;
+  long visible = 0;          // visible targets
+  long found = 0;            // visible targets with a correct detection
+  long detections = 0;
+  long correct = 0;
+  long duplicates = 0;
+  long confusions = 0;
+  long false_positives = 0;
+  double recall() const { return visible ? static_cast<double>(found) / static_cast<double>(visible) : 1.0; }
+  double precision() const {
+    const long counted = detections - duplicates;
+    return counted ? static_cast<double>(correct) / static_cast<double>(counted) : 1.0;
+  }
+  Score& operator+=(const Score& o);
+};
+
+// Scores one frame. `runs_of_blob` gives each detection's pixels (Segmenter).
+// `missed` (optional) receives the indices of visible targets not found.
+Score score_frame(std::span<const Target> detections, const Segmenter& segmenter, const cv::Mat& labels,
+                  std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed = nullptr);
+
+}  // namespace robocop::vision
