@@ -6,6 +6,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -146,8 +147,8 @@ std::size_t SerialPort::read(std::span<std::uint8_t> buf, double timeout_s) {
     if (fd_ < 0) return 0;
   }
   for (;;) {
-    const auto left = budget - (std::chrono::steady_clock::now() - start);
-    const int ms = static_cast<int>(std::ceil(std::max(0.0, left.count()) * 1000.0));
+    const double left_s = budget.count() - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const int ms = static_cast<int>(std::ceil(std::clamp(left_s, 0.0, 3600.0) * 1000.0));
     pollfd p{fd_, POLLIN, 0};
     const int r = ::poll(&p, 1, ms);
     if (r < 0 && errno == EINTR) continue;
@@ -160,8 +161,8 @@ std::size_t SerialPort::read(std::span<std::uint8_t> buf, double timeout_s) {
     }
     if (p.revents & (POLLHUP | POLLERR | POLLNVAL) || (p.revents & POLLIN)) {
       close_port();  // unplugged: the next call tries to reopen
-      const auto rest = budget - (std::chrono::steady_clock::now() - start);
-      if (rest.count() > 0) std::this_thread::sleep_for(std::min<std::chrono::duration<double>>(rest, std::chrono::milliseconds(10)));
+      const double rest_s = budget.count() - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (rest_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(std::min(rest_s, 0.01)));
       return 0;
     }
   }
