@@ -14,6 +14,8 @@ std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream) {
   return seed * 0x9E3779B97F4A7C15ull + stream * 0xD1B54A32D192ED03ull + 1;
 }
 
+constexpr double kContactRelease_m = 0.01;
+
 bool segments_cross(Vec2 p0, Vec2 p1, Vec2 q0, Vec2 q1) {
   const Vec2 r = p1 - p0, s = q1 - q0;
   const double den = cross(r, s);
@@ -73,10 +75,29 @@ void Simulation::move_body(const ActuatorOutputs& out, TickInfo& info) {
       info.collision = true;
     }
     in_contact_ = true;
+    // Advance as far as the wall allows (bisection on the fraction of the step).
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 8; ++i) {
+      const double mid = (lo + hi) / 2;
+      const Pose p{pose_.x_m + (next.x_m - pose_.x_m) * mid, pose_.y_m + (next.y_m - pose_.y_m) * mid,
+                   wrap_angle(pose_.theta_rad + wrap_angle(next.theta_rad - pose_.theta_rad) * mid)};
+      if (first_wall_touched(footprint_at(robot, p), world_.walls()) >= 0) hi = mid;
+      else lo = mid;
+    }
+    if (lo > 0) {
+      pose_ = {pose_.x_m + (next.x_m - pose_.x_m) * lo, pose_.y_m + (next.y_m - pose_.y_m) * lo,
+               wrap_angle(pose_.theta_rad + wrap_angle(next.theta_rad - pose_.theta_rad) * lo)};
+    }
     wheels_ = {};  // the motors stall against the wall
     return;
   }
-  in_contact_ = false;
+  // A contact episode ends once the robot is clear of every wall by kContactRelease_m.
+  if (in_contact_) {
+    Footprint grown = fp;
+    grown.half_length_m += kContactRelease_m;
+    grown.half_width_m += kContactRelease_m;
+    in_contact_ = first_wall_touched(grown, world_.walls()) >= 0;
+  }
   const double speed = std::fabs(body_velocity(robot, wheels).v_mps);
   const double r = world_.arena().target_diameter_m / 2;
   bool blocked = false;

@@ -13,6 +13,7 @@
 //  5. the body moves (diff_drive.h); touching a wall cancels the move and
 //     counts one collision per contact episode; touching a standing cylinder
 //     faster than tackle_speed_mps knocks it over, slower it blocks the move;
+//     (a contact episode ends when the robot is 1 cm clear of every wall);
 //  6. crossing the current room's exit door advances the room count; leaving
 //     the last room's exit finishes the run; the time limit ends it too.
 // Randomness (camera noise, sensor noise, slip, aim error) comes from separate
@@ -77,6 +78,8 @@ struct RunResult {
 class Simulation {
 public:
   Simulation(Arena arena, SimOptions options = {});
+  Simulation(const Simulation&) = delete;             // renderers point into world_
+  Simulation& operator=(const Simulation&) = delete;
 
   const World& world() const { return world_; }
   const SimOptions& options() const { return options_; }
