@@ -150,6 +150,7 @@ void AvrSim::pump_uart() {
   while (xon_ && !to_avr_.empty()) {
     const std::uint8_t b = to_avr_.front();
     to_avr_.pop_front();
+    last_input_cycle_ = avr_->cycle;
     avr_raise_irq(uart_input_, b);
   }
   pumping_ = false;

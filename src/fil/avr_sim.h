@@ -51,6 +51,8 @@ public:
   void uart_send(std::span<const std::uint8_t> bytes);
   std::size_t uart_queued() const { return to_avr_.size(); }
   bool uart_receiver_enabled() const { return rx_enabled_; }
+  // Cycle at which the most recent byte was handed to simavr's receiver.
+  std::uint64_t uart_last_input_cycle() const { return last_input_cycle_; }
   std::vector<std::uint8_t> uart_take_output();
   std::size_t uart_output_available() const { return from_avr_.size(); }
 
@@ -85,6 +87,7 @@ private:
   bool rx_enabled_ = false;
   bool xon_ = false;
   bool pumping_ = false;
+  std::uint64_t last_input_cycle_ = 0;
   avr_irq_t* uart_input_ = nullptr;
   std::vector<std::unique_ptr<PinWatch>> watches_;
   std::vector<bool> watched_ports_ = std::vector<bool>(4, false);

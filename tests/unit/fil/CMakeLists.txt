@@ -1,0 +1,15 @@
+# Firmware-in-the-loop tests: the real firmware ELFs under libsimavr.
+if(NOT TARGET robocop_fil OR NOT ROBOCOP_FIRMWARE)
+  return()
+endif()
+set(fw_dir ${CMAKE_BINARY_DIR}/firmware)
+file(GLOB fil_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(test_fil ${fil_tests})
+target_link_libraries(test_fil PRIVATE robocop_fil GTest::gtest_main)
+target_compile_options(test_fil PRIVATE ${ROBOCOP_WARNINGS})
+target_compile_definitions(test_fil PRIVATE
+  ROBOCOP_FW_ELF_ATMEGA16="${fw_dir}/robocop_fw_atmega16.elf"
+  ROBOCOP_FW_ELF_ATMEGA32="${fw_dir}/robocop_fw_atmega32.elf"
+  ROBOCOP_FW_SAMPLE_ELF="${fw_dir}/examples/usart_sample_atmega16.elf")
+add_dependencies(test_fil firmware)
+gtest_discover_tests(test_fil PROPERTIES LABELS fil)
