@@ -10,6 +10,7 @@
 #include "sim/camera_renderer.h"
 
 namespace {
+using namespace robocop;
 using namespace robocop::sim;
 
 void BM_Render(benchmark::State& state) {

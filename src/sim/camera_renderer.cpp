@@ -98,7 +98,7 @@ CameraRenderer::CameraRenderer(const World& world, const CameraParams& camera, d
       ray.bin = static_cast<std::uint16_t>(std::clamp(bin, 0, bins_count_ - 1));
     }
 
-  luminance_.resize(rays_.size() * 3);
+  luminance_.resize(static_cast<size_t>(width_) * 3);  // one row
   Rng noise_rng(0x5eedc0ffee ^ static_cast<std::uint64_t>(width_ * 7919 + height_));
   noise_.resize(static_cast<size_t>(kNoiseTableSize + 3 * width_));
   for (float& n : noise_) n = static_cast<float>(noise_rng.normal());
@@ -218,7 +218,7 @@ void CameraRenderer::cast_bins(const Pose& pose, const std::vector<TargetInstanc
 
 __attribute__((target_clones("avx2", "default")))
 void CameraRenderer::shade_surfaces(const Pose& pose, const std::vector<TargetInstance>& targets,
-                                    cv::Mat* labels) {
+                                    Rng& rng, cv::Mat& bgr, cv::Mat* labels) {
   const Materials& mat = world_.materials();
   const auto& walls = world_.walls();
   const auto& patches = world_.patches();
@@ -234,7 +234,7 @@ void CameraRenderer::shade_surfaces(const Pose& pose, const std::vector<TargetIn
 
   for (int v = 0; v < height_; ++v) {
     const PixelRay* ray = &rays_[static_cast<size_t>(v) * static_cast<size_t>(width_)];
-    float* lum = &luminance_[static_cast<size_t>(v) * static_cast<size_t>(width_) * 3];
+    float* lum = luminance_.data();
     std::uint8_t* lab = labels ? labels->ptr<std::uint8_t>(v) : nullptr;
     for (int u = 0; u < width_; ++u, ++ray, lum += 3) {
       const BinHits& bh = bins_[ray->bin];
@@ -279,7 +279,7 @@ void CameraRenderer::shade_surfaces(const Pose& pose, const std::vector<TargetIn
         if (ray->floor_dist < kInf) {
           const float wx = px + fc * ray->floor_x - fs * ray->floor_y;
           const float wy = py + fs * ray->floor_x + fc * ray->floor_y;
-          const float e = floor.reflectance(wx, wy) * ray->floor_scale;
+          const float e = floor.level(wx, wy) * (1.0f / 255.0f) * ray->floor_scale;
           for (int ch = 0; ch < 3; ++ch) lum[ch] = e * cast[ch];
         } else {
           for (int ch = 0; ch < 3; ++ch) lum[ch] = sky * ray->gain * cast[ch];
@@ -287,24 +287,22 @@ void CameraRenderer::shade_surfaces(const Pose& pose, const std::vector<TargetIn
       }
       if (lab) lab[u] = label;
     }
+    add_noise_and_quantise(rng, bgr.ptr<std::uint8_t>(v));
   }
 }
 
 // Built for AVX2 as well as the baseline; the loader picks the best the CPU has.
 __attribute__((target_clones("avx2", "default")))
-void CameraRenderer::add_noise_and_quantise(Rng& rng, cv::Mat& bgr) {
+void CameraRenderer::add_noise_and_quantise(Rng& rng, std::uint8_t* out) {
   const float read2 = static_cast<float>(light_.read_noise_dn * light_.read_noise_dn);
   const float shot = static_cast<float>(light_.shot_noise_gain);
   const int n = width_ * 3;
-  for (int v = 0; v < height_; ++v) {
-    const float* lum = &luminance_[static_cast<size_t>(v) * static_cast<size_t>(n)];
-    const float* noise = &noise_[static_cast<size_t>(rng.uniform_int(0, kNoiseTableSize - 1))];
-    std::uint8_t* out = bgr.ptr<std::uint8_t>(v);
-    for (int i = 0; i < n; ++i) {
-      const float l = lum[i];
-      const float value = l + std::sqrt(read2 + shot * std::max(l, 0.0f)) * noise[i] + 0.5f;
-      out[i] = static_cast<std::uint8_t>(std::clamp(value, 0.0f, 255.0f));
-    }
+  const float* lum = luminance_.data();
+  const float* noise = &noise_[static_cast<size_t>(rng.uniform_int(0, kNoiseTableSize - 1))];
+  for (int i = 0; i < n; ++i) {
+    const float l = lum[i];
+    const float value = l + std::sqrt(read2 + shot * std::max(l, 0.0f)) * noise[i] + 0.5f;
+    out[i] = static_cast<std::uint8_t>(std::clamp(value, 0.0f, 255.0f));
   }
 }
 
@@ -314,8 +312,7 @@ void CameraRenderer::render(const Pose& pose, const std::vector<TargetInstance>&
   if (labels && (labels->rows != height_ || labels->cols != width_ || labels->type() != CV_8UC1))
     labels->create(height_, width_, CV_8UC1);
   cast_bins(pose, targets);
-  shade_surfaces(pose, targets, labels);
-  add_noise_and_quantise(rng, bgr);
+  shade_surfaces(pose, targets, rng, bgr, labels);
 }
 
 }  // namespace robocop::sim

@@ -79,9 +79,11 @@ private:
   };
 
   void cast_bins(const Pose& pose, const std::vector<TargetInstance>& targets);
-  void shade_surfaces(const Pose& pose, const std::vector<TargetInstance>& targets,
-                      cv::Mat* labels);
-  void add_noise_and_quantise(Rng& rng, cv::Mat& bgr);
+  // Shades row by row; each finished row gets its noise and is quantised
+  // while it is still in cache.
+  void shade_surfaces(const Pose& pose, const std::vector<TargetInstance>& targets, Rng& rng,
+                      cv::Mat& bgr, cv::Mat* labels);
+  void add_noise_and_quantise(Rng& rng, std::uint8_t* out_row);
   Vec2 eye_position(const Pose& pose) const;
 
   const World& world_;
@@ -96,7 +98,7 @@ private:
   std::vector<PixelRay> rays_;
   std::vector<BinHits> bins_;
   std::vector<float> bin_fwd_, bin_left_;   // robot-frame unit direction of each bin
-  std::vector<float> luminance_;            // 3 floats per pixel, noise-free level
+  std::vector<float> luminance_;            // one row: 3 floats per pixel, noise-free level
   std::vector<float> noise_;                // standard normal table
   std::vector<std::vector<int>> wall_patches_;  // per wall segment: indices into patches
 };

@@ -41,6 +41,39 @@ FloorMap::FloorMap(const Arena& arena, const DenseLine& line, const Materials& m
   const int thickness = std::max(1, static_cast<int>(std::lround(arena.line_width_m / kFloorCell_m)));
   if (pts.size() >= 2)
     cv::polylines(cells_, pts, false, level(materials.line), thickness, cv::LINE_AA, kShift);
+  outside_level_ = static_cast<std::uint8_t>(std::lround(materials.outside * 255.0f));
+  build_tiles();
+}
+
+void FloorMap::build_tiles() {
+  // Pad the raster to whole tiles with the outside level.
+  const int tcols = (cells_.cols + kTileSize - 1) / kTileSize, trows = (cells_.rows + kTileSize - 1) / kTileSize;
+  cv::Mat padded(trows * kTileSize, tcols * kTileSize, CV_8UC1, cv::Scalar(outside_level_));
+  cells_.copyTo(padded(cv::Rect(0, 0, cells_.cols, cells_.rows)));
+  tile_cols_ = tcols;
+  tile_index_.assign(static_cast<size_t>(tcols) * static_cast<size_t>(trows), 0);
+  detail_.clear();
+  for (int ty = 0; ty < trows; ++ty)
+    for (int tx = 0; tx < tcols; ++tx) {
+      const cv::Mat tile = padded(cv::Rect(tx * kTileSize, ty * kTileSize, kTileSize, kTileSize));
+      double lo = 0, hi = 0;
+      cv::minMaxLoc(tile, &lo, &hi);
+      std::int32_t& entry = tile_index_[static_cast<size_t>(ty * tcols + tx)];
+      if (lo == hi) {
+        entry = -static_cast<std::int32_t>(lo) - 1;
+        continue;
+      }
+      entry = static_cast<std::int32_t>(detail_.size() / kTileCells);
+      for (int r = 0; r < kTileSize; ++r) {
+        const std::uint8_t* row = tile.ptr<std::uint8_t>(r);
+        detail_.insert(detail_.end(), row, row + kTileSize);
+      }
+    }
+  origin_xf_ = static_cast<float>(origin_x_);
+  origin_yf_ = static_cast<float>(origin_y_);
+  inv_cellf_ = static_cast<float>(inv_cell_);
+  cols_f_ = static_cast<float>(cells_.cols);
+  rows_f_ = static_cast<float>(cells_.rows);
 }
 
 }  // namespace robocop::sim

@@ -5,9 +5,16 @@
 // so they agree on where the line is. The line is drawn anti-aliased from the
 // dense line (arena_geometry.h): cells on the line edge get intermediate values.
 // Outside the rooms the floor has the `outside` reflectance.
+//
+// For speed the raster is also stored in 16 × 16-cell tiles: a tile that is
+// all one value (most of the floor) is a single number, the others (along the
+// line and the room edges) keep their cells, 256 bytes each. The renderer's
+// per-pixel look-ups then stay in cache; level() and reflectance() read the
+// tiles and agree with cells() exactly.
 #pragma once
 
 #include <cstdint>
+#include <vector>
 #include <opencv2/core.hpp>
 
 #include "sim/arena.h"
@@ -22,12 +29,19 @@ class FloorMap {
 public:
   FloorMap(const Arena& arena, const DenseLine& line, const Materials& materials);
 
-  // Reflectance at world point (x, y) in [0, 1] (nearest cell).
+  // Reflectance at world point (x, y) in [0, 1] (the cell containing it).
   float reflectance(double x_m, double y_m) const {
-    const int cx = static_cast<int>((x_m - origin_x_) * inv_cell_);
-    const int cy = static_cast<int>((y_m - origin_y_) * inv_cell_);
-    if (cx < 0 || cy < 0 || cx >= cells_.cols || cy >= cells_.rows) return outside_;
-    return cells_.ptr<std::uint8_t>(cy)[cx] * (1.0f / 255.0f);
+    return level(static_cast<float>(x_m), static_cast<float>(y_m)) * (1.0f / 255.0f);
+  }
+
+  // The same as an 8-bit level (reflectance · 255), from the tiles.
+  std::uint8_t level(float x_m, float y_m) const {
+    const float fx = (x_m - origin_xf_) * inv_cellf_, fy = (y_m - origin_yf_) * inv_cellf_;
+    if (!(fx >= 0.0f && fy >= 0.0f && fx < cols_f_ && fy < rows_f_)) return outside_level_;
+    const int cx = static_cast<int>(fx), cy = static_cast<int>(fy);
+    const std::int32_t t = tile_index_[static_cast<size_t>((cy >> kTileShift) * tile_cols_ + (cx >> kTileShift))];
+    if (t < 0) return static_cast<std::uint8_t>(-t - 1);
+    return detail_[static_cast<size_t>(t) * kTileCells + static_cast<size_t>(((cy & kTileMask) << kTileShift) | (cx & kTileMask))];
   }
 
   const cv::Mat& cells() const { return cells_; }  // CV_8UC1, row 0 = south
@@ -35,7 +49,16 @@ public:
   double origin_y_m() const { return origin_y_; }
 
 private:
+  static constexpr int kTileShift = 4, kTileSize = 1 << kTileShift, kTileMask = kTileSize - 1;
+  static constexpr size_t kTileCells = kTileSize * kTileSize;
+  void build_tiles();
+
   cv::Mat cells_;
+  std::vector<std::int32_t> tile_index_;  // < 0: uniform tile of level -t-1; else detail tile index
+  std::vector<std::uint8_t> detail_;
+  int tile_cols_ = 0;
+  float origin_xf_ = 0, origin_yf_ = 0, inv_cellf_ = 0, cols_f_ = 0, rows_f_ = 0;
+  std::uint8_t outside_level_ = 0;
   double origin_x_ = 0.0, origin_y_ = 0.0, inv_cell_ = 1.0 / kFloorCell_m;
   float outside_ = 0.0f;
 };
