@@ -23,7 +23,9 @@ const ControllerInfo& controller_info(const std::string& name) {
   throw InputError("--controller: unknown controller '" + name + "', expected one of: " + known);
 }
 
-std::unique_ptr<control::Controller> make_controller(const std::string& name, const sim::Simulation& sim) {
+std::unique_ptr<control::Controller> make_controller(const std::string& name, const sim::Simulation& sim,
+                                                     const ControllerSettings& settings) {
+  (void)settings;
   controller_info(name);  // validates
   if (name == "oracle") return std::make_unique<sim::OracleController>(sim);
   throw InputError("--controller: '" + name + "' is not available in this build");

@@ -10,6 +10,13 @@
 
 namespace robocop::cli {
 
+// Choices of the vision-based mission (ignored by the oracle).
+struct ControllerSettings {
+  std::string line = "camera";     // line follower: camera (fitted line), tutorial, sensors
+  std::string model = "chroma";    // colour model: chroma, tutorial (BGR +- 10 box)
+  bool tackle = false;             // knock criminals over instead of shooting
+};
+
 struct ControllerInfo {
   std::string name;
   std::string help;
@@ -19,7 +26,8 @@ struct ControllerInfo {
 const std::vector<ControllerInfo>& controller_catalogue();
 
 // Throws InputError naming the unknown controller and listing the known ones.
-std::unique_ptr<control::Controller> make_controller(const std::string& name, const sim::Simulation& sim);
+std::unique_ptr<control::Controller> make_controller(const std::string& name, const sim::Simulation& sim,
+                                                     const ControllerSettings& settings = {});
 
 const ControllerInfo& controller_info(const std::string& name);
 

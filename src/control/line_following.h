@@ -1,0 +1,47 @@
+// Line following as the mission uses it: something that, given the newest
+// line evidence, says how to drive to stay on the line.
+//
+// Evidence (LineInput): a binary line mask from the camera (CV_8UC1, 255 =
+// line; only on ticks when a new frame arrived, else nullptr) and the five
+// LED-LDR readings (every tick). A follower answers a Steer: forward speed as
+// a fraction of the cruise speed (negative = reverse), turn rate as a fraction
+// of the maximum (+ = left, counter-clockwise), whether it sees the line, and
+// its lateral error for logs. Followers keep their own state (PID integrals,
+// last decision) between calls; reset() clears it (after the mission turned
+// the robot away from the line and back).
+//
+// Implementations: TutorialLineFollower (the tutorial's 4-group algorithm),
+// FitLineFollower (a line fitted on the floor plane, PID on offset and
+// heading), SensorLineFollower (weighted average of calibrated LDRs, PID).
+#pragma once
+
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "common/line_sensors.h"
+
+namespace robocop::control {
+
+struct LineInput {
+  double time_s = 0.0;
+  const cv::Mat* line_mask = nullptr;  // new camera evidence this tick, or nullptr
+  LineSensorReadings sensors{};
+};
+
+struct Steer {
+  double forward = 0.0;  // -1..1, fraction of the cruise speed
+  double turn = 0.0;     // -1..1, fraction of the maximum turn rate, + = left
+  bool line_seen = false;
+  double error = 0.0;    // follower-specific lateral error (for logs and tests)
+};
+
+class LineFollower {
+public:
+  virtual ~LineFollower() = default;
+  virtual Steer update(const LineInput& in) = 0;
+  virtual void reset() = 0;
+  virtual std::string name() const = 0;
+};
+
+}  // namespace robocop::control
