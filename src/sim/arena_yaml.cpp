@@ -28,6 +28,7 @@ namespace {
 struct Ctx {
   std::string source;
   std::map<std::string, YAML::Mark> marks;
+  bool blank = false;  // the text is only whitespace and comments
 };
 
 std::string where(const std::string& source, const YAML::Mark& m) {
@@ -378,7 +379,7 @@ Room read_room(Ctx& c, const YAML::Node& n, const std::string& path) {
 
 Arena read_arena(Ctx& c, const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull())
-    throw InputError(c.source + ": the file is empty, expected a YAML map starting with 'robocop_arena: " +
+    throw InputError(c.source + (c.blank ? ": the file is empty" : ": the file holds no YAML value") + ", expected a YAML map starting with 'robocop_arena: " +
                      std::to_string(kArenaFormatVersion) + "' and a 'rooms' list");
   if (!root.IsMap())
     fail(c, root.Mark(), "", "expected a YAML map at the top level (with robocop_arena and rooms), got " +
@@ -417,6 +418,49 @@ YAML::Mark mark_for(const Ctx& c, std::string path) {
     path.erase(cut);
   }
   return YAML::Mark::null_mark();
+}
+
+bool is_blank(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t first = line.find_first_not_of(" \t\r");
+    if (first != std::string::npos && line[first] != '#') return false;
+  }
+  return true;
+}
+
+// Line (1-based) of a "---" marker that starts a second document, or 0.
+// yaml-cpp 0.7's LoadAll() can loop forever on some malformed input (found by
+// fuzzing, e.g. the 34 bytes ",rirrooo%ms[0].i,roo%ms[0]size[1}"), so the file
+// is read with Load(), which reads the first document only, and a second
+// document is recognised here by its start marker.
+int second_document_line(const std::string& text) {
+  bool content = false, ended = false;
+  int line_no = 0;
+  size_t pos = 0;
+  while (pos <= text.size()) {
+    const size_t end = std::min(text.find('\n', pos), text.size());
+    std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    auto is_marker = [&line](const char* m) {
+      return line.rfind(m, 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
+    };
+    const bool start = is_marker("---");
+    if (start && content) return line_no;
+    if (is_marker("...")) {
+      ended = ended || content;
+      continue;
+    }
+    const size_t first = line.find_first_not_of(" \t", start ? 3 : 0);
+    if (first != std::string::npos && line[first] != '#' && !(line[first] == '%' && first == 0)) {
+      if (ended) return line_no;  // a bare document after "..."
+      content = true;
+    }
+  }
+  return 0;
 }
 
 // ---------------------------------------------------------------- writing
@@ -462,14 +506,13 @@ std::string door(const Door& d) {
 }  // namespace
 
 Arena parse_arena_yaml(const std::string& text, const std::string& source_name) {
-  Ctx c{source_name, {}};
+  Ctx c{source_name, {}, is_blank(text)};
+  if (const int line = second_document_line(text))
+    throw InputError(source_name + ":" + std::to_string(line) +
+                     ":1: a second YAML document, expected one arena per file");
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      throw InputError(where(source_name, docs[1].Mark()) +
-                       ": a second YAML document, expected one arena per file");
-    if (!docs.empty()) root = docs[0];
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(where(source_name, e.mark) + ": YAML syntax error: " + e.msg + ", expected a YAML map (docs/arena.md)");
   }

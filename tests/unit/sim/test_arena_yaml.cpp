@@ -133,6 +133,10 @@ TEST(ArenaYaml, RejectsStrangeScalars) {
   EXPECT_NE(with("seed: 1", "seed: -1").find("seed: expected a non-negative integer"), std::string::npos);
   EXPECT_NE(with("robocop_arena: 1", "robocop_arena: 2").find("robocop_arena: unsupported format version 2"), std::string::npos);
   EXPECT_NE(error_of(base + "---\nrooms: []\n").find("a second YAML document"), std::string::npos);
+  EXPECT_NE(error_of(base + "...\nrooms: []\n").find("a second YAML document"), std::string::npos);
+  EXPECT_EQ(error_of("---\n" + base + "...\n# trailing comment\n"), "(no error)");
+  // yaml-cpp 0.7's LoadAll() never returns on this input (found by fuzzing); the reader must.
+  EXPECT_NE(error_of(",rirrooo%ms[0].i,roo%ms[0]size[1}").find("t.yaml"), std::string::npos);
   EXPECT_NE(error_of("").find("the file is empty"), std::string::npos);
   EXPECT_NE(error_of("# only a comment\n").find("the file is empty"), std::string::npos);
   // Positive numbers written with a plus sign are fine.
