@@ -155,8 +155,18 @@ void run(const EvalArgs& a) {
         renderer.render(sim::Pose{p.x, p.y, heading}, targets, rng, bgr, &labels);
         for (auto& m : models) {
           const auto found = m.perception->process(bgr);
-          std::vector<int> missed;
-          const vision::Score s = vision::score_frame(found, m.perception->segmenter(), labels, kinds, a.min_px, &missed);
+          std::vector<int> missed, falses;
+          const vision::Score s =
+              vision::score_frame(found, m.perception->segmenter(), labels, kinds, a.min_px, &missed, &falses);
+          if (a.explain && &m == &models.front())
+            for (int d : falses) {
+              const auto& t = found[static_cast<std::size_t>(d)];
+              std::printf("false amb %.2f frame %d: %s box %d,%d %dx%d area %d corners %d solidity %.2f angle_err %.1f "
+                          "distance %.2f (source %d) confidence %.2f\n",
+                          ambient, f, vision::class_name(t.kind), t.x, t.y, t.w, t.h, t.area, t.shape.corners,
+                          t.shape.solidity, t.shape.max_angle_error_deg, t.distance_m,
+                          static_cast<int>(t.distance_source), t.confidence);
+            }
           m.by_level[static_cast<std::size_t>(level)] += s;
           if (a.explain && &m == &models.front()) explain_misses(*m.perception, labels, missed, ambient, f);
           if (!a.dump.empty() && &m == &models.front() && (s.found < s.visible || s.false_positives || s.confusions) &&
@@ -164,6 +174,9 @@ void run(const EvalArgs& a) {
             cv::Mat shot = bgr.clone();
             vision::draw_targets(shot, found);
             char name[256];
+            std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_raw.png", a.dump.c_str(), ambient,
+                          static_cast<unsigned long long>(arena_seed), f);
+            cv::imwrite(name, bgr);
             std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_miss%ld_fp%ld.png", a.dump.c_str(), ambient,
                           static_cast<unsigned long long>(arena_seed), f, s.visible - s.found, s.false_positives);
             cv::imwrite(name, shot);

@@ -52,6 +52,11 @@ double CameraModel::width_rows_at(double near_m) const {
   return depth > 0.0 ? focal_px() * target_diameter_m / depth : 0.0;
 }
 
+double CameraModel::box_width_at(double near_m, double x, double height_rows) const {
+  const double u = (x - cx()) / focal_px();
+  return width_rows_at(near_m) * (1.0 + u * u) + height_rows * std::abs(u) * std::sin(rad(tilt_deg));
+}
+
 double CameraModel::bearing(double x) const { return std::atan((cx() - x) / focal_px()); }
 
 }  // namespace robocop::vision

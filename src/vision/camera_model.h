@@ -43,6 +43,11 @@ struct CameraModel {
   // Pixel width of the target whose near surface is at `near_m` (its diameter
   // seen at the distance of its axis).
   double width_rows_at(double near_m) const;
+  // Bounding-box width of that target centred on column `x` and `height_rows`
+  // tall: off-axis columns stretch by 1 + u²/f² (u = x − cx), and with the
+  // camera tilted, verticals lean by about u/f · sin(tilt), widening the box
+  // by height · |u|/f · sin(tilt).
+  double box_width_at(double near_m, double x, double height_rows) const;
   double height_rows_at(double near_m) const;
   // Bearing of image column x [rad], + = left of the optical axis.
   double bearing(double x) const;

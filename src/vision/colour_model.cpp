@@ -31,15 +31,18 @@ ColourSet default_colours(ModelKind model) {
     set.samples = {
         {ColourClass::Criminal, {20.0, 23.0, 184.0}, std::nullopt, std::nullopt},
         {ColourClass::Hostage, {31.0, 148.0, 36.0}, std::nullopt, std::nullopt},
-        {ColourClass::Line, {200.0, 200.0, 200.0}, 0.05, 90.0},
+        {ColourClass::Line, {200.0, 200.0, 200.0}, 0.05, 120.0},
         {ColourClass::Door, {184.0, 97.0, 20.0}, std::nullopt, std::nullopt},
     };
   } else {
+    // The tutorial's way: the mean colour of each class where it was clicked in
+    // a lit frame — here the mean of all target pixels in 100 frames of the lit
+    // (ambient 1) arena at 640×480, measured with the renderer.
     set.samples = {
-        {ColourClass::Criminal, {20.0, 23.0, 184.0}, std::nullopt, std::nullopt},
-        {ColourClass::Hostage, {31.0, 148.0, 36.0}, std::nullopt, std::nullopt},
-        {ColourClass::Line, {200.0, 200.0, 200.0}, std::nullopt, std::nullopt},
-        {ColourClass::Door, {184.0, 97.0, 20.0}, std::nullopt, std::nullopt},
+        {ColourClass::Criminal, {33.0, 37.0, 240.0}, std::nullopt, std::nullopt},
+        {ColourClass::Hostage, {64.0, 229.0, 74.0}, std::nullopt, std::nullopt},
+        {ColourClass::Line, {250.0, 250.0, 250.0}, std::nullopt, std::nullopt},
+        {ColourClass::Door, {230.0, 150.0, 40.0}, std::nullopt, std::nullopt},
     };
   }
   return set;
@@ -64,25 +67,54 @@ std::uint8_t classify_tutorial(const ColourSet& set, int b, int g, int r) {
 }
 
 std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
+  const int v[3] = {b, g, r};
   const int brightest = std::max({b, g, r});
   if (brightest < set.min_value) return 0;
+  int clipped = 0, clipped_channel = -1;
+  for (int k = 0; k < 3; ++k)
+    if (v[k] >= set.saturation) {
+      ++clipped;
+      clipped_channel = k;
+    }
+  if (clipped == 2) return 0;  // one exact channel says nothing about the colour
   const double bl = set.black_level;
   const double x[3] = {std::max(b - bl, 0.0), std::max(g - bl, 0.0), std::max(r - bl, 0.0)};
-  const double sum = x[0] + x[1] + x[2];
-  if (sum <= 0.0) return 0;
+  // Sum over the channels that carry exact values.
+  double sum = 0.0;
+  for (int k = 0; k < 3; ++k)
+    if (clipped != 1 || k != clipped_channel) sum += x[k];
+  if (sum <= 0.0 && clipped != 3) return 0;
   double best = 2.0;
   std::uint8_t bit = 0;
   for (const auto& s : set.samples) {
     const double y[3] = {std::max(s.bgr[0] - bl, 0.0), std::max(s.bgr[1] - bl, 0.0),
                          std::max(s.bgr[2] - bl, 0.0)};
-    const double sy = y[0] + y[1] + y[2];
-    if (sy <= 0.0) continue;
+    const double sy_all = y[0] + y[1] + y[2];
+    if (sy_all <= 0.0) continue;
     if (s.min_value && brightest < *s.min_value) continue;
-    double d = 0.0;
-    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(x[k] / sum - y[k] / sy));
-    const double allow = s.tolerance.value_or(set.tolerance) + set.noise_margin / sum;
+    const double tol = s.tolerance.value_or(set.tolerance);
+    double d = 0.0, allow = tol;
+    if (clipped == 3) {
+      // Every channel clipped: only a near-neutral (white) sample can match.
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(y[k] / sy_all - 1.0 / 3.0));
+    } else if (clipped == 1) {
+      // One channel clipped: the other two keep their exact ratio, and the
+      // clipped one must be bright enough that the sample's colour would clip it.
+      double sy = 0.0;
+      for (int k = 0; k < 3; ++k)
+        if (k != clipped_channel) sy += y[k];
+      if (sy <= 0.0) continue;
+      for (int k = 0; k < 3; ++k)
+        if (k != clipped_channel) d = std::max(d, std::abs(x[k] / sum - y[k] / sy));
+      allow = tol + set.noise_margin / sum;
+      const double implied = sum * y[clipped_channel] / sy;  // the clipped channel's true value
+      if (implied < 0.9 * (set.saturation - bl)) continue;
+    } else {
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(x[k] / sum - y[k] / sy_all));
+      allow = tol + set.noise_margin / sum;
+    }
     if (d > allow) continue;
-    const double score = d / allow;
+    const double score = allow > 0.0 ? d / allow : 0.0;
     if (score < best) {
       best = score;
       bit = class_bit(s.cls);
@@ -113,6 +145,8 @@ void validate_colours(const ColourSet& set, const std::string& what) {
     bad("noise_margin = " + std::to_string(set.noise_margin) + " is out of range (expected 0..255)");
   if (!finite(set.min_value) || set.min_value < 0.0 || set.min_value > 255.0)
     bad("min_value = " + std::to_string(set.min_value) + " is out of range (expected 0..255)");
+  if (!finite(set.saturation) || set.saturation < 1.0 || set.saturation > 255.0)
+    bad("saturation = " + std::to_string(set.saturation) + " is out of range (expected 1..255)");
   if (!finite(set.black_level) || set.black_level < 0.0 || set.black_level > 254.0)
     bad("black_level = " + std::to_string(set.black_level) + " is out of range (expected 0..254)");
   for (std::size_t i = 0; i < set.samples.size(); ++i) {

@@ -16,6 +16,12 @@
 //    levels moves chromaticity by about noise/S, which the noise_margin/S term
 //    absorbs, so bounds widen exactly as fast as darkness makes colours
 //    uncertain, and pixels too dark to carry colour are left unclassified.
+// Clipping: a channel at `saturation` (252 and above) has lost its true value, which
+// breaks chromaticity exactly where the headlight is brightest. With one
+// channel clipped the other two keep their exact ratio, which must match the
+// sample's, and the sample's colour must imply a clipped value (≥ 90 % of
+// saturation) there; with two clipped there is no colour information (class 0);
+// with all three only near-neutral samples (the white line) match.
 // When several samples match, the nearest (distance relative to its bound)
 // wins, so classes never overlap: the result is one one-hot bit or 0.
 #pragma once
@@ -50,6 +56,8 @@ struct ColourSet {
   double noise_margin = 6.0;  // Chroma: [levels]; bound widens by noise_margin/S
   double min_value = 24.0;    // Chroma: darkest max(B,G,R) given a class [levels]
   double black_level = 0.0;   // Chroma: sensor offset subtracted first [levels]
+  double saturation = 252.0;  // Chroma: a channel at or above this is clipped [levels]
+                              // (252: the LUT cell 252..255 as a whole counts as clipped)
   std::vector<ColourSample> samples;
 };
 

@@ -67,7 +67,7 @@ ColourSet parse_colours_yaml(const std::string& content, const std::string& src)
                      ": not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw InputError(src + ": expected a YAML mapping with 'model' and 'samples'");
-  check_keys(src, root, {"format", "version", "model", "tolerance", "noise_margin", "min_value", "black_level", "samples"}, "");
+  check_keys(src, root, {"format", "version", "model", "tolerance", "noise_margin", "min_value", "black_level", "saturation", "samples"}, "");
   if (root["format"] && text(src, root["format"], "format") != "robocop-colours")
     fail(src, root["format"], "format", "got '" + root["format"].Scalar() + "', expected 'robocop-colours'");
   if (root["version"] && number(src, root["version"], "version") != 1.0)
@@ -82,6 +82,7 @@ ColourSet parse_colours_yaml(const std::string& content, const std::string& src)
   if (root["noise_margin"]) set.noise_margin = number(src, root["noise_margin"], "noise_margin");
   if (root["min_value"]) set.min_value = number(src, root["min_value"], "min_value");
   if (root["black_level"]) set.black_level = number(src, root["black_level"], "black_level");
+  if (root["saturation"]) set.saturation = number(src, root["saturation"], "saturation");
   const YAML::Node samples = root["samples"];
   if (!samples) throw InputError(src + ": samples: missing, expected a list of {class, bgr}");
   if (!samples.IsSequence()) fail(src, samples, "samples", "expected a list of {class, bgr}");
@@ -134,6 +135,7 @@ std::string colours_to_yaml(const ColourSet& set) {
     << "noise_margin: " << num(set.noise_margin) << "\n"
     << "min_value: " << num(set.min_value) << "\n"
     << "black_level: " << num(set.black_level) << "\n"
+    << "saturation: " << num(set.saturation) << "\n"
     << "samples:\n";
   for (const auto& s : set.samples) {
     o << "  - class: " << class_name(s.cls) << "\n    bgr: [" << num(s.bgr[0]) << ", " << num(s.bgr[1]) << ", "

@@ -7,6 +7,7 @@
 //   noise_margin: 6          # chroma only [levels]
 //   min_value: 24            # chroma only [levels]
 //   black_level: 0           # chroma only [levels]
+//   saturation: 252          # chroma only: clipped from this level [levels]
 //   samples:
 //     - class: criminal      # criminal | hostage | line | door
 //       bgr: [40, 40, 200]

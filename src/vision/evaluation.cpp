@@ -1,5 +1,6 @@
 #include "vision/evaluation.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace robocop::vision {
@@ -17,7 +18,8 @@ Score& Score::operator+=(const Score& o) {
 }
 
 Score score_frame(std::span<const Target> detections, const Segmenter& segmenter, const cv::Mat& labels,
-                  std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed) {
+                  std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed,
+                  std::vector<int>* false_detections) {
   if (labels.type() != CV_8UC1) throw std::invalid_argument("score_frame: labels must be CV_8UC1");
   const std::size_t n = kinds.size();
   std::vector<long> pixels(n + 1, 0);
@@ -31,12 +33,14 @@ Score score_frame(std::span<const Target> detections, const Segmenter& segmenter
   std::vector<int> hits(n + 1, 0);
   std::vector<long> overlap(n + 1, 0);
   const auto blobs = segmenter.blobs();
-  for (const Target& t : detections) {
+  for (std::size_t d = 0; d < detections.size(); ++d) {
+    const Target& t = detections[d];
     ++s.detections;
     std::fill(overlap.begin(), overlap.end(), 0);
     for (const Run& r : segmenter.runs_of(blobs[static_cast<std::size_t>(t.blob)])) {
       const std::uint8_t* p = labels.ptr<std::uint8_t>(r.y);
-      for (int x = r.x0; x < r.x1; ++x)
+      // Only the detection's own columns (a split blob's part).
+      for (int x = std::max(r.x0, t.x); x < std::min(r.x1, t.x + t.w); ++x)
         if (p[x] <= n) ++overlap[p[x]];
     }
     std::size_t best = 0;
@@ -44,6 +48,7 @@ Score score_frame(std::span<const Target> detections, const Segmenter& segmenter
       if (overlap[i] > overlap[best] || (best == 0 && overlap[i] > 0)) best = i;
     if (best == 0 || 2 * overlap[best] < t.area) {
       ++s.false_positives;
+      if (false_detections) false_detections->push_back(static_cast<int>(d));
       continue;
     }
     if (kinds[best - 1] != t.kind) {

@@ -42,8 +42,10 @@ struct Score {
 };
 
 // Scores one frame. `runs_of_blob` gives each detection's pixels (Segmenter).
-// `missed` (optional) receives the indices of visible targets not found.
+// `missed` (optional) receives the indices of visible targets not found,
+// `false_detections` the indices of detections on no target.
 Score score_frame(std::span<const Target> detections, const Segmenter& segmenter, const cv::Mat& labels,
-                  std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed = nullptr);
+                  std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed = nullptr,
+                  std::vector<int>* false_detections = nullptr);
 
 }  // namespace robocop::vision

@@ -12,6 +12,145 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
   const auto pixels = static_cast<std::size_t>(camera.width_px) * static_cast<std::size_t>(camera.height_px);
   targets_.reserve(pixels / static_cast<std::size_t>(std::max(options.targets.min_area, 1)) + 1);
   for (auto& v : by_class_) v.reserve(pixels / static_cast<std::size_t>(std::max(options.segment.min_area, 1)) + 1);
+  col_top_.reserve(static_cast<std::size_t>(camera.width_px));
+  col_bottom_.reserve(static_cast<std::size_t>(camera.width_px));
+  sub_runs_.reserve(pixels);
+  cuts_.reserve(static_cast<std::size_t>(camera.width_px) + 2);
+}
+
+bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index) {
+  // Column profiles: first and last row of the blob in each column.
+  const auto w = static_cast<std::size_t>(b.w);
+  col_top_.assign(w, b.y + b.h);
+  col_bottom_.assign(w, b.y - 1);
+  const auto runs = segmenter_.runs_of(b);
+  for (const Run& r : runs)
+    for (int x = r.x0; x < r.x1; ++x) {
+      const auto k = static_cast<std::size_t>(x - b.x);
+      col_top_[k] = std::min(col_top_[k], r.y);
+      col_bottom_[k] = std::max(col_bottom_[k], r.y);
+    }
+  auto filled = [&](std::size_t k) { return col_bottom_[k] >= col_top_[k]; };
+  // 1. Cuts where the bottom or the (uncut) top jumps between neighbours.
+  const int jump = std::max(6, static_cast<int>(0.12 * b.h));
+  cuts_.clear();
+  cuts_.push_back(0);
+  for (std::size_t k = 1; k < w; ++k) {
+    if (!filled(k) || !filled(k - 1)) continue;
+    const bool top_cut_here = col_top_[k] <= 0 || col_top_[k - 1] <= 0;
+    if (std::abs(col_bottom_[k] - col_bottom_[k - 1]) > jump ||
+        (!top_cut_here && std::abs(col_top_[k] - col_top_[k - 1]) > jump))
+      cuts_.push_back(k);
+  }
+  cuts_.push_back(w);
+  // 2. A part much wider than one target at its floor distance: cut at the
+  // deepest notch between two bottom arcs (repeat while parts stay too wide).
+  for (int round = 0; round < 4; ++round) {
+    bool added = false;
+    for (std::size_t s = 0; s + 1 < cuts_.size() && !added; ++s) {
+      const std::size_t a = cuts_[s], e = cuts_[s + 1];
+      int bottom = b.y - 1;
+      for (std::size_t k = a; k < e; ++k) bottom = std::max(bottom, col_bottom_[k]);
+      const auto d = camera_.distance_from_floor(bottom + 1);
+      if (!d) continue;
+      const double expected = camera_.box_width_at(*d, b.x + static_cast<double>(a + e) / 2.0, b.h);
+      if (static_cast<double>(e - a) < 1.6 * expected) continue;
+      std::size_t best = 0;
+      int best_depth = 1;
+      const std::size_t lo = a + (e - a) / 5, hi = e - (e - a) / 5;
+      for (std::size_t k = lo; k < hi; ++k) {
+        if (!filled(k)) continue;
+        int left = b.y - 1, right = b.y - 1;
+        for (std::size_t j = a; j < k; ++j) left = std::max(left, col_bottom_[j]);
+        for (std::size_t j = k + 1; j < e; ++j) right = std::max(right, col_bottom_[j]);
+        const int depth = std::min(left, right) - col_bottom_[k];
+        if (depth > best_depth) {
+          best_depth = depth;
+          best = k;
+        }
+      }
+      if (best > a) {
+        cuts_.insert(cuts_.begin() + static_cast<std::ptrdiff_t>(s + 1), best);
+        added = true;
+      }
+    }
+    if (!added) break;
+  }
+  if (cuts_.size() <= 2) return false;  // no split point: nothing new to try
+  bool any = false;
+  for (std::size_t s = 0; s + 1 < cuts_.size(); ++s) {
+    const int x0 = b.x + static_cast<int>(cuts_[s]), x1 = b.x + static_cast<int>(cuts_[s + 1]);
+    if (x1 - x0 < 2) continue;
+    // The part as a blob of its own: runs clipped to [x0, x1).
+    sub_runs_.clear();
+    Blob sub;
+    sub.cls = b.cls;
+    std::int64_t sx = 0, sy = 0;
+    int y0 = b.y + b.h, y1 = b.y - 1, sx0 = x1, sx1 = x0;
+    for (const Run& r : runs) {
+      const int ra = std::max(r.x0, x0), re = std::min(r.x1, x1);
+      if (ra >= re) continue;
+      sub_runs_.push_back(Run{r.y, ra, re, r.bit});
+      const int len = re - ra;
+      sub.area += len;
+      sx += static_cast<std::int64_t>(len) * (ra + re - 1) / 2;
+      sy += static_cast<std::int64_t>(len) * r.y;
+      y0 = std::min(y0, r.y);
+      y1 = std::max(y1, r.y);
+      sx0 = std::min(sx0, ra);
+      sx1 = std::max(sx1, re);
+    }
+    if (sub.area < options_.targets.min_area) continue;
+    sub.x = sx0;
+    sub.w = sx1 - sx0;
+    sub.y = y0;
+    sub.h = y1 - y0 + 1;
+    sub.cx = static_cast<double>(sx) / sub.area;
+    sub.cy = static_cast<double>(sy) / sub.area;
+    const std::span<const Run> sr{sub_runs_.data(), sub_runs_.size()};
+    const Shape shape = shapes_.analyse(sub, sr, options_.targets.shape);
+    Target t;
+    if (evaluate_target(sub, shape, camera_, options_.targets, t) && stands_on_floor(bgr, t)) {
+      t.blob = blob_index;
+      targets_.push_back(t);
+      any = true;
+    }
+  }
+  return any;
+}
+
+bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t) const {
+  if (t.y + t.h >= camera_.height_px) return true;  // its foot is out of view: no evidence
+  const int x0 = t.x + t.w / 5, x1 = std::max(x0 + 1, t.x + t.w - t.w / 5);
+  const int bottom = t.y + t.h;  // first row below the blob
+  const cv::Mat& cls = classes();
+  const std::uint8_t bit = class_bit(t.kind);
+  // Brightest channel of the target's own pixels just above its foot…
+  long own = 0, own_n = 0;
+  for (int y = std::max(t.y, bottom - 6); y < bottom - 1; ++y) {
+    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
+    const std::uint8_t* c = cls.ptr<std::uint8_t>(y);
+    for (int x = x0; x < x1; ++x)
+      if (c[x] == bit) {
+        own += std::max({p[3 * x], p[3 * x + 1], p[3 * x + 2]});
+        ++own_n;
+      }
+  }
+  // …and of what lies just below it: the dark floor for a cylinder, the wall
+  // for a painted patch.
+  long below = 0, below_n = 0;
+  for (int y = bottom + 1; y < std::min(bottom + 4, camera_.height_px); ++y) {
+    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
+    const std::uint8_t* c = cls.ptr<std::uint8_t>(y);
+    for (int x = x0; x < x1; ++x)
+      if (c[x] != bit) {
+        below += std::max({p[3 * x], p[3 * x + 1], p[3 * x + 2]});
+        ++below_n;
+      }
+  }
+  if (own_n == 0 || below_n == 0) return true;
+  return static_cast<double>(below) / static_cast<double>(below_n) <
+         options_.targets.floor_contrast * static_cast<double>(own) / static_cast<double>(own_n);
 }
 
 std::span<const Target> Perception::process(const cv::Mat& bgr) {
@@ -29,8 +168,14 @@ std::span<const Target> Perception::process(const cv::Mat& bgr) {
     Shape shape;
     if (options_.targets.filter == ShapeFilter::Cylinder)
       shape = shapes_.analyse(b, segmenter_.runs_of(b), options_.targets.shape);
+    // Same-coloured targets side by side merge into one blob: split it where
+    // the floor contact (or the top) jumps, or at the notch between two
+    // bottom arcs, and try each part; the whole blob counts only when no part does.
+    if (options_.targets.filter == ShapeFilter::Cylinder && b.w >= 6 && split_and_evaluate(bgr, b, static_cast<int>(i)))
+      continue;
     Target t;
-    if (evaluate_target(b, shape, camera_, options_.targets, t)) {
+    if (evaluate_target(b, shape, camera_, options_.targets, t) &&
+        (options_.targets.filter == ShapeFilter::Any || stands_on_floor(bgr, t))) {
       t.blob = static_cast<int>(i);
       targets_.push_back(t);
     }

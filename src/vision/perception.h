@@ -16,6 +16,13 @@
 // Pipeline per frame: classify (LUT, AVX2 when available) fused with run
 // extraction and union-find labelling (blobs.h), then for each criminal or
 // hostage blob its outline (shapes.h) and the target decision (targets.h).
+// A blob that fails is split where its bottom (floor contact) or top profile
+// jumps between neighbouring columns — two same-coloured cylinders side by
+// side at different distances — and each part is tried as a target (its
+// Target::blob is the parent blob; its box covers only the part).
+// Floor test: just below a cylinder's foot lies the dark floor, below a
+// painted wall patch the lighter wall; a target's brightest channel there must
+// stay under floor_contrast × its own just above the foot.
 // Guarantees: after the first frame of a given size, process() performs no heap
 // allocation (tested with a counting operator new); results depend only on the
 // frame and the construction arguments. Input must be CV_8UC3 with the size in
@@ -68,6 +75,9 @@ public:
   const PerceptionOptions& options() const { return options_; }
 
 private:
+  bool split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index);
+  bool stands_on_floor(const cv::Mat& bgr, const Target& t) const;
+
   ColourLut lut_;
   CameraModel camera_;
   PerceptionOptions options_;
@@ -75,6 +85,9 @@ private:
   ShapeAnalyser shapes_;
   std::vector<Target> targets_;
   std::array<std::vector<Blob>, kNumClasses> by_class_;
+  std::vector<int> col_top_, col_bottom_;
+  std::vector<Run> sub_runs_;
+  std::vector<std::size_t> cuts_;
 };
 
 }  // namespace robocop::vision

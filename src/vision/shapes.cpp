@@ -95,7 +95,13 @@ Shape ShapeAnalyser::analyse(const Blob& blob, std::span<const Run> runs, const 
   }
   shape.corners = static_cast<int>(poly_.size());
   const double poly_area = polygon_area(poly_);
-  shape.solidity = poly_area > 0.0 ? blob.area / poly_area : 0.0;
+  // Solidity counts each row as filled between its extreme pixels: holes
+  // inside (clipped highlights, noise) do not matter, notches at the outline do.
+  double filled = 0.0;
+  for (std::size_t k = 0; k < rows; ++k)
+    if (right_[k] > left_[k]) filled += right_[k] - left_[k];
+  shape.filled_area = filled;
+  shape.solidity = poly_area > 0.0 ? filled / poly_area : 0.0;
   if (shape.corners == 4) {
     double worst = 0.0;
     for (std::size_t i = 0; i < 4; ++i) {

@@ -8,8 +8,9 @@
 // (Visvalingam), while that area stays below `simplify_area` × hull area; the
 // vertices left are the polygon's corners. A blob is a rectangle when the
 // polygon has 4 corners, every interior angle is within `angle_tol_deg` of
-// 90°, and the blob fills at least `min_solidity` of the polygon's area (so
-// hollow or notched outlines are not rectangles even though their hull is).
+// 90°, and the blob, each row filled between its extreme pixels, covers at
+// least `min_solidity` of the polygon's area (so notched outlines such as an L
+// are not rectangles even though their hull is; holes inside do not count).
 // A perfect axis-aligned rectangle of pixels gives a 4-corner hull of exactly
 // its area. Allocation-free: the analyser keeps its buffers between calls.
 #pragma once
@@ -23,9 +24,9 @@
 namespace robocop::vision {
 
 struct ShapeOptions {
-  double simplify_area = 0.06;  // fraction of hull area a removed corner may add
-  double angle_tol_deg = 20.0;
-  double min_solidity = 0.80;   // blob area / polygon area
+  double simplify_area = 0.08;  // fraction of hull area a removed corner may add
+  double angle_tol_deg = 30.0;
+  double min_solidity = 0.85;   // row-filled blob area / polygon area
 };
 
 struct PointF {
@@ -35,7 +36,8 @@ struct PointF {
 struct Shape {
   int corners = 0;            // vertices of the simplified polygon
   bool rectangle = false;
-  double solidity = 0.0;      // blob area / simplified polygon area
+  double solidity = 0.0;      // filled_area / simplified polygon area
+  double filled_area = 0.0;   // blob area with each row filled between its extremes [px]
   double max_angle_error_deg = 180.0;  // worst |angle − 90°| (4 corners only)
   double hull_area = 0.0;     // [px²]
   std::array<PointF, 4> quad{};  // the corners when corners == 4

@@ -61,9 +61,22 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
     out.confidence = 1.0;
     return true;
   }
-  if (!shape.rectangle) return reject(shape.corners != 4 ? "outline is not four-sided" : "not a rectangle (angles or solidity)");
+  // Cut by a side of the image, the outline's lower corners are the border's,
+  // not the target's; and a narrow blob's corners are a few pixels apart, so
+  // its angles mean little: of both only the solidity is asked.
+  const bool loose = cut_side || blob.w < options.narrow_px;
+  if (!shape.rectangle && !(loose && shape.corners >= 3 && shape.solidity >= options.narrow_solidity))
+    return reject(shape.corners != 4 ? "outline is not four-sided" : "not a rectangle (angles or solidity)");
   double agreement = 1.0;
-  if (d_height && d_floor) {
+  if (cut_side && d_floor) {
+    // A leaning cylinder cut by the side border loses its upper part through
+    // that border: its height is a lower bound only.
+    near = *d_floor;
+    out.distance_source = DistanceSource::Floor;
+    out.distance_m = near + camera.target_diameter_m / 2.0;
+    if (!cut_top && blob.h < options.cut_min_height_frac * camera.height_rows_at(near))
+      return reject("cut by the side and too short for its floor distance");
+  } else if (d_height && d_floor) {
     const double err = std::abs(std::log(*d_height / *d_floor));
     const double tol = std::log(1.0 + options.distance_tol);
     if (err > tol) return reject("height does not match the floor distance");
@@ -72,7 +85,7 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
     return reject("bottom above the horizon: not on the floor");
   }
   if (out.distance_source != DistanceSource::None) {
-    const double expected_w = camera.width_rows_at(near);
+    const double expected_w = camera.box_width_at(near, blob.x + blob.w / 2.0, blob.h);
     if (blob.w > expected_w * (1.0 + options.width_tol) + 2.0) return reject("wider than a target at its distance");
     if (!cut_side && blob.w < expected_w * options.min_width_frac) return reject("a sliver: too narrow for its distance");
     if (!cut_top && !cut_bottom) {
