@@ -1,0 +1,35 @@
+# libFuzzer targets: every tests/fuzz/fuzz_*.cpp becomes one executable.
+# Built only with -DROBOCOP_FUZZ=ON and clang (scripts/run-fuzzers.sh does
+# both, in build-fuzz). A target links the libraries it names in a comment
+# line "// fuzz-links: lib1 lib2" near its top; without one it links every
+# robocop_* library that exists.
+if(NOT ROBOCOP_FUZZ)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(WARNING "ROBOCOP_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++); fuzz targets skipped")
+  return()
+endif()
+file(GLOB fuzz_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(src ${fuzz_srcs})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer
+                                         -fno-sanitize-recover=undefined ${ROBOCOP_WARNINGS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  file(STRINGS ${src} links REGEX "^// fuzz-links:")
+  if(links)
+    string(REPLACE "// fuzz-links:" "" links "${links}")
+    separate_arguments(links)
+    target_link_libraries(${name} PRIVATE ${links})
+  else()
+    foreach(lib robocop_common robocop_sim robocop_vision robocop_control robocop_io robocop_protocol)
+      if(TARGET ${lib})
+        target_link_libraries(${name} PRIVATE ${lib})
+      endif()
+    endforeach()
+  endif()
+  list(APPEND ROBOCOP_FUZZ_TARGETS ${name})
+endforeach()
+add_custom_target(fuzzers DEPENDS ${ROBOCOP_FUZZ_TARGETS})
