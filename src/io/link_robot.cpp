@@ -41,6 +41,11 @@ rp_msg_t empty(std::uint8_t type) {
 
 LinkRobot::LinkRobot(ByteLink& link, LinkConfig config) : link_(link), config_(config) {
   rp_decoder_init(&decoder_);
+  // Start the sequence where the link clock says (ms), not at 0: a new host
+  // session whose first command happened to repeat the seq and type of the
+  // previous session's last frame would otherwise be taken for a retry.
+  // Under simavr the clock starts at 0, so runs stay deterministic.
+  next_seq_ = static_cast<std::uint8_t>(static_cast<long long>(std::floor(link_.now_s() * 1000.0)) & 0xFF);
   if (config_.max_attempts < 1) throw InputError("LinkConfig.max_attempts must be >= 1");
   if (!(config_.reply_timeout_s > 0.0)) throw InputError("LinkConfig.reply_timeout_s must be > 0");
 }

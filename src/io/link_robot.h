@@ -1,6 +1,7 @@
 // io::Robot over the robocop wire protocol on any ByteLink.
 //
-// Every call is one request frame with a fresh sequence number, answered by
+// Every call is one request frame with a fresh sequence number (starting
+// from the link clock's milliseconds, mod 256), answered by
 // the firmware with the same seq. If no valid answer arrives within
 // reply_timeout_s (on the link's clock) the identical frame is sent again,
 // up to max_attempts in all; the firmware acknowledges a repeated command
