@@ -1,0 +1,110 @@
+// A stronger camera line follower: the line mask mapped onto the floor plane,
+// a line fitted there, PID on its lateral offset and heading.
+//
+// Inverse perspective (vision::CameraModel, a pitched pinhole without roll):
+// image row y sees the floor at horizontal distance d(y) =
+// distance_from_floor(y) ahead of the camera, and column x at lateral offset
+// L = tan(bearing(x)) · (d cos tilt + h sin tilt) (+ = left); robot-frame
+// forward X = camera_forward_m + d. Only rows whose floor point lies within
+// max_distance_m of the camera are used, every `row_step`-th row from the
+// bottom up.
+//
+// Tracking: in each row the runs of at least min_run_px white pixels are
+// candidates; the bottom-most row takes the run nearest where the previous
+// fit predicts the line (the centreline at first), each next row the run
+// nearest the previous row's point, if within max_jump_m (+ the forward step,
+// a 45° allowance); three missed rows in a row end the track (a second line,
+// a door frame or noise is never joined).
+// Fit: least squares L = a + b·X over the tracked points within fit_span_m of
+// the nearest one (the near portion of a curve), then again without the points
+// whose residual exceeds outlier_m. Offset = a + b·lookahead_m, heading = atan(b).
+//
+// Steer: turn = PID(offset) + PID(heading) (both + = left), forward =
+// max(min_forward, 1 − |heading| / slow_heading_rad). Line lost (fewer than
+// min_points): the last Steer is kept for hold_s, then line_seen = false with
+// the robot turning in place toward the side it last turned to.
+// Guarantees: after the first mask of a given size update() performs no heap
+// allocation (the point buffer is reserved for one point per row); the fit is
+// a pure function of the mask, the parameters and the previous prediction.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "control/line_following.h"
+#include "control/pid.h"
+#include "vision/camera_model.h"
+
+namespace robocop::control {
+
+struct FloorPoint {
+  double x_m = 0.0;  // forward of the axle
+  double y_m = 0.0;  // + = left
+};
+
+struct FitLineParams {
+  vision::CameraModel camera;        // of the mask's image
+  double camera_forward_m = 0.08;    // camera ahead of the axle
+  double max_distance_m = 0.9;       // from the camera, along the floor
+  int row_step = 2;
+  int min_run_px = 3;
+  double max_jump_m = 0.04;
+  double fit_span_m = 0.30;
+  double outlier_m = 0.02;
+  int min_points = 6;
+  double lookahead_m = 0.35;         // from the axle
+  PidGains offset_pid{.kp = 4.0, .ki = 0.0, .kd = 0.15, .integral_limit = 0.1, .output_limit = 1.0,
+                      .derivative_tau_s = 0.05};
+  PidGains heading_pid{.kp = 1.2, .ki = 0.0, .kd = 0.05, .integral_limit = 0.1, .output_limit = 1.0,
+                       .derivative_tau_s = 0.05};
+  double slow_heading_rad = 0.9;
+  double min_forward = 0.35;
+  double hold_s = 0.4;
+  double search_turn = 0.5;
+};
+
+struct FloorLineFit {
+  double a_m = 0.0;          // lateral offset at the axle (X = 0) [m]
+  double b = 0.0;            // dL/dX
+  double offset_m = 0.0;     // at lookahead_m, + = left
+  double heading_rad = 0.0;  // + = line turns left
+  double near_m = 0.0, far_m = 0.0;  // forward extent of the fitted points
+  int points = 0;            // used in the final fit
+  int tracked = 0;           // tracked rows
+};
+
+// Maps the tracked line of `mask` to floor points (into `points`, cleared
+// first; capacity kept) and fits it. `predicted_y_at(X)` is the previous fit
+// (a + b·X) or nullopt. Throws std::invalid_argument when the mask is not
+// CV_8UC1 of the camera's size.
+std::optional<FloorLineFit> fit_floor_line(const cv::Mat& mask, const FitLineParams& p,
+                                           const std::optional<FloorLineFit>& previous,
+                                           std::vector<FloorPoint>& points);
+
+class FitLineFollower final : public LineFollower {
+public:
+  explicit FitLineFollower(const FitLineParams& p);
+
+  Steer update(const LineInput& in) override;
+  void reset() override;
+  std::string name() const override { return "fit"; }
+
+  const std::optional<FloorLineFit>& last_fit() const { return fit_; }
+  const std::vector<FloorPoint>& last_points() const { return points_; }
+
+private:
+  FitLineParams p_;
+  Pid offset_pid_, heading_pid_;
+  std::vector<FloorPoint> points_;
+  std::optional<FloorLineFit> fit_;
+  Steer last_steer_;
+  double last_frame_s_ = 0.0;
+  double last_seen_s_ = 0.0;
+  bool have_frame_ = false;
+  bool ever_seen_ = false;
+};
+
+}  // namespace robocop::control

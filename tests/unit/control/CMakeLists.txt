@@ -1,0 +1,6 @@
+file(GLOB control_test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(robocop_control_tests ${control_test_srcs})
+target_link_libraries(robocop_control_tests PRIVATE robocop_control GTest::gtest_main)
+target_compile_options(robocop_control_tests PRIVATE ${ROBOCOP_WARNINGS})
+target_compile_definitions(robocop_control_tests PRIVATE ROBOCOP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(robocop_control_tests DISCOVERY_TIMEOUT 120)

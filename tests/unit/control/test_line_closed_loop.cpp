@@ -1,0 +1,100 @@
+// Closed loop in the simulator: each line follower alone (line_drive.h) must
+// drive the whole line of several arenas — the default one and generated ones
+// — out of the last exit door with no wall collision, in the dark (ambient 0),
+// dim (0.1) and lit (1.0). Each run prints one row of the comparison table in
+// docs/line_following.md: finished, collisions, mean and max distance of the
+// true axle centre from the dense line, simulated time.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "control/line_fit.h"
+#include "control/line_sensors_follow.h"
+#include "control/line_tutorial.h"
+#include "line_drive.h"
+#include "sim/actuation.h"
+#include "sim/arena_generator.h"
+#include "sim/simulation.h"
+
+namespace {
+
+using namespace robocop;
+
+struct ArenaCase {
+  std::string name;
+  sim::Arena arena;
+};
+
+std::vector<ArenaCase> arenas() {
+  std::vector<ArenaCase> v;
+  v.push_back({"default", sim::default_arena()});
+  for (std::uint64_t seed : {3u, 5u, 8u}) v.push_back({"gen" + std::to_string(seed), sim::generate_arena(seed)});
+  return v;
+}
+
+std::unique_ptr<control::LineFollower> make_follower(const std::string& kind, const sim::Arena& arena) {
+  if (kind == "tutorial") return std::make_unique<control::TutorialLineFollower>();
+  if (kind == "fit") {
+    control::FitLineParams p;
+    p.camera = linetest::camera_model_of(arena);
+    p.camera_forward_m = arena.camera.forward_m;
+    return std::make_unique<control::FitLineFollower>(p);
+  }
+  control::SensorLineParams p;
+  p.spacing_m = arena.robot.line_sensors.spacing_m;
+  return std::make_unique<control::SensorLineFollower>(p);
+}
+
+struct RunStats {
+  bool finished = false;
+  int collisions = 0;
+  double mean_err_m = 0.0, max_err_m = 0.0, time_s = 0.0;
+  std::string end;
+};
+
+RunStats run_one(const std::string& kind, sim::Arena arena) {
+  arena.rules.time_limit_s = 150.0;
+  sim::SimOptions opt;
+  opt.render = kind != "sensors";
+  opt.seed = 7;
+  sim::Simulation sim(arena, opt);
+  auto follower = make_follower(kind, sim.world().arena());
+  linetest::LineDriveController ctl(*follower, sim.world().arena(), kind != "sensors");
+  sim::DirectActuation act;
+  linetest::LineErrorMeter meter(sim.world().line());
+  const sim::RunResult r = sim.run(ctl, act, [&](const sim::TickInfo&, const sim::Simulation& s) { meter.add(s.pose()); });
+  RunStats st;
+  st.finished = r.outcome.finished;
+  st.collisions = r.outcome.collisions;
+  st.mean_err_m = meter.mean();
+  st.max_err_m = meter.max();
+  st.time_s = r.outcome.sim_time_s;
+  st.end = r.end_reason;
+  return st;
+}
+
+class LineClosedLoop : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LineClosedLoop, FollowsEveryArenaToTheLastExit) {
+  const std::string kind = GetParam();
+  for (const auto& a : arenas()) {
+    for (double ambient : {0.0, 0.1, 1.0}) {
+      sim::Arena arena = a.arena;
+      arena.lighting.ambient = ambient;
+      const RunStats st = run_one(kind, arena);
+      std::printf("| %-8s | %-7s | %.1f | %-3s | %d | %.1f | %.1f | %.1f | %s\n", kind.c_str(), a.name.c_str(), ambient,
+                  st.finished ? "yes" : "no", st.collisions, st.mean_err_m * 1000.0, st.max_err_m * 1000.0, st.time_s,
+                  st.end.c_str());
+      EXPECT_TRUE(st.finished) << kind << " on " << a.name << " at ambient " << ambient << ": " << st.end;
+      EXPECT_EQ(st.collisions, 0) << kind << " on " << a.name << " at ambient " << ambient;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Followers, LineClosedLoop, ::testing::Values("tutorial", "fit", "sensors"),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
+
+}  // namespace
