@@ -32,6 +32,7 @@ struct EvalArgs {
   std::uint64_t seed = 1;
   int width = 640, height = 480;
   int min_px = 200;
+  int min_level = 0;
   int rooms = 3;
   int frames_per_arena = 20;
   double max_yaw_deg = 40.0;
@@ -157,7 +158,8 @@ void run(const EvalArgs& a) {
           const auto found = m.perception->process(bgr);
           std::vector<int> missed, falses;
           const vision::Score s =
-              vision::score_frame(found, m.perception->segmenter(), labels, kinds, a.min_px, &missed, &falses);
+              vision::score_frame(found, m.perception->segmenter(), labels, kinds, a.min_px, &missed, &falses, &bgr,
+                                  a.min_level);
           if (a.explain && &m == &models.front())
             for (int d : falses) {
               const auto& t = found[static_cast<std::size_t>(d)];
@@ -191,7 +193,8 @@ void run(const EvalArgs& a) {
     vision::Score total;
     nlohmann::json rows = nlohmann::json::array();
     if (!a.json) {
-      std::printf("model %s (%dx%d, visible = at least %d px)\n", m.name.c_str(), a.width, a.height, a.min_px);
+      std::printf("model %s (%dx%d, visible = at least %d px%s)\n", m.name.c_str(), a.width, a.height, a.min_px,
+                  a.min_level > 0 ? (" at level >= " + std::to_string(a.min_level)).c_str() : "");
       std::printf("  darkness  frames  visible  recall    detections  precision  confusions  false\n");
     }
     for (int level = 0; level < a.levels; ++level) {
@@ -237,6 +240,9 @@ void add_vision_eval_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--width", args->width, "Frame width [px]")->capture_default_str();
   cmd->add_option("--height", args->height, "Frame height [px]")->capture_default_str();
   cmd->add_option("--min-px", args->min_px, "A target is visible with at least this many pixels")->capture_default_str();
+  cmd->add_option("--min-level", args->min_level,
+                  "Count only target pixels whose brightest channel reaches this level towards visibility")
+      ->capture_default_str();
   cmd->add_option("--rooms", args->rooms, "Rooms per generated arena")->capture_default_str();
   cmd->add_option("--frames-per-arena", args->frames_per_arena, "Frames rendered in each arena")->capture_default_str();
   cmd->add_option("--max-yaw", args->max_yaw_deg, "Largest yaw offset from the line's direction [deg]")->capture_default_str();

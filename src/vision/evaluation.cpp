@@ -19,14 +19,15 @@ Score& Score::operator+=(const Score& o) {
 
 Score score_frame(std::span<const Target> detections, const Segmenter& segmenter, const cv::Mat& labels,
                   std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed,
-                  std::vector<int>* false_detections) {
+                  std::vector<int>* false_detections, const cv::Mat* bgr, int min_level) {
   if (labels.type() != CV_8UC1) throw std::invalid_argument("score_frame: labels must be CV_8UC1");
   const std::size_t n = kinds.size();
   std::vector<long> pixels(n + 1, 0);
   for (int y = 0; y < labels.rows; ++y) {
     const std::uint8_t* p = labels.ptr<std::uint8_t>(y);
+    const std::uint8_t* c = bgr && min_level > 0 ? bgr->ptr<std::uint8_t>(y) : nullptr;
     for (int x = 0; x < labels.cols; ++x)
-      if (p[x] && p[x] <= n) ++pixels[p[x]];
+      if (p[x] && p[x] <= n && (!c || std::max({c[3 * x], c[3 * x + 1], c[3 * x + 2]}) >= min_level)) ++pixels[p[x]];
   }
   Score s;
   s.frames = 1;

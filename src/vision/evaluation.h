@@ -7,7 +7,9 @@
 // i when at least half of its blob's pixels carry label 1 + i; it is *correct*
 // when it lands on a target of its own kind (visible or not), a *confusion*
 // when it lands on a target of the other kind, and *false* when it lands on no
-// target. Recall counts visible targets with at least one correct detection;
+// target. With `bgr` and `min_level` > 0, only pixels whose brightest channel
+// reaches min_level count towards visibility (a target outside the headlight
+// in a pitch-dark room is labelled but black). Recall counts visible targets with at least one correct detection;
 // precision is correct detections over all detections. A second correct
 // detection of the same target (a target split in two by an occluder) is
 // counted as a `duplicate`, neither correct nor false.
@@ -46,6 +48,7 @@ struct Score {
 // `false_detections` the indices of detections on no target.
 Score score_frame(std::span<const Target> detections, const Segmenter& segmenter, const cv::Mat& labels,
                   std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed = nullptr,
-                  std::vector<int>* false_detections = nullptr);
+                  std::vector<int>* false_detections = nullptr, const cv::Mat* bgr = nullptr,
+                  int min_level = 0);
 
 }  // namespace robocop::vision

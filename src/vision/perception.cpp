@@ -15,7 +15,8 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
   col_top_.reserve(static_cast<std::size_t>(camera.width_px));
   col_bottom_.reserve(static_cast<std::size_t>(camera.width_px));
   sub_runs_.reserve(pixels);
-  cuts_.reserve(static_cast<std::size_t>(camera.width_px) + 2);
+  cuts_.reserve(2 * static_cast<std::size_t>(camera.width_px) + 4);
+  edge_votes_.reserve(static_cast<std::size_t>(camera.width_px));
 }
 
 bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index) {
@@ -42,6 +43,34 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
         (!top_cut_here && std::abs(col_top_[k] - col_top_[k - 1]) > jump))
       cuts_.push_back(k);
   }
+  // Occlusion edges: where one cylinder stands in front of another of the
+  // same colour, the brightness steps between neighbouring columns along most
+  // of their common height (the tutorial's edge test, across columns only);
+  // the smooth shading of a single cylinder does not.
+  if (w >= 8) {
+    edge_votes_.assign(w, 0);
+    for (const Run& r : runs) {
+      const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y);
+      int prev = -1;
+      for (int x = r.x0; x < r.x1; ++x) {
+        const int v = std::max({p[3 * x], p[3 * x + 1], p[3 * x + 2]});
+        if (prev >= 0 && std::abs(v - prev) > options_.targets.edge_step_frac * std::max(v, prev) + 6)
+          ++edge_votes_[static_cast<std::size_t>(x - b.x)];
+        prev = v;
+      }
+    }
+    for (std::size_t k = 2; k + 2 < w; ++k) {
+      const int rows = std::min(col_bottom_[k] - col_top_[k], col_bottom_[k - 1] - col_top_[k - 1]) + 1;
+      if (rows < 8) continue;
+      // A step may straddle two columns: count the better of k and its neighbour.
+      const int votes = edge_votes_[k] + std::max(edge_votes_[k - 1], edge_votes_[k + 1]) / 2;
+      if (votes >= rows * options_.targets.edge_rows_frac && edge_votes_[k] >= edge_votes_[k - 1] &&
+          edge_votes_[k] >= edge_votes_[k + 1] && k - cuts_.back() >= 3)
+        cuts_.push_back(k);
+    }
+  }
+  std::sort(cuts_.begin(), cuts_.end());
+  cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
   cuts_.push_back(w);
   // 2. A part much wider than one target at its floor distance: cut at the
   // deepest notch between two bottom arcs (repeat while parts stay too wide).

@@ -88,6 +88,7 @@ private:
   std::vector<int> col_top_, col_bottom_;
   std::vector<Run> sub_runs_;
   std::vector<std::size_t> cuts_;
+  std::vector<int> edge_votes_;
 };
 
 }  // namespace robocop::vision

@@ -114,7 +114,8 @@ Shape ShapeAnalyser::analyse(const Blob& blob, std::span<const Run> runs, const 
       shape.quad[i] = b;
     }
     shape.max_angle_error_deg = worst;
-    shape.rectangle = worst <= options.angle_tol_deg && shape.solidity >= options.min_solidity;
+    shape.rectangle = worst <= options.angle_tol_deg && shape.solidity >= options.min_solidity &&
+                      shape.solidity <= options.max_solidity;
   }
   return shape;
 }
