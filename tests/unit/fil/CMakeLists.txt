@@ -12,10 +12,11 @@ target_compile_definitions(test_fil PRIVATE
   ROBOCOP_FW_ELF_ATMEGA32="${fw_dir}/robocop_fw_atmega32.elf"
   ROBOCOP_FW_SAMPLE_ELF="${fw_dir}/examples/usart_sample_atmega16.elf")
 add_dependencies(test_fil firmware)
-gtest_discover_tests(test_fil PROPERTIES LABELS fil)
+set(fil_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+gtest_discover_tests(test_fil PROPERTIES LABELS fil ENVIRONMENT "${fil_env}")
 if(TARGET robocop)
   add_test(NAME fil_cli_fw_sim_serial
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_fw_sim.sh $<TARGET_FILE:robocop>
                    ${fw_dir}/examples/usart_sample_atmega16.elf ${fw_dir}/robocop_fw_atmega16.elf)
-  set_tests_properties(fil_cli_fw_sim_serial PROPERTIES LABELS fil TIMEOUT 60)
+  set_tests_properties(fil_cli_fw_sim_serial PROPERTIES LABELS fil TIMEOUT 60 ENVIRONMENT "${fil_env}")
 endif()
