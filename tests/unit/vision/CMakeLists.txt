@@ -7,3 +7,10 @@ endif()
 target_compile_options(test_vision PRIVATE ${ROBOCOP_WARNINGS})
 target_compile_definitions(test_vision PRIVATE ROBOCOP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(test_vision DISCOVERY_TIMEOUT 60)
+
+# The calibration window, driven under Xvfb with xdotool (skipped when they are missing).
+add_test(NAME vision_calibrate_gui
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_gui_test.sh $<TARGET_FILE:robocop>)
+set_tests_properties(vision_calibrate_gui PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+add_test(NAME vision_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:robocop>)
+set_tests_properties(vision_cli PROPERTIES TIMEOUT 60)

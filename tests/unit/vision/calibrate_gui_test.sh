@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The calibration window for real: Xvfb, clicks and keys with xdotool, then
+# check the colours file. Usage: calibrate_gui_test.sh ROBOCOP_BINARY
+# Skips (exit 77) when Xvfb, xdotool or ImageMagick is missing.
+set -euo pipefail
+robocop="$1"
+for tool in Xvfb xdotool convert; do
+  command -v "$tool" > /dev/null || { echo "skip: $tool not installed"; exit 77; }
+done
+work=$(mktemp -d)
+display=":$(( 90 + RANDOM % 100 ))"
+cleanup() {
+  [ -n "${app:-}" ] && kill "$app" 2> /dev/null || true
+  [ -n "${xvfb:-}" ] && kill "$xvfb" 2> /dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+# A dark 200x150 image with a red and a green patch (BGR (20,30,200) and (40,180,30)).
+convert -size 200x150 xc:'rgb(20,20,20)' -fill 'rgb(200,30,20)' -draw 'rectangle 20,20 79,119' \
+  -fill 'rgb(30,180,40)' -draw 'rectangle 120,20 179,119' "$work/img.png"
+Xvfb "$display" -screen 0 800x600x24 -nolisten tcp > "$work/xvfb.log" 2>&1 &
+xvfb=$!
+export DISPLAY="$display"
+for _ in $(seq 50); do xdotool getmouselocation > /dev/null 2>&1 && break; sleep 0.1; done
+QT_QPA_PLATFORM=xcb "$robocop" calibrate "$work/img.png" --out "$work/colours.yaml" > "$work/out.txt" 2>&1 &
+app=$!
+wid=$(xdotool search --sync --name "robocop calibrate" | head -1)
+sleep 1
+eval "$(xdotool getwindowgeometry --shell "$wid")"  # X Y of the window's image origin
+click() { xdotool mousemove $((X + $1)) $((Y + $2)); sleep 0.2; xdotool click 1; sleep 0.3; }
+key() { xdotool key --window "$wid" "$1"; sleep 0.3; }
+click 50 70; key c
+click 150 70; key h
+key s; key q
+for _ in $(seq 50); do kill -0 "$app" 2> /dev/null || break; sleep 0.1; done
+app=""
+cat "$work/out.txt"
+grep -q "assigned criminal at (50,70): B 20.00 G 30.00 R 200.00" "$work/out.txt"
+grep -q "assigned hostage at (150,70): B 40.00 G 180.00 R 30.00" "$work/out.txt"
+grep -q "class: criminal" "$work/colours.yaml"
+grep -q "bgr: \[20, 30, 200\]" "$work/colours.yaml"
+grep -q "bgr: \[40, 180, 30\]" "$work/colours.yaml"
+echo "calibrate window: ok"
