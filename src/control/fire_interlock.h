@@ -1,0 +1,59 @@
+// The fire interlock: the only path from the mission's wish to fire to the
+// trigger. The mission asks; the interlock looks at the newest frame and says
+// yes only if every condition holds, and otherwise names the one that failed.
+//
+// A shot is allowed only when:
+//  1. the frame is fresh (captured within `max_frame_age_s`);
+//  2. the aimed target is classified criminal, with confidence at least
+//     `min_confidence`, and was the aimed criminal in at least
+//     `min_confirmations` consecutive frames (no hostage vote in between);
+//  3. its distance is within [min_range_m, max_range_m] — close enough that
+//     the gun's 3-sigma dispersion cone stays inside the cylinder;
+//  4. the gun's axis (the image column of the robot's heading) falls within
+//     the central `centre_tolerance` of the criminal's box, which is not cut by
+//     the image border;
+//  5. no hostage-coloured pixels at all — a blob of at least
+//     `hostage_min_area` px, whether or not it passed the cylinder test — lie
+//     within `band_factor` criminal box widths of the gun's axis: a hostage in
+//     front, behind, beside or touching the criminal blocks the shot.
+// A tackle is allowed when 1, 2 hold and no hostage blob lies within the band
+// the robot's body sweeps on its way to the criminal.
+#pragma once
+
+#include <span>
+
+#include "vision/blobs.h"
+#include "vision/camera_model.h"
+#include "vision/targets.h"
+
+namespace robocop::control {
+
+struct InterlockParams {
+  double max_frame_age_s = 0.1;
+  double min_confidence = 0.3;
+  int min_confirmations = 4;
+  double min_range_m = 0.30;
+  double max_range_m = 1.8;
+  double centre_tolerance = 0.25;  // fraction of the box width either side of its centre
+  double band_factor = 0.75;       // half-width of the no-hostage band, in criminal box widths
+  int hostage_min_area = 4;        // [px]
+  double robot_width_m = 0.20;
+};
+
+struct InterlockInput {
+  double frame_age_s = 1e9;
+  const vision::Target* aim = nullptr;   // the criminal the mission aims at, in this frame
+  int confirmations = 0;
+  std::span<const vision::Blob> hostage_blobs;  // every hostage-class blob of this frame
+  const vision::CameraModel* camera = nullptr;
+};
+
+struct InterlockVerdict {
+  bool allowed = false;
+  const char* reason = "no request";  // static text: why not (or "clear")
+};
+
+InterlockVerdict check_shot(const InterlockParams& p, const InterlockInput& in);
+InterlockVerdict check_tackle(const InterlockParams& p, const InterlockInput& in);
+
+}  // namespace robocop::control

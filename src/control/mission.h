@@ -1,0 +1,148 @@
+// The robot's brain: room to room along the line in the dark, criminals down,
+// hostages safe — from camera frames, line sensors and its own odometry only.
+//
+// A state machine (docs/mission.md has the diagram):
+//
+//   Start ──line seen──▶ Follow ──every station_spacing_m, away from doors──▶ Settle ─▶ Scan (one full turn)
+//     │                   ▲  │                                                            │
+//     │ no line           │  └─line lost too long─▶ Halted                                ▼
+//     ▼                   │                                                   ┌──────▶ Choose ──none left──▶ Realign ─▶ Follow
+//   Search ─none─▶ Halted │                                                   │          │ nearest confirmed criminal in range
+//                         │                                                   │          ▼
+//                         └──────────────────────── Realign ◀─────────────────┤       TurnTo ─▶ Aim (visual servo, confirm)
+//                                                                              │          │ interlock says clear
+//                                                                              │          ▼
+//                                                                              └─ Verify ◀─ Fire   (or TackleOut ─▶ TackleBack)
+//
+// While following, and during scans, every frame's targets feed a tracker in
+// the odometry frame (target_tracker.h). At a station the robot turns once in
+// place to see the whole room, then engages each confirmed criminal within
+// range: turns to it by odometry, centres it in the image (the gun is fixed
+// along the heading, so the image centre column is the line of fire), asks the
+// fire interlock (fire_interlock.h) — the only code that can set Command::fire
+// — fires, and checks over several frames that the criminal fell (re-fires at
+// most max_shots_per_target times). Then it turns back to the heading it had on
+// the line, and follows on. Stations are never taken within door_clearance_m
+// of travel after a door frame was seen close, so it never turns where its
+// corners could touch a wall.
+//
+// Faults end the run with the wheels stopped and the reason in
+// Command::halt_reason: no line at the start (after a search turn), the line
+// lost for longer than line_lost_timeout_s, camera frames that stop arriving
+// (older than frame_timeout_s) or freeze (frozen_frames identical frames).
+// It never fires without a fresh, confirmed, interlock-cleared frame.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "control/controller.h"
+#include "control/fire_interlock.h"
+#include "control/line_following.h"
+#include "control/odometry.h"
+#include "control/target_tracker.h"
+#include "vision/perception.h"
+
+namespace robocop::control {
+
+struct MissionParams {
+  double cruise_duty = 0.70;          // line following, ~0.29 m/s with the default robot
+  double turn_duty = 0.45;            // follower's full turn
+  double scan_duty = 0.50;            // in-place turn while scanning (~2.6 rad/s)
+  double aim_gain = 2.5;              // duty per radian of bearing error
+  double station_spacing_m = 0.6;     // travel between scan stations
+  double first_station_m = 0.8;       // travel before the first one
+  double door_clearance_m = 0.60;     // no station until this far past a close door sighting
+  double door_near_m = 0.7;           // a door frame closer than this is "close"
+  double engage_range_m = 1.9;        // tracks farther than this are left for later stations
+  int max_shots_per_target = 3;
+  double verify_wait_s = 0.65;        // after a shot, before looking (cooldown is 0.5 s)
+  int verify_frames = 4;
+  double aim_timeout_s = 4.0;
+  double frame_timeout_s = 0.5;
+  int frozen_frames = 8;
+  double line_lost_timeout_s = 3.0;
+  double coast_m = 0.35;              // straight on when the line ends, before searching
+  double search_timeout_s = 7.0;
+  bool tackle = false;                // knock criminals over instead of shooting
+  double tackle_duty = 0.85;          // ~0.36 m/s, above the tackle speed
+};
+
+class MissionController final : public Controller {
+public:
+  MissionController(const vision::ColourSet& colours, const vision::CameraModel& camera,
+                    const sim::RobotParams& robot, std::unique_ptr<LineFollower> follower,
+                    MissionParams params = {}, InterlockParams interlock = {});
+
+  Command step(const Observation& obs) override;
+  std::string name() const override { return "mission"; }
+
+  enum class State { Start, Search, Follow, Settle, Scan, Choose, TurnTo, Aim, Verify, TackleOut, TackleBack, Realign, Halted };
+  static const char* state_name(State s);
+
+  State state() const { return state_; }
+  const TargetTracker& tracker() const { return tracker_; }
+  const Odometry& odometry() const { return odometry_; }
+  int shots_requested() const { return shots_; }
+  int shots_refused() const { return refused_; }
+  const char* last_interlock_reason() const { return last_reason_; }
+  // How often the interlock refused, by reason.
+  const std::map<std::string, int>& refusals() const { return refusals_; }
+  // Every state change, for tests and logs: (time, new state).
+  const std::vector<std::pair<double, State>>& transitions() const { return transitions_; }
+
+private:
+  Command drive(double left, double right) const;
+  Command halt(const std::string& why);
+  void enter(State s);
+  bool check_frames(const Observation& obs, std::string& fault);
+  void perceive(const Observation& obs);
+  Command follow_line(const Observation& obs);
+  Command turn_towards(double heading_rad, double tolerance_rad, bool& done) const;
+  const vision::Target* find_aimed(int track) const;
+  int choose_track() const;
+
+  vision::Perception perception_;
+  vision::CameraModel camera_;
+  sim::RobotParams robot_;
+  std::unique_ptr<LineFollower> follower_;
+  MissionParams p_;
+  InterlockParams interlock_;
+  Odometry odometry_;
+  TargetTracker tracker_;
+
+  State state_ = State::Start;
+  double now_s_ = 0.0, state_since_s_ = 0.0;
+  std::vector<std::pair<double, State>> transitions_;
+  cv::Mat line_mask_;
+  bool new_perception_ = false;
+  double frame_time_s_ = -1.0;
+  std::uint64_t last_hash_ = 0;
+  int same_hash_ = 0;
+  bool have_frame_ = false;
+  double line_lost_since_s_ = -1.0;
+  double coast_from_m_ = 0.0;
+  double last_station_m_ = 0.0;
+  double last_door_near_m_ = -1e9;
+  double station_heading_ = 0.0;
+  double station_time_s_ = 0.0;
+  double scan_turned_ = 0.0, scan_last_heading_ = 0.0;
+  std::vector<int> tried_here_;        // tracks engaged at this station
+  int track_ = -1;                     // track being engaged
+  int confirmations_ = 0;
+  int lost_frames_ = 0;
+  int verify_seen_ = 0, verify_absent_ = 0;
+  double tackle_start_m_ = 0.0, tackle_length_m_ = 0.0;
+  double search_turned_ = 0.0;
+  int shots_ = 0, refused_ = 0;
+  const char* last_reason_ = "";
+  std::map<std::string, int> refusals_;
+  std::string halt_reason_;
+};
+
+}  // namespace robocop::control

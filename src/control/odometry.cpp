@@ -1,0 +1,24 @@
+#include "control/odometry.h"
+
+#include <cmath>
+
+namespace robocop::control {
+
+void Odometry::advance(double time_s, double duty_left, double duty_right) {
+  if (!started_) {
+    started_ = true;
+    time_s_ = time_s;
+    return;
+  }
+  const double dt = time_s - time_s_;
+  time_s_ = time_s;
+  if (!(dt > 0)) return;
+  const sim::Pose before = pose_;
+  pose_ = sim::step_diff_drive(robot_, pose_, wheels_, duty_left, duty_right, dt, nullptr);
+  distance_m_ += std::hypot(pose_.x_m - before.x_m, pose_.y_m - before.y_m);
+}
+
+double Odometry::speed_mps() const { return sim::body_velocity(robot_, wheels_).v_mps; }
+double Odometry::turn_rate_radps() const { return sim::body_velocity(robot_, wheels_).omega_radps; }
+
+}  // namespace robocop::control

@@ -1,0 +1,41 @@
+#include "control/target_tracker.h"
+
+#include <cmath>
+#include <limits>
+
+namespace robocop::control {
+
+Vec2 TargetTracker::world_point(const sim::Pose& pose, double bearing_rad, double distance_m) const {
+  const Vec2 cam = Vec2{pose.x_m, pose.y_m} + unit(pose.theta_rad) * params_.camera_forward_m;
+  return cam + unit(pose.theta_rad + bearing_rad) * distance_m;
+}
+
+void TargetTracker::observe(const sim::Pose& pose, std::span<const vision::Target> targets, double time_s) {
+  for (const vision::Target& t : targets) {
+    if (t.distance_m <= 0.0 || t.distance_m > params_.max_distance_m) continue;
+    const Vec2 p = world_point(pose, t.bearing_rad, t.distance_m);
+    Track* best = nullptr;
+    double best_d = params_.associate_m;
+    for (Track& tr : tracks_) {
+      const double d = norm(tr.position_m - p);
+      if (d < best_d) {
+        best_d = d;
+        best = &tr;
+      }
+    }
+    if (!best) {
+      tracks_.push_back({});
+      best = &tracks_.back();
+      best->position_m = p;
+    } else {
+      const double w = 1.0 / (best->views + 1);
+      best->position_m = best->position_m * (1.0 - w) + p * w;
+    }
+    ++best->views;
+    if (t.kind == vision::ColourClass::Hostage) ++best->hostage_votes;
+    else ++best->criminal_votes;
+    best->last_seen_s = time_s;
+  }
+}
+
+}  // namespace robocop::control

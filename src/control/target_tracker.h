@@ -1,0 +1,62 @@
+// Targets remembered in the odometry frame, across frames and turns.
+//
+// Each camera detection (kind, bearing, distance to the axis) becomes a floor
+// point: camera position + distance along (heading + bearing). A detection
+// joins the nearest track within `associate_m` (else starts a new one); a
+// track counts its criminal and hostage votes and the frames it was seen in.
+// The mission marks tracks neutralised (fell) or abandoned.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "common/vec2.h"
+#include "sim/arena_geometry.h"
+#include "vision/targets.h"
+
+namespace robocop::control {
+
+struct Track {
+  Vec2 position_m;            // odometry frame, running mean
+  int criminal_votes = 0;
+  int hostage_votes = 0;
+  int views = 0;
+  double last_seen_s = 0.0;
+  bool neutralised = false;
+  bool abandoned = false;     // could not be engaged safely (for now)
+  int shots = 0;
+  bool is_hostage() const { return hostage_votes > criminal_votes; }
+};
+
+struct TrackerParams {
+  double associate_m = 0.15;
+  int min_views = 3;
+  int criminal_ratio = 8;
+  double max_distance_m = 2.6;   // ignore detections farther than this (distance is unreliable)
+  double camera_forward_m = 0.08;
+};
+
+class TargetTracker {
+public:
+  explicit TargetTracker(TrackerParams params = {}) : params_(params) {}
+
+  // Adds one frame's detections seen from `pose` (odometry) at `time_s`.
+  void observe(const sim::Pose& pose, std::span<const vision::Target> targets, double time_s);
+
+  // Confirmed criminal: seen as one at least min_views times and at least
+  // `criminal_ratio` times as often as a hostage. (Safety does not rest on
+  // this: the interlock checks every frame for hostage pixels near the line
+  // of fire, and the aimed target must be a criminal in consecutive frames.)
+  bool confirmed_criminal(const Track& t) const {
+    return t.criminal_votes >= params_.min_views && t.criminal_votes >= params_.criminal_ratio * t.hostage_votes;
+  }
+  std::vector<Track>& tracks() { return tracks_; }
+  const std::vector<Track>& tracks() const { return tracks_; }
+  Vec2 world_point(const sim::Pose& pose, double bearing_rad, double distance_m) const;
+
+private:
+  TrackerParams params_;
+  std::vector<Track> tracks_;
+};
+
+}  // namespace robocop::control
