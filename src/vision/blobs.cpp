@@ -35,17 +35,34 @@ void Segmenter::add_row_runs(const std::uint8_t* row, int y) {
   const int w = width_;
   int x = 0;
   while (x < w) {
-    // Skip zero bytes eight at a time.
+    // Skip zero bytes eight at a time; the first non-zero byte of a word is
+    // its lowest set byte (little-endian load).
     while (x + 8 <= w) {
       std::uint64_t word;
       std::memcpy(&word, row + x, 8);
-      if (word != 0) break;
+      if (word != 0) {
+        x += static_cast<int>(static_cast<unsigned>(__builtin_ctzll(word)) >> 3);
+        break;
+      }
       x += 8;
     }
     while (x < w && row[x] == 0) ++x;
     if (x >= w) break;
     const std::uint8_t bit = row[x];
     const int x0 = x;
+    // Extend the run eight bytes at a time while the word is all `bit`.
+    const std::uint64_t pattern = 0x0101010101010101ull * bit;
+    ++x;
+    while (x + 8 <= w) {
+      std::uint64_t word;
+      std::memcpy(&word, row + x, 8);
+      const std::uint64_t diff = word ^ pattern;
+      if (diff != 0) {
+        x += static_cast<int>(static_cast<unsigned>(__builtin_ctzll(diff)) >> 3);
+        break;
+      }
+      x += 8;
+    }
     while (x < w && row[x] == bit) ++x;
     const auto idx = static_cast<std::int32_t>(runs_.size());
     runs_.push_back(Run{y, x0, x, bit});
@@ -206,8 +223,11 @@ void Segmenter::process(const cv::Mat& bgr, const ColourLut& lut, const SegmentO
   options_open_ = false;
   for (int y = 0; y < height_; ++y) {
     std::uint8_t* row = classes_.ptr<std::uint8_t>(y);
-    lut.classify_row(bgr.ptr<std::uint8_t>(y), row, width_);
-    add_row_runs(row, y);
+    if (lut.classify_row(bgr.ptr<std::uint8_t>(y), row, width_)) {
+      add_row_runs(row, y);
+    } else {
+      prev_begin_ = prev_end_ = static_cast<int>(runs_.size());  // an empty row joins nothing
+    }
   }
   finish(options);
 }

@@ -32,9 +32,14 @@ void ColourLut::build(const ColourSet& set) {
   avx2_ = cpu_has_avx2();
 }
 
-void ColourLut::classify_row_scalar(const std::uint8_t* bgr, std::uint8_t* out, int n) const {
+bool ColourLut::classify_row_scalar(const std::uint8_t* bgr, std::uint8_t* out, int n) const {
   const std::uint8_t* t = table_.data();
-  for (int i = 0; i < n; ++i, bgr += 3) out[i] = t[index(bgr[0], bgr[1], bgr[2])];
+  std::uint8_t any = 0;
+  for (int i = 0; i < n; ++i, bgr += 3) {
+    out[i] = t[index(bgr[0], bgr[1], bgr[2])];
+    any |= out[i];
+  }
+  return any != 0;
 }
 
 #if ROBOCOP_VISION_X86
@@ -42,7 +47,7 @@ namespace {
 
 // Classifies n pixels, n a multiple of 32; reads 4 bytes past the last pixel's
 // first byte within each 8-pixel group only inside the 96-byte block.
-__attribute__((target("avx2"))) void classify_avx2(const std::uint8_t* table, int dark_below,
+__attribute__((target("avx2"))) bool classify_avx2(const std::uint8_t* table, int dark_below,
                                                    const std::uint8_t* bgr, std::uint8_t* out, int n,
                                                    int n_total_bytes) {
   const __m256i dark = _mm256_set1_epi8(static_cast<char>(std::min(dark_below, 255)));
@@ -57,6 +62,7 @@ __attribute__((target("avx2"))) void classify_avx2(const std::uint8_t* table, in
   const __m256i low_bytes = _mm256_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
                                              0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1);
   const __m256i gather_pack = _mm256_setr_epi32(0, 4, 1, 1, 1, 1, 1, 1);
+  __m256i any = _mm256_setzero_si256();
   for (int i = 0; i < n; i += 32) {
     const std::uint8_t* p = bgr + 3 * i;
     const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
@@ -86,23 +92,26 @@ __attribute__((target("avx2"))) void classify_avx2(const std::uint8_t* table, in
       const __m256i got = _mm256_i32gather_epi32(reinterpret_cast<const int*>(table), idx, 1);
       const __m256i packed = _mm256_permutevar8x32_epi32(_mm256_shuffle_epi8(got, low_bytes), gather_pack);
       _mm_storel_epi64(reinterpret_cast<__m128i*>(out + i + 8 * k), _mm256_castsi256_si128(packed));
+      any = _mm256_or_si256(any, got);
     }
   }
+  return !_mm256_testz_si256(any, _mm256_set1_epi32(0xFF));
 }
 
 }  // namespace
 #endif
 
-void ColourLut::classify_row(const std::uint8_t* bgr, std::uint8_t* out, int n) const {
+bool ColourLut::classify_row(const std::uint8_t* bgr, std::uint8_t* out, int n) const {
 #if ROBOCOP_VISION_X86
   if (avx2_) {
     const int body = n & ~31;
-    if (body > 0) classify_avx2(table_.data(), dark_below_, bgr, out, body, 3 * n);
-    if (body < n) classify_row_scalar(bgr + 3 * body, out + body, n - body);
-    return;
+    bool any = false;
+    if (body > 0) any = classify_avx2(table_.data(), dark_below_, bgr, out, body, 3 * n);
+    if (body < n) any = classify_row_scalar(bgr + 3 * body, out + body, n - body) || any;
+    return any;
   }
 #endif
-  classify_row_scalar(bgr, out, n);
+  return classify_row_scalar(bgr, out, n);
 }
 
 void ColourLut::classify_image(const cv::Mat& bgr, cv::Mat& out) const {

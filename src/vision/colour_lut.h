@@ -40,9 +40,10 @@ public:
 
   std::uint8_t lookup(int b, int g, int r) const { return table_[static_cast<std::size_t>(index(b, g, r))]; }
 
-  // Classifies n packed BGR pixels into n class bytes.
-  void classify_row(const std::uint8_t* bgr, std::uint8_t* out, int n) const;
-  void classify_row_scalar(const std::uint8_t* bgr, std::uint8_t* out, int n) const;
+  // Classifies n packed BGR pixels into n class bytes; returns whether any
+  // pixel got a class (so callers can skip empty rows).
+  bool classify_row(const std::uint8_t* bgr, std::uint8_t* out, int n) const;
+  bool classify_row_scalar(const std::uint8_t* bgr, std::uint8_t* out, int n) const;
 
   // Whole image (CV_8UC3) into `out` (CV_8UC1, reallocated only on size change).
   void classify_image(const cv::Mat& bgr, cv::Mat& out) const;

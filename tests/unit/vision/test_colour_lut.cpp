@@ -1,5 +1,6 @@
 // The lookup table against the model's reference definition, and the AVX2
 // row classifier against the scalar loop.
+#include <algorithm>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -38,9 +39,12 @@ TEST(ColourLut, VectorRowEqualsScalarRowOnAllColours) {
       row[static_cast<std::size_t>(3 * lo + 2)] = static_cast<std::uint8_t>(c >> 16);
     }
     const int n = 4096 - (hi % 37);
-    lut.classify_row(row.data(), a.data(), n);
-    lut.classify_row_scalar(row.data(), b.data(), n);
+    const bool any_vec = lut.classify_row(row.data(), a.data(), n);
+    const bool any_scalar = lut.classify_row_scalar(row.data(), b.data(), n);
     ASSERT_EQ(0, std::memcmp(a.data(), b.data(), static_cast<std::size_t>(n))) << "block " << hi;
+    const bool any = std::any_of(b.begin(), b.begin() + n, [](std::uint8_t v) { return v != 0; });
+    ASSERT_EQ(any_vec, any);
+    ASSERT_EQ(any_scalar, any);
   }
 }
 

@@ -1,0 +1,128 @@
+// Full perception of a frame (classify, blobs, shapes, targets) beside the
+// OpenCV chain a tutorial reader would write (BGR→HSV, inRange for split-hue
+// red and for green, 3×3 opening, connectedComponentsWithStats, findContours),
+// on the same rendered frames of the dark arena at three sizes. Each benchmark
+// checks its result: both pipelines must see at least one target blob.
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "common/rng.h"
+#include "sim/arena_generator.h"
+#include "sim/camera_renderer.h"
+#include "sim/world.h"
+#include "vision/perception.h"
+
+using namespace robocop;
+
+namespace {
+
+struct Frames {
+  std::vector<cv::Mat> bgr;
+  vision::CameraModel camera;
+};
+
+// Eight frames of generated dark arenas (ambient 0.1, distractors on) with a
+// target in view, rendered at w×h.
+const Frames& frames(int w, int h) {
+  static std::vector<std::pair<int, Frames>> cache;
+  for (auto& [key, f] : cache)
+    if (key == w) return f;
+  Frames f;
+  std::uint64_t seed = 11;
+  while (f.bgr.size() < 8) {
+    sim::GeneratorOptions go;
+    go.ambient = 0.1;
+    sim::Arena arena = sim::generate_arena(seed++, go);
+    sim::World world(arena);
+    sim::CameraParams cam = arena.camera;
+    cam.width_px = w;
+    cam.height_px = h;
+    sim::CameraRenderer renderer(world, cam);
+    std::vector<sim::TargetInstance> targets;
+    for (const auto& t : world.targets()) targets.push_back({t.target.position_m, t.target.kind, false});
+    Rng rng(seed);
+    const auto& pts = world.line().points;
+    for (int tries = 0; tries < 40 && f.bgr.size() < 8; ++tries) {
+      const int i = rng.uniform_int(0, static_cast<int>(pts.size()) - 2);
+      const Vec2 p = pts[static_cast<std::size_t>(i)], q = pts[static_cast<std::size_t>(i + 1)];
+      cv::Mat bgr, labels;
+      renderer.render(sim::Pose{p.x, p.y, std::atan2(q.y - p.y, q.x - p.x) + rng.uniform(-0.6, 0.6)}, targets, rng,
+                      bgr, &labels);
+      if (cv::countNonZero(labels) > w * h / 100) f.bgr.push_back(bgr);
+    }
+    f.camera.width_px = w;
+    f.camera.height_px = h;
+    f.camera.hfov_deg = cam.hfov_deg;
+    f.camera.height_m = cam.height_m;
+    f.camera.tilt_deg = cam.tilt_deg;
+  }
+  cache.emplace_back(w, std::move(f));
+  return cache.back().second;
+}
+
+void BM_Perception(benchmark::State& state, int w, int h) {
+  const Frames& f = frames(w, h);
+  vision::PerceptionOptions po;
+  po.targets.min_area = std::max(1, static_cast<int>(60.0 * w * h / (640.0 * 480.0)));
+  vision::Perception perception(vision::default_colours(), f.camera, po);
+  std::size_t i = 0, blobs = 0;
+  for (auto _ : state) {
+    const auto t = perception.process(f.bgr[i++ % f.bgr.size()]);
+    benchmark::DoNotOptimize(t.data());
+    blobs += perception.blobs_of(vision::ColourClass::Criminal).size() +
+             perception.blobs_of(vision::ColourClass::Hostage).size();
+  }
+  if (blobs == 0) state.SkipWithError("perception found no target blobs");
+  state.SetItemsProcessed(state.iterations());
+  state.counters["px_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()) * w * h, benchmark::Counter::kIsRate);
+}
+
+void BM_OpenCVChain(benchmark::State& state, int w, int h) {
+  const Frames& f = frames(w, h);
+  cv::setNumThreads(1);
+  cv::Mat hsv, red1, red2, red, green, kernel = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  cv::Mat labels, stats, centroids;
+  std::vector<std::vector<cv::Point>> contours;
+  std::size_t i = 0, blobs = 0;
+  for (auto _ : state) {
+    const cv::Mat& bgr = f.bgr[i++ % f.bgr.size()];
+    cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+    cv::inRange(hsv, cv::Scalar(0, 120, 30), cv::Scalar(10, 255, 255), red1);
+    cv::inRange(hsv, cv::Scalar(170, 120, 30), cv::Scalar(180, 255, 255), red2);
+    cv::bitwise_or(red1, red2, red);
+    cv::inRange(hsv, cv::Scalar(45, 120, 30), cv::Scalar(75, 255, 255), green);
+    for (cv::Mat* m : {&red, &green}) {
+      cv::morphologyEx(*m, *m, cv::MORPH_OPEN, kernel);
+      const int n = cv::connectedComponentsWithStats(*m, labels, stats, centroids, 8, CV_32S);
+      cv::findContours(*m, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+      blobs += static_cast<std::size_t>(n - 1);
+      benchmark::DoNotOptimize(contours.data());
+    }
+  }
+  if (blobs == 0) state.SkipWithError("the OpenCV chain found no target blobs");
+  state.SetItemsProcessed(state.iterations());
+  state.counters["px_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()) * w * h, benchmark::Counter::kIsRate);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (const auto& [w, h] : {std::pair{320, 240}, std::pair{640, 480}, std::pair{1280, 960}}) {
+    const std::string size = std::to_string(w) + "x" + std::to_string(h);
+    benchmark::RegisterBenchmark(("BM_Perception/" + size).c_str(), BM_Perception, w, h);
+    benchmark::RegisterBenchmark(("BM_OpenCVChain/" + size).c_str(), BM_OpenCVChain, w, h);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
