@@ -70,7 +70,7 @@ std::optional<FloorLineFit> fit_floor_line(const cv::Mat& mask, const FitLinePar
     double ref = 0.0, allow = std::numeric_limits<double>::infinity();
     if (started) {
       ref = last.y_m;
-      allow = p.max_jump_m + std::abs(x_fwd - last.x_m);
+      allow = p.max_jump_m + p.max_slope * std::abs(x_fwd - last.x_m);
     } else if (previous) {
       ref = previous->a_m + previous->b * x_fwd;
     }
@@ -89,13 +89,16 @@ std::optional<FloorLineFit> fit_floor_line(const cv::Mat& mask, const FitLinePar
         best_y = lateral;
       }
     }
-    if (best_err <= allow) {
+    if (std::isfinite(best_err) && best_err <= allow) {
       last = {x_fwd, best_y};
       points.push_back(last);
       started = true;
       misses = 0;
     } else if (started && ++misses >= 3) {
-      break;
+      if (static_cast<int>(points.size()) >= p.min_points) break;
+      points.clear();  // a short track (a speck, a fragment): start again higher up
+      started = false;
+      misses = 0;
     }
   }
   FloorLineFit f;
@@ -127,6 +130,10 @@ FitLineFollower::FitLineFollower(const FitLineParams& p)
 }
 
 Steer FitLineFollower::update(const LineInput& in) {
+  if (!have_start_) {
+    start_s_ = in.time_s;
+    have_start_ = true;
+  }
   if (in.line_mask) {
     const double dt = have_frame_ ? in.time_s - last_frame_s_ : 0.0;
     last_frame_s_ = in.time_s;
@@ -151,11 +158,12 @@ Steer FitLineFollower::update(const LineInput& in) {
       return s;
     }
   }
-  if (!ever_seen_ || in.time_s - last_seen_s_ <= p_.hold_s) return last_steer_;
-  // Lost for longer than hold_s: search by turning toward the last turn's side.
+  const double since = in.time_s - (ever_seen_ ? last_seen_s_ : start_s_);
+  if (since <= p_.hold_s) return last_steer_;
+  // Lost for longer than hold_s: back up, turning toward the last turn's side.
   Steer s;
   s.line_seen = false;
-  s.forward = 0.0;
+  s.forward = -p_.lost_reverse;
   s.turn = (last_steer_.turn >= 0.0 ? 1.0 : -1.0) * p_.search_turn;
   s.error = last_steer_.error;
   fit_.reset();
@@ -172,6 +180,8 @@ void FitLineFollower::reset() {
   last_steer_ = Steer{};
   have_frame_ = false;
   ever_seen_ = false;
+  have_start_ = false;
+  start_s_ = 0.0;
   last_frame_s_ = last_seen_s_ = 0.0;
 }
 

@@ -12,17 +12,22 @@
 // Tracking: in each row the runs of at least min_run_px white pixels are
 // candidates; the bottom-most row takes the run nearest where the previous
 // fit predicts the line (the centreline at first), each next row the run
-// nearest the previous row's point, if within max_jump_m (+ the forward step,
-// a 45° allowance); three missed rows in a row end the track (a second line,
-// a door frame or noise is never joined).
+// nearest the previous row's point, if within max_jump_m + max_slope · (the
+// forward step) (max_slope 2.5: lines up to 68° off the robot's heading);
+// three missed rows in a row end the track (a second line, a door frame or
+// noise is never joined) — or, when it is shorter than min_points, discard it
+// and start again higher up (a speck of noise near the bottom).
 // Fit: least squares L = a + b·X over the tracked points within fit_span_m of
 // the nearest one (the near portion of a curve), then again without the points
 // whose residual exceeds outlier_m. Offset = a + b·lookahead_m, heading = atan(b).
 //
 // Steer: turn = PID(offset) + PID(heading) (both + = left), forward =
 // max(min_forward, 1 − |heading| / slow_heading_rad). Line lost (fewer than
-// min_points): the last Steer is kept for hold_s, then line_seen = false with
-// the robot turning in place toward the side it last turned to.
+// min_points): the last Steer is kept for hold_s, then line_seen = false and
+// the robot backs up at lost_reverse (bringing the line back into the camera's
+// view, whose near edge is ~0.27 m ahead of the axle), turning at search_turn
+// toward the side it last turned to. Never seen since reset counts as lost
+// from the first update on.
 // Guarantees: after the first mask of a given size update() performs no heap
 // allocation (the point buffer is reserved for one point per row); the fit is
 // a pure function of the mask, the parameters and the previous prediction.
@@ -49,12 +54,13 @@ struct FitLineParams {
   vision::CameraModel camera;        // of the mask's image
   double camera_forward_m = 0.08;    // camera ahead of the axle
   double max_distance_m = 0.9;       // from the camera, along the floor
-  int row_step = 2;
+  int row_step = 1;
   int min_run_px = 3;
   double max_jump_m = 0.04;
+  double max_slope = 2.5;
   double fit_span_m = 0.30;
   double outlier_m = 0.02;
-  int min_points = 6;
+  int min_points = 5;
   double lookahead_m = 0.35;         // from the axle
   PidGains offset_pid{.kp = 4.0, .ki = 0.0, .kd = 0.15, .integral_limit = 0.1, .output_limit = 1.0,
                       .derivative_tau_s = 0.05};
@@ -63,7 +69,8 @@ struct FitLineParams {
   double slow_heading_rad = 0.9;
   double min_forward = 0.35;
   double hold_s = 0.4;
-  double search_turn = 0.5;
+  double search_turn = 0.3;
+  double lost_reverse = 0.4;
 };
 
 struct FloorLineFit {
@@ -105,6 +112,8 @@ private:
   double last_seen_s_ = 0.0;
   bool have_frame_ = false;
   bool ever_seen_ = false;
+  double start_s_ = 0.0;     // first update since reset (never seen: lost after hold_s)
+  bool have_start_ = false;
 };
 
 }  // namespace robocop::control
