@@ -25,7 +25,8 @@ struct SimArgs {
   int frame_every = 15;
   bool video = false;
   bool json = false;
-  std::string controller = "oracle";
+  std::string controller = "mission";
+  ControllerSettings settings;
 };
 
 std::string controllers_help() {
@@ -56,7 +57,7 @@ int run_sim(const SimArgs& a) {
   options.seed = a.noise_seed ? *a.noise_seed : arena.seed + 1;
   options.render = info.needs_camera || !a.record_dir.empty();
   sim::Simulation simulation(arena, options);
-  auto controller = make_controller(a.controller, simulation);
+  auto controller = make_controller(a.controller, simulation, a.settings);
   sim::DirectActuation actuation;
 
   std::unique_ptr<sim::RunRecorder> recorder;
@@ -77,6 +78,11 @@ int run_sim(const SimArgs& a) {
     auto j = sim::result_to_json(result);
     j["arena"] = arena_desc;
     j["controller"] = a.controller;
+    if (a.controller == "mission") {
+      j["line"] = a.settings.line;
+      j["model"] = a.settings.model;
+      j["tackle"] = a.settings.tackle;
+    }
     if (!a.record_dir.empty()) j["record_dir"] = a.record_dir;
     std::printf("%s\n", j.dump().c_str());
   } else {
@@ -123,6 +129,13 @@ void add_sim_command(CLI::App& root, int& exit_code) {
   cmd->add_flag("--video", args->video, "With --record: also write every camera frame to frames.avi (MJPG)");
   cmd->add_flag("--json", args->json, "Print the result as one JSON object");
   cmd->add_option("--controller", args->controller, controllers_help())->capture_default_str();
+  cmd->add_option("--line", args->settings.line,
+                  "Mission's line follower: camera (line fitted on the floor, PID), tutorial (the tutorial's "
+                  "4-group algorithm), sensors (the five LED-LDRs, PID)")
+      ->check(CLI::IsMember({"camera", "tutorial", "sensors"}))->capture_default_str();
+  cmd->add_option("--model", args->settings.model, "Mission's colour model: chroma, or tutorial (BGR +- 10 box)")
+      ->check(CLI::IsMember({"chroma", "tutorial"}))->capture_default_str();
+  cmd->add_flag("--tackle", args->settings.tackle, "Mission knocks criminals over instead of shooting");
   cmd->callback([args, &exit_code] { exit_code = run_sim(*args); });
 }
 

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "control/controller.h"
+#include "control/line_following.h"
+#include "vision/camera_model.h"
 #include "sim/simulation.h"
 
 namespace robocop::cli {
@@ -30,5 +32,10 @@ std::unique_ptr<control::Controller> make_controller(const std::string& name, co
                                                      const ControllerSettings& settings = {});
 
 const ControllerInfo& controller_info(const std::string& name);
+
+// The pieces the mission is built from, for tests and other commands.
+vision::CameraModel camera_model_of(const sim::Arena& arena);
+std::unique_ptr<control::LineFollower> make_line_follower(const std::string& line, const sim::Arena& arena);
+std::unique_ptr<control::Controller> make_mission(const sim::Arena& arena, const ControllerSettings& settings);
 
 }  // namespace robocop::cli
