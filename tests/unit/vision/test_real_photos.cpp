@@ -1,0 +1,56 @@
+// Detection on a real photograph: OpenCV's smarties.png (tests/data/README.md),
+// calibrated the tutorial's way by one click on a red and one on a green
+// sweet, with positions checked by hand in the image.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "vision/calibration.h"
+#include "vision/image_io.h"
+#include "vision/perception.h"
+
+using namespace robocop::vision;
+
+TEST(RealPhotos, SmartiesRedAndGreenAfterTwoClicks) {
+  const cv::Mat img = load_bgr_image(std::string(ROBOCOP_TEST_DATA) + "/smarties.png");
+  ASSERT_EQ(img.cols, 413);
+  ASSERT_EQ(img.rows, 356);
+  ColourSet set;
+  set.model = ModelKind::Chroma;
+  add_sample(set, ColourClass::Criminal, sample_at(img, 33, 228, 4, SampleStat::Mean), false);
+  add_sample(set, ColourClass::Hostage, sample_at(img, 268, 117, 4, SampleStat::Mean), false);
+  CameraModel cam;
+  cam.width_px = img.cols;
+  cam.height_px = img.rows;
+  PerceptionOptions po;
+  po.targets.filter = ShapeFilter::Any;  // sweets are not cylinders
+  po.targets.min_area = 1000;            // whole sweets (about 1700-2000 px each)
+  Perception perception(set, cam, po);
+  const auto found = perception.process(img);
+  // Centres read off the image by hand: four red sweets, two whole green ones
+  // (the third, cut by the bottom border, is under 1000 px); the blue, brown
+  // and orange ones must not appear.
+  const struct { ColourClass kind; double x, y; } want[] = {
+      {ColourClass::Criminal, 32, 230}, {ColourClass::Criminal, 98, 261}, {ColourClass::Criminal, 218, 306},
+      {ColourClass::Hostage, 269, 117}, {ColourClass::Criminal, 285, 214}, {ColourClass::Hostage, 387, 170}};
+  ASSERT_EQ(found.size(), std::size(want));
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    EXPECT_EQ(found[i].kind, want[i].kind) << i;
+    EXPECT_NEAR(found[i].cx, want[i].x, 5.0) << i;
+    EXPECT_NEAR(found[i].cy, want[i].y, 5.0) << i;
+  }
+  // The tutorial's BGR ± 10 box from the same clicks: the shaded and
+  // highlighted parts of each sweet fall outside it, so it finds far less of
+  // each sweet than the chroma model does.
+  ColourSet box = set;
+  box.model = ModelKind::Tutorial;
+  box.tolerance = 10.0;
+  Perception tutorial(box, cam, po);
+  tutorial.process(img);
+  int chroma_px = 0, box_px = 0;
+  for (const auto& b : perception.blobs_of(ColourClass::Criminal)) chroma_px += b.area;
+  for (const auto& b : tutorial.blobs_of(ColourClass::Criminal)) box_px += b.area;
+  EXPECT_LT(box_px, chroma_px);
+  RecordProperty("criminal_px_chroma", chroma_px);
+  RecordProperty("criminal_px_tutorial", box_px);
+}
