@@ -1,0 +1,209 @@
+#include "eval/sweep_report.h"
+
+#include "common/errors.h"
+
+namespace robocop::eval {
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+using json = nlohmann::json;
+
+ojson aggregate_fields(const Aggregate& a) {
+  ojson j;
+  j["runs"] = a.runs;
+  j["finished"] = a.finished;
+  j["criminals_total"] = a.criminals_total;
+  j["criminals_neutralised"] = a.criminals_neutralised;
+  j["hostages_total"] = a.hostages_total;
+  j["hostages_harmed"] = a.hostages_harmed;
+  j["shots_fired"] = a.shots_fired;
+  j["collisions"] = a.collisions;
+  j["score_total"] = a.score_total;
+  j["median_sim_time_s"] = a.median_sim_time_s ? ojson(*a.median_sim_time_s) : ojson(nullptr);
+  j["p90_sim_time_s"] = a.p90_sim_time_s ? ojson(*a.p90_sim_time_s) : ojson(nullptr);
+  j["end_reasons"] = ojson::object();
+  for (const auto& [reason, n] : a.end_reasons) j["end_reasons"][reason] = n;
+  return j;
+}
+
+ojson row_to_json(const RunRow& r) {
+  ojson j;
+  j["index"] = r.index;
+  j["arena_seed"] = r.arena_seed;
+  j["noise_seed"] = r.noise_seed;
+  j["darkness"] = r.darkness;
+  j["finished"] = r.finished;
+  j["criminals_total"] = r.criminals_total;
+  j["criminals_neutralised"] = r.criminals_neutralised;
+  j["hostages_total"] = r.hostages_total;
+  j["hostages_harmed"] = r.hostages_harmed;
+  j["shots_fired"] = r.shots_fired;
+  j["collisions"] = r.collisions;
+  j["rooms_completed"] = r.rooms_completed;
+  j["rooms_total"] = r.rooms_total;
+  j["score"] = r.score;
+  j["sim_time_s"] = r.sim_time_s;
+  j["end_reason"] = r.end_reason;
+  return j;
+}
+
+// Field readers: each names source and path in its error.
+class Reader {
+public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw InputError(source_ + ": " + path + ": " + what);
+  }
+  const json& field(const json& obj, const std::string& path, const char* key) const {
+    if (!obj.is_object()) fail(path, "expected an object");
+    const auto it = obj.find(key);
+    if (it == obj.end()) fail(path.empty() ? key : path + "." + key, "missing");
+    return *it;
+  }
+  static std::string join(const std::string& path, const char* key) { return path.empty() ? key : path + "." + key; }
+
+  std::string str(const json& obj, const std::string& path, const char* key) const {
+    const json& v = field(obj, path, key);
+    if (!v.is_string()) fail(join(path, key), "expected a string");
+    return v.get<std::string>();
+  }
+  bool boolean(const json& obj, const std::string& path, const char* key) const {
+    const json& v = field(obj, path, key);
+    if (!v.is_boolean()) fail(join(path, key), "expected true or false");
+    return v.get<bool>();
+  }
+  double number(const json& obj, const std::string& path, const char* key) const {
+    const json& v = field(obj, path, key);
+    if (!v.is_number()) fail(join(path, key), "expected a number");
+    return v.get<double>();
+  }
+  std::uint64_t u64(const json& obj, const std::string& path, const char* key) const {
+    const json& v = field(obj, path, key);
+    if (!v.is_number_unsigned()) fail(join(path, key), "expected a non-negative integer");
+    return v.get<std::uint64_t>();
+  }
+  int integer(const json& obj, const std::string& path, const char* key) const {
+    const json& v = field(obj, path, key);
+    if (!v.is_number_integer()) fail(join(path, key), "expected an integer");
+    const auto x = v.get<long long>();
+    if (x < 0 || x > 2000000000LL) fail(join(path, key), "expected 0..2000000000, got " + std::to_string(x));
+    return static_cast<int>(x);
+  }
+
+private:
+  std::string source_;
+};
+
+}  // namespace
+
+nlohmann::ordered_json report_to_json(const SweepReport& r, int bins) {
+  ojson j;
+  j["format"] = kReportFormat;
+  const SweepSpec& s = r.sweep;
+  j["sweep"] = {{"arenas", s.arenas},
+                {"seed", s.seed},
+                {"darkness", {{"lo", s.darkness_lo}, {"hi", s.darkness_hi}}},
+                {"rooms", s.rooms},
+                {"distractors", s.distractors},
+                {"controller",
+                 {{"name", s.controller.name},
+                  {"line", s.controller.line},
+                  {"model", s.controller.model},
+                  {"tackle", s.controller.tackle}}}};
+  j["shard"] = {{"index", r.shard.index}, {"count", r.shard.count}};
+  j["aggregate"] = aggregate_fields(aggregate(r.runs));
+  j["by_darkness"] = ojson::array();
+  for (const DarknessBin& b : aggregate_by_darkness(r.runs, bins)) {
+    ojson bj;
+    bj["lo"] = b.lo;
+    bj["hi"] = b.hi;
+    const ojson fields = aggregate_fields(b.aggregate);  // named: items() must not outlive it
+    for (const auto& item : fields.items()) bj[item.key()] = item.value();
+    j["by_darkness"].push_back(std::move(bj));
+  }
+  j["runs"] = ojson::array();
+  for (const RunRow& row : r.runs) j["runs"].push_back(row_to_json(row));
+  if (!r.missing.empty()) j["missing"] = r.missing;
+  return j;
+}
+
+SweepReport report_from_json(const nlohmann::json& j, const std::string& source) {
+  const Reader rd(source);
+  if (!j.is_object()) rd.fail("top level", "expected a JSON object written by robocop eval --json/--out");
+  const std::string format = rd.str(j, "", "format");
+  if (format != kReportFormat) rd.fail("format", "expected '" + std::string(kReportFormat) + "', got '" + format + "'");
+
+  SweepReport r;
+  const json& s = rd.field(j, "", "sweep");
+  r.sweep.arenas = rd.integer(s, "sweep", "arenas");
+  r.sweep.seed = rd.u64(s, "sweep", "seed");
+  const json& d = rd.field(s, "sweep", "darkness");
+  r.sweep.darkness_lo = rd.number(d, "sweep.darkness", "lo");
+  r.sweep.darkness_hi = rd.number(d, "sweep.darkness", "hi");
+  r.sweep.rooms = rd.integer(s, "sweep", "rooms");
+  r.sweep.distractors = rd.boolean(s, "sweep", "distractors");
+  const json& c = rd.field(s, "sweep", "controller");
+  r.sweep.controller.name = rd.str(c, "sweep.controller", "name");
+  r.sweep.controller.line = rd.str(c, "sweep.controller", "line");
+  r.sweep.controller.model = rd.str(c, "sweep.controller", "model");
+  r.sweep.controller.tackle = rd.boolean(c, "sweep.controller", "tackle");
+  try {
+    validate(r.sweep);
+  } catch (const InputError& e) {
+    rd.fail("sweep", e.what());
+  }
+
+  const json& sh = rd.field(j, "", "shard");
+  r.shard.index = rd.integer(sh, "shard", "index");
+  r.shard.count = rd.integer(sh, "shard", "count");
+  if (r.shard.count < 1 || r.shard.index >= r.shard.count)
+    rd.fail("shard", "expected 0 <= index < count, got " + std::to_string(r.shard.index) + "/" +
+                         std::to_string(r.shard.count));
+
+  const json& runs = rd.field(j, "", "runs");
+  if (!runs.is_array()) rd.fail("runs", "expected an array");
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const json& o = runs[k];
+    const std::string p = "runs[" + std::to_string(k) + "]";
+    RunRow row;
+    row.index = rd.integer(o, p, "index");
+    row.arena_seed = rd.u64(o, p, "arena_seed");
+    row.noise_seed = rd.u64(o, p, "noise_seed");
+    row.darkness = rd.number(o, p, "darkness");
+    row.finished = rd.boolean(o, p, "finished");
+    row.criminals_total = rd.integer(o, p, "criminals_total");
+    row.criminals_neutralised = rd.integer(o, p, "criminals_neutralised");
+    row.hostages_total = rd.integer(o, p, "hostages_total");
+    row.hostages_harmed = rd.integer(o, p, "hostages_harmed");
+    row.shots_fired = rd.integer(o, p, "shots_fired");
+    row.collisions = rd.integer(o, p, "collisions");
+    row.rooms_completed = rd.integer(o, p, "rooms_completed");
+    row.rooms_total = rd.integer(o, p, "rooms_total");
+    const json& score = rd.field(o, p, "score");
+    if (!score.is_number_integer()) rd.fail(p + ".score", "expected an integer");
+    row.score = score.get<int>();
+    row.sim_time_s = rd.number(o, p, "sim_time_s");
+    row.end_reason = rd.str(o, p, "end_reason");
+    if (row.index >= r.sweep.arenas)
+      rd.fail(p + ".index", "run " + std::to_string(row.index) + " is outside the sweep of " +
+                                std::to_string(r.sweep.arenas) + " arenas");
+    if (row.index % r.shard.count != r.shard.index)
+      rd.fail(p + ".index", "run " + std::to_string(row.index) + " does not belong to shard " +
+                                std::to_string(r.shard.index) + "/" + std::to_string(r.shard.count));
+    if (!r.runs.empty() && row.index <= r.runs.back().index)
+      rd.fail(p + ".index", "runs must be in ascending index order without repeats");
+    r.runs.push_back(std::move(row));
+  }
+  if (const auto it = j.find("missing"); it != j.end()) {
+    if (!it->is_array()) rd.fail("missing", "expected an array of run indices");
+    for (const json& m : *it) {
+      if (!m.is_number_unsigned()) rd.fail("missing", "expected an array of run indices");
+      r.missing.push_back(m.get<int>());
+    }
+  }
+  return r;
+}
+
+}  // namespace robocop::eval
