@@ -61,6 +61,7 @@ std::optional<FloorLineFit> fit_floor_line(const cv::Mat& mask, const FitLinePar
   const int w = mask.cols;
   int misses = 0;
   bool started = false;
+  int exit_side = 0;  // of the last accepted run: +1 touches the left border, −1 the right
   FloorPoint last{};
   for (int y = mask.rows - 1; y >= 0; y -= p.row_step) {
     const auto d = p.camera.distance_from_floor(y + 0.5);
@@ -76,6 +77,7 @@ std::optional<FloorLineFit> fit_floor_line(const cv::Mat& mask, const FitLinePar
     }
     const std::uint8_t* row = mask.ptr<std::uint8_t>(y);
     double best_y = 0.0, best_err = std::numeric_limits<double>::infinity();
+    int best_side = 0;
     int x = 0;
     while (x < w) {
       while (x < w && row[x] == 0) ++x;
@@ -87,23 +89,39 @@ std::optional<FloorLineFit> fit_floor_line(const cv::Mat& mask, const FitLinePar
       if (err < best_err) {
         best_err = err;
         best_y = lateral;
+        best_side = x0 == 0 ? 1 : (x == w ? -1 : 0);
       }
     }
     if (std::isfinite(best_err) && best_err <= allow) {
       last = {x_fwd, best_y};
       points.push_back(last);
+      exit_side = best_side;
       started = true;
       misses = 0;
     } else if (started && ++misses >= 3) {
-      if (static_cast<int>(points.size()) >= p.min_points) break;
-      points.clear();  // a short track (a speck, a fragment): start again higher up
+      if (static_cast<int>(points.size()) > p.speck_rows || exit_side != 0) break;
+      points.clear();  // a speck of noise: start again higher up
+      exit_side = 0;
       started = false;
       misses = 0;
     }
   }
   FloorLineFit f;
   f.tracked = static_cast<int>(points.size());
-  if (f.tracked < p.min_points) return std::nullopt;
+  f.exit_side = exit_side;
+  if (f.tracked == 0) return std::nullopt;
+  if (f.tracked < p.min_points) {
+    if (exit_side == 0) return std::nullopt;
+    // Too short to fit, but the line leaves the view sideways: report where it was.
+    double sy = 0.0;
+    for (const FloorPoint& q : points) sy += q.y_m;
+    f.a_m = f.offset_m = sy / f.tracked;
+    f.points = f.tracked;
+    f.near_m = points.front().x_m;
+    f.far_m = points.back().x_m;
+    f.short_track = true;
+    return f;
+  }
   // The near portion only (curves): points are in increasing forward distance.
   const double limit = points.front().x_m + p.fit_span_m;
   std::size_t count = 0;
@@ -139,6 +157,21 @@ Steer FitLineFollower::update(const LineInput& in) {
     last_frame_s_ = in.time_s;
     have_frame_ = true;
     const auto fit = fit_floor_line(*in.line_mask, p_, fit_, points_);
+    if (fit && fit->short_track) {
+      // The near line leaves the view sideways (a sharp corner): turn hard toward it.
+      ever_seen_ = true;
+      last_seen_s_ = in.time_s;
+      fit_.reset();
+      offset_pid_.reset();
+      heading_pid_.reset();
+      Steer s;
+      s.turn = fit->exit_side * p_.corner_turn;
+      s.forward = p_.corner_forward;
+      s.line_seen = true;
+      s.error = fit->offset_m;
+      last_steer_ = s;
+      return s;
+    }
     if (fit) {
       fit_ = fit;
       ever_seen_ = true;
@@ -151,7 +184,8 @@ Steer FitLineFollower::update(const LineInput& in) {
       }
       Steer s;
       s.turn = std::clamp(turn, -1.0, 1.0);
-      s.forward = std::max(p_.min_forward, 1.0 - std::abs(fit->heading_rad) / p_.slow_heading_rad);
+      s.forward = std::max(p_.min_forward, 1.0 - std::abs(fit->heading_rad) / p_.slow_heading_rad -
+                                               std::abs(fit->offset_m) / p_.slow_offset_m);
       s.line_seen = true;
       s.error = fit->offset_m;
       last_steer_ = s;

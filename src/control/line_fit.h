@@ -15,14 +15,19 @@
 // nearest the previous row's point, if within max_jump_m + max_slope · (the
 // forward step) (max_slope 2.5: lines up to 68° off the robot's heading);
 // three missed rows in a row end the track (a second line, a door frame or
-// noise is never joined) — or, when it is shorter than min_points, discard it
-// and start again higher up (a speck of noise near the bottom).
+// noise is never joined) — or, when it holds at most speck_rows points,
+// discard it and start again higher up (a speck of noise near the bottom).
 // Fit: least squares L = a + b·X over the tracked points within fit_span_m of
 // the nearest one (the near portion of a curve), then again without the points
 // whose residual exceeds outlier_m. Offset = a + b·lookahead_m, heading = atan(b).
 //
+// A track shorter than min_points whose last run touches the image's side
+// border is a sharp corner — the line leaves the view there (it is never
+// discarded as a speck): the follower turns hard toward that side
+// (corner_turn, at corner_forward), as the tutorial's bot does.
 // Steer: turn = PID(offset) + PID(heading) (both + = left), forward =
-// max(min_forward, 1 − |heading| / slow_heading_rad). Line lost (fewer than
+// max(min_forward, 1 − |heading| / slow_heading_rad − |offset| / slow_offset_m):
+// sharp corners (the line leaving the view sideways) are taken nearly in place. Line lost (fewer than
 // min_points): the last Steer is kept for hold_s, then line_seen = false and
 // the robot backs up at lost_reverse (bringing the line back into the camera's
 // view, whose near edge is ~0.27 m ahead of the axle), turning at search_turn
@@ -58,18 +63,22 @@ struct FitLineParams {
   int min_run_px = 3;
   double max_jump_m = 0.04;
   double max_slope = 2.5;
-  double fit_span_m = 0.30;
+  double fit_span_m = 0.12;
   double outlier_m = 0.02;
-  int min_points = 5;
-  double lookahead_m = 0.35;         // from the axle
+  int min_points = 4;
+  int speck_rows = 3;
+  double lookahead_m = 0.30;         // from the axle
   PidGains offset_pid{.kp = 4.0, .ki = 0.0, .kd = 0.15, .integral_limit = 0.1, .output_limit = 1.0,
                       .derivative_tau_s = 0.05};
-  PidGains heading_pid{.kp = 1.2, .ki = 0.0, .kd = 0.05, .integral_limit = 0.1, .output_limit = 1.0,
+  PidGains heading_pid{.kp = 1.5, .ki = 0.0, .kd = 0.05, .integral_limit = 0.1, .output_limit = 1.0,
                        .derivative_tau_s = 0.05};
-  double slow_heading_rad = 0.9;
-  double min_forward = 0.35;
+  double slow_heading_rad = 0.8;
+  double slow_offset_m = 0.25;
+  double min_forward = 0.2;
   double hold_s = 0.4;
   double search_turn = 0.3;
+  double corner_turn = 0.9;     // short track leaving the view sideways
+  double corner_forward = 0.15;
   double lost_reverse = 0.4;
 };
 
@@ -81,6 +90,8 @@ struct FloorLineFit {
   double near_m = 0.0, far_m = 0.0;  // forward extent of the fitted points
   int points = 0;            // used in the final fit
   int tracked = 0;           // tracked rows
+  int exit_side = 0;         // the track's last run touches the image's left (+1) or right (−1) border
+  bool short_track = false;  // fewer than min_points, but leaving the view sideways: offset only
 };
 
 // Maps the tracked line of `mask` to floor points (into `points`, cleared

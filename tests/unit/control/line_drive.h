@@ -103,17 +103,19 @@ public:
         index_ = i;
       }
     }
+    last_ = best;
     sum_ += best;
     max_ = std::max(max_, best);
     ++count_;
   }
   double mean() const { return count_ ? sum_ / static_cast<double>(count_) : 0.0; }
   double max() const { return max_; }
+  double last() const { return last_; }
 
 private:
   const sim::DenseLine& line_;
   std::size_t index_ = 0;
-  double sum_ = 0.0, max_ = 0.0;
+  double sum_ = 0.0, max_ = 0.0, last_ = 0.0;
   long count_ = 0;
 };
 

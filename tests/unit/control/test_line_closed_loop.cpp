@@ -5,6 +5,7 @@
 // docs/line_following.md: finished, collisions, mean and max distance of the
 // true axle centre from the dense line, simulated time.
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,7 +66,20 @@ RunStats run_one(const std::string& kind, sim::Arena arena) {
   linetest::LineDriveController ctl(*follower, sim.world().arena(), kind != "sensors");
   sim::DirectActuation act;
   linetest::LineErrorMeter meter(sim.world().line());
-  const sim::RunResult r = sim.run(ctl, act, [&](const sim::TickInfo&, const sim::Simulation& s) { meter.add(s.pose()); });
+  const bool trace = std::getenv("LINE_TRACE") != nullptr;
+  const sim::RunResult r = sim.run(ctl, act, [&](const sim::TickInfo& t, const sim::Simulation& s) {
+    meter.add(s.pose());
+    if (trace && t.new_frame)
+    {
+      std::printf("t %.2f pose %.3f %.3f %.1f err %.3f cmd %.2f %.2f", t.time_s, s.pose().x_m, s.pose().y_m,
+                  s.pose().theta_rad * 57.3, meter.last(), t.command.left, t.command.right);
+      if (const auto* fit = dynamic_cast<const control::FitLineFollower*>(follower.get()); fit && fit->last_fit())
+        std::printf(" fit a %.3f b %.2f off %.3f n %d/%d %.2f..%.2f", fit->last_fit()->a_m, fit->last_fit()->b,
+                    fit->last_fit()->offset_m, fit->last_fit()->points, fit->last_fit()->tracked,
+                    fit->last_fit()->near_m, fit->last_fit()->far_m);
+      std::printf("\n");
+    }
+  });
   RunStats st;
   st.finished = r.outcome.finished;
   st.collisions = r.outcome.collisions;
@@ -80,8 +94,10 @@ class LineClosedLoop : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(LineClosedLoop, FollowsEveryArenaToTheLastExit) {
   const std::string kind = GetParam();
+  const char* only = std::getenv("LINE_ONLY");  // "default@0.1": one run, for tracing
   for (const auto& a : arenas()) {
     for (double ambient : {0.0, 0.1, 1.0}) {
+      if (only && a.name + "@" + std::to_string(ambient).substr(0, 3) != only) continue;
       sim::Arena arena = a.arena;
       arena.lighting.ambient = ambient;
       const RunStats st = run_one(kind, arena);
