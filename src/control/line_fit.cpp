@@ -176,11 +176,14 @@ Steer FitLineFollower::update(const LineInput& in) {
       fit_ = fit;
       ever_seen_ = true;
       last_seen_s_ = in.time_s;
+      // The look-ahead point's bearing (pure pursuit): offset and heading in one
+      // angle, so a line crossing ahead never cancels its own correction.
+      const double aim = std::atan2(fit->offset_m, p_.lookahead_m);
       double turn;
       if (dt > 0.0) {
-        turn = offset_pid_.update(fit->offset_m, dt) + heading_pid_.update(fit->heading_rad, dt);
+        turn = offset_pid_.update(aim, dt) + heading_pid_.update(fit->heading_rad, dt);
       } else {
-        turn = p_.offset_pid.kp * fit->offset_m + p_.heading_pid.kp * fit->heading_rad;
+        turn = p_.offset_pid.kp * aim + p_.heading_pid.kp * fit->heading_rad;
       }
       Steer s;
       s.turn = std::clamp(turn, -1.0, 1.0);

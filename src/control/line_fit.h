@@ -25,7 +25,11 @@
 // border is a sharp corner — the line leaves the view there (it is never
 // discarded as a speck): the follower turns hard toward that side
 // (corner_turn, at corner_forward), as the tutorial's bot does.
-// Steer: turn = PID(offset) + PID(heading) (both + = left), forward =
+// Steer: turn = PID(aim) + PID(heading) (both + = left), aim =
+// atan2(offset, lookahead_m) the bearing of the look-ahead point on the fitted
+// line (pure pursuit: it carries the offset and, through the fit, the heading;
+// the separate heading term is a small damping one, since a large heading gain
+// can cancel the offset when the line crosses ahead), forward =
 // max(min_forward, 1 − |heading| / slow_heading_rad − |offset| / slow_offset_m):
 // sharp corners (the line leaving the view sideways) are taken nearly in place. Line lost (fewer than
 // min_points): the last Steer is kept for hold_s, then line_seen = false and
@@ -68,9 +72,10 @@ struct FitLineParams {
   int min_points = 4;
   int speck_rows = 3;
   double lookahead_m = 0.30;         // from the axle
-  PidGains offset_pid{.kp = 4.0, .ki = 0.0, .kd = 0.15, .integral_limit = 0.1, .output_limit = 1.0,
+  // On the aim angle [rad] and the heading [rad]; output in turn fractions.
+  PidGains offset_pid{.kp = 2.0, .ki = 0.0, .kd = 0.1, .integral_limit = 0.1, .output_limit = 1.0,
                       .derivative_tau_s = 0.05};
-  PidGains heading_pid{.kp = 1.5, .ki = 0.0, .kd = 0.05, .integral_limit = 0.1, .output_limit = 1.0,
+  PidGains heading_pid{.kp = 0.3, .ki = 0.0, .kd = 0.05, .integral_limit = 0.1, .output_limit = 1.0,
                        .derivative_tau_s = 0.05};
   double slow_heading_rad = 0.8;
   double slow_offset_m = 0.25;

@@ -69,6 +69,7 @@ RunStats run_one(const std::string& kind, sim::Arena arena) {
   const bool trace = std::getenv("LINE_TRACE") != nullptr;
   const sim::RunResult r = sim.run(ctl, act, [&](const sim::TickInfo& t, const sim::Simulation& s) {
     meter.add(s.pose());
+    if (trace && t.collision) std::printf("COLLISION at t %.2f pose %.3f %.3f %.1f\n", t.time_s, s.pose().x_m, s.pose().y_m, s.pose().theta_rad * 57.3);
     if (trace && t.new_frame)
     {
       std::printf("t %.2f pose %.3f %.3f %.1f err %.3f cmd %.2f %.2f", t.time_s, s.pose().x_m, s.pose().y_m,
