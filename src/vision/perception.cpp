@@ -17,6 +17,8 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
   sub_runs_.reserve(pixels);
   cuts_.reserve(2 * static_cast<std::size_t>(camera.width_px) + 4);
   edge_votes_.reserve(static_cast<std::size_t>(camera.width_px));
+  notch_left_.reserve(static_cast<std::size_t>(camera.width_px));
+  notch_right_.reserve(static_cast<std::size_t>(camera.width_px));
 }
 
 bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index) {
@@ -48,20 +50,29 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
   // of their common height (the tutorial's edge test, across columns only);
   // the smooth shading of a single cylinder does not.
   if (w >= 8) {
+    // Only the middle half of the rows vote (enough evidence, half the cost);
+    // integer arithmetic: step·256 > frac·256·max + 6·256.
     edge_votes_.assign(w, 0);
+    const int band0 = b.y + b.h / 4, band1 = b.y + b.h - b.h / 4;
+    const int frac = static_cast<int>(options_.targets.edge_step_frac * 256.0);
     for (const Run& r : runs) {
-      const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y);
-      int prev = -1;
-      for (int x = r.x0; x < r.x1; ++x) {
-        const int v = std::max({p[3 * x], p[3 * x + 1], p[3 * x + 2]});
-        if (prev >= 0 && std::abs(v - prev) > options_.targets.edge_step_frac * std::max(v, prev) + 6)
-          ++edge_votes_[static_cast<std::size_t>(x - b.x)];
+      if (r.y < band0 || r.y >= band1) continue;
+      const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
+      int prev = std::max({p[0], p[1], p[2]});
+      int* votes = edge_votes_.data() + (r.x0 - b.x);
+      for (int x = r.x0 + 1; x < r.x1; ++x) {
+        p += 3;
+        const int v = std::max({p[0], p[1], p[2]});
+        ++votes;
+        *votes += std::abs(v - prev) * 256 > frac * std::max(v, prev) + 6 * 256;
         prev = v;
       }
     }
     for (std::size_t k = 2; k + 2 < w; ++k) {
-      const int rows = std::min(col_bottom_[k] - col_top_[k], col_bottom_[k - 1] - col_top_[k - 1]) + 1;
-      if (rows < 8) continue;
+      const int top = std::max({col_top_[k], col_top_[k - 1], band0});
+      const int bottom = std::min({col_bottom_[k], col_bottom_[k - 1], band1 - 1});
+      const int rows = bottom - top + 1;
+      if (rows < 4) continue;
       // A step may straddle two columns: count the better of k and its neighbour.
       const int votes = edge_votes_[k] + std::max(edge_votes_[k - 1], edge_votes_[k + 1]) / 2;
       if (votes >= rows * options_.targets.edge_rows_frac && edge_votes_[k] >= edge_votes_[k - 1] &&
@@ -84,15 +95,19 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
       if (!d) continue;
       const double expected = camera_.box_width_at(*d, b.x + static_cast<double>(a + e) / 2.0, b.h);
       if (static_cast<double>(e - a) < 1.6 * expected) continue;
+      // Deepest notch: prefix and suffix maxima of the bottom profile.
       std::size_t best = 0;
       int best_depth = 1;
+      notch_left_.assign(e - a, b.y - 1);
+      notch_right_.assign(e - a, b.y - 1);
+      for (std::size_t k = a + 1; k < e; ++k)
+        notch_left_[k - a] = std::max(notch_left_[k - a - 1], col_bottom_[k - 1]);
+      for (std::size_t k = e - 1; k-- > a;)
+        notch_right_[k - a] = std::max(notch_right_[k - a + 1], col_bottom_[k + 1]);
       const std::size_t lo = a + (e - a) / 5, hi = e - (e - a) / 5;
       for (std::size_t k = lo; k < hi; ++k) {
         if (!filled(k)) continue;
-        int left = b.y - 1, right = b.y - 1;
-        for (std::size_t j = a; j < k; ++j) left = std::max(left, col_bottom_[j]);
-        for (std::size_t j = k + 1; j < e; ++j) right = std::max(right, col_bottom_[j]);
-        const int depth = std::min(left, right) - col_bottom_[k];
+        const int depth = std::min(notch_left_[k - a], notch_right_[k - a]) - col_bottom_[k];
         if (depth > best_depth) {
           best_depth = depth;
           best = k;

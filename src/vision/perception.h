@@ -89,6 +89,7 @@ private:
   std::vector<Run> sub_runs_;
   std::vector<std::size_t> cuts_;
   std::vector<int> edge_votes_;
+  std::vector<int> notch_left_, notch_right_;
 };
 
 }  // namespace robocop::vision
