@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,11 @@ void run_map(const ArenaArgs& args) {
   if (ext != ".png" && ext != ".PNG")
     throw InputError("--out " + args.out + ": expected a file name ending in .png");
   const sim::Arena arena = args.map == "default" ? sim::default_arena() : sim::load_arena_file(args.map);
+  try {
+    (void)sim::map_layout(arena, args.scale);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--scale " + std::to_string(args.scale) + ": " + e.what());
+  }
   const cv::Mat img = sim::draw_map(arena, nullptr, args.scale);
   std::vector<unsigned char> png;
   if (!cv::imencode(".png", img, png)) throw std::runtime_error("cannot encode the map as PNG");

@@ -2,8 +2,10 @@
 //
 // The reader is strict: it rejects unknown keys, duplicate keys, missing
 // required keys, wrong types (a string or a 3-element list where a number or a
-// point is expected), quoted numbers and non-finite numbers, and then runs
-// validate_arena(). Every error is a robocop::InputError whose message reads
+// point is expected), quoted or tagged numbers, non-finite numbers and a second
+// YAML document, and then applies the validate_arena() rules, reporting a
+// broken rule at the position of the value concerned (or of its closest
+// enclosing key). Every error is a robocop::InputError whose message reads
 //   "<source>:<line>:<column>: <key path>: <what was wrong>, expected <what>"
 // (line/column 1-based; omitted when no position is known, e.g. for a rule
 // about a value that took its default).

@@ -184,6 +184,10 @@ MapLayout map_layout(const Arena& arena, double px_per_m) {
   const int w = static_cast<int>(std::ceil((max_x - min_x + 2 * kMapMargin_m) * px_per_m));
   const int h = static_cast<int>(std::ceil((max_y - min_y + 2 * kMapMargin_m) * px_per_m));
   l.size = {std::max(w, kMapMinWidth_px), h + l.header_px + l.footer_px};
+  if (l.size.width > kMapMaxSide_px || l.size.height > kMapMaxSide_px)
+    throw std::invalid_argument("the map would be " + std::to_string(l.size.width) + " x " +
+                                std::to_string(l.size.height) + " px, expected at most " +
+                                std::to_string(kMapMaxSide_px) + " px per side: use a smaller scale");
   return l;
 }
 

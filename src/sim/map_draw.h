@@ -68,11 +68,13 @@ inline constexpr double kMapMargin_m = 0.30;  // drawn around the rooms' boundin
 inline constexpr int kMapHeader_px = 64;
 inline constexpr int kMapFooter_px = 44;
 inline constexpr int kMapMinWidth_px = 720;   // room for the legend
+inline constexpr int kMapMaxSide_px = 16384;  // larger pictures are refused, not attempted
 
 // Layout for `arena` at `px_per_m`: the drawing area is the rooms' bounding box
 // plus kMapMargin_m on every side; the image is at least kMapMinWidth_px wide
 // (extra width goes to the right). Throws std::invalid_argument if px_per_m is
-// outside [20, 1000] or the arena has no rooms.
+// outside [20, 1000], the arena has no rooms, or the image would be larger
+// than kMapMaxSide_px on a side (a valid 8-room arena can span 80 m).
 MapLayout map_layout(const Arena& arena, double px_per_m = 250.0);
 
 // The map as a CV_8UC3 BGR image of map_layout(arena, px_per_m).size.

@@ -108,6 +108,12 @@ TEST(MapDraw, ScaleAndEmptyArenaAreChecked) {
   EXPECT_THROW(map_layout(two_rooms(), 5), std::invalid_argument);
   EXPECT_THROW(map_layout(two_rooms(), 5000), std::invalid_argument);
   EXPECT_THROW(map_layout(Arena{}, 250), std::invalid_argument);
+  // 70 m wide: 17650 px at 250 px/m is refused; at 100 px/m it is 7060 px.
+  Arena wide = two_rooms();
+  wide.rooms[1].origin_m.x = 60;
+  wide.rooms[1].size_m.x = 10;
+  EXPECT_THROW(map_layout(wide, 250), std::invalid_argument);
+  EXPECT_EQ(map_layout(wide, 100).size.width, 7060);
 }
 
 }  // namespace
