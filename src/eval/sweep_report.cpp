@@ -33,6 +33,7 @@ ojson row_to_json(const RunRow& r) {
   j["arena_seed"] = r.arena_seed;
   j["noise_seed"] = r.noise_seed;
   j["darkness"] = r.darkness;
+  j["ambient"] = 1.0 - r.darkness;  // derived; for `robocop sim --ambient` replays (not read back)
   j["finished"] = r.finished;
   j["criminals_total"] = r.criminals_total;
   j["criminals_neutralised"] = r.criminals_neutralised;

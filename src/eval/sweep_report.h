@@ -5,7 +5,8 @@
 //   format, sweep {arenas, seed, darkness {lo, hi}, rooms, distractors,
 //   controller {name, line, model, tackle}}, shard {index, count},
 //   aggregate {...}, by_darkness [{lo, hi, ...aggregate}], runs [{index,
-//   arena_seed, noise_seed, darkness, finished, criminals_total, ...}],
+//   arena_seed, noise_seed, darkness, ambient (= 1 - darkness, exactly the
+//   arena's light, for replays), finished, criminals_total, ...}],
 //   and "missing" [indices] only for a merge that was allowed to be partial.
 // Keys keep this order; doubles are written in shortest round-trip form, so
 // reading a file back gives the same doubles bit for bit and re-printing gives

@@ -192,6 +192,23 @@ TEST_F(EvalCli, BadFlagsExitTwoWithAClearMessage) {
   }
 }
 
+TEST_F(EvalCli, ARunReplaysAloneWithRobocopSim) {
+  // docs/eval.md: run i is `robocop sim --seed <arena_seed> --ambient <ambient>` (4 rooms).
+  const CliRun r = run("--arenas 2 --seed 21 --controller oracle --progress off --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rec = nlohmann::json::parse(r.out)["runs"][1];
+  EXPECT_EQ(rec["ambient"].get<double>(), 1.0 - rec["darkness"].get<double>());
+  const fs::path out = dir_ / "sim.json";
+  const std::string cmd = std::string("'") + ROBOCOP_EXE + "' sim --controller oracle --json --seed " +
+                          std::to_string(rec["arena_seed"].get<std::uint64_t>()) + " --ambient " +
+                          rec["ambient"].dump() + " >'" + out.string() + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto sim = nlohmann::json::parse(read(out));
+  for (const char* f : {"criminals_total", "criminals_neutralised", "hostages_total", "hostages_harmed",
+                        "shots_fired", "collisions", "finished", "sim_time_s", "end_reason", "score"})
+    EXPECT_EQ(sim[f], rec[f]) << f;
+}
+
 TEST_F(EvalCli, ProgressGoesToStderrOnly) {
   const CliRun r = run("--arenas 10 --seed 2 --rooms 1 --controller oracle --progress lines");
   ASSERT_EQ(r.exit_code, 0) << r.err;
