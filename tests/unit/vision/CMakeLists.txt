@@ -1,9 +1,7 @@
 file(GLOB vision_test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(test_vision ${vision_test_srcs})
-target_link_libraries(test_vision PRIVATE robocop_vision GTest::gtest_main)
-if(TARGET robocop_sim)
-  target_link_libraries(test_vision PRIVATE robocop_sim)
-endif()
+# robocop_sim renders the frames of test_sim_frames.cpp.
+target_link_libraries(test_vision PRIVATE robocop_vision robocop_sim GTest::gtest_main)
 target_compile_options(test_vision PRIVATE ${ROBOCOP_WARNINGS})
 target_compile_definitions(test_vision PRIVATE ROBOCOP_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(test_vision DISCOVERY_TIMEOUT 60)
