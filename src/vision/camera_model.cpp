@@ -37,7 +37,7 @@ std::optional<double> CameraModel::distance_from_height(double height_rows) cons
   double lo = 0.05, hi = 100.0;
   if (height_rows_at(hi) > height_rows) return std::nullopt;
   if (height_rows_at(lo) < height_rows) return lo;
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 32; ++i) {  // log-scale: ratio error 2000^(2^-32)
     const double mid = std::sqrt(lo * hi);
     (height_rows_at(mid) > height_rows ? lo : hi) = mid;
   }

@@ -37,7 +37,7 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
     // Invert width_rows_at() by bisection (it decreases with distance).
     double lo = 0.01, hi = 100.0;
     if (camera.width_rows_at(hi) < blob.w && camera.width_rows_at(lo) > blob.w) {
-      for (int i = 0; i < 50; ++i) {
+      for (int i = 0; i < 32; ++i) {
         const double mid = std::sqrt(lo * hi);
         (camera.width_rows_at(mid) > blob.w ? lo : hi) = mid;
       }
