@@ -6,15 +6,13 @@
 #include <vector>
 
 #include "control/controller.h"
-#include "control/line_following.h"
-#include "vision/camera_model.h"
 #include "sim/simulation.h"
 
 namespace robocop::cli {
 
 // Choices of the vision-based mission (ignored by the oracle).
 struct ControllerSettings {
-  std::string line = "camera";     // line follower: camera (fitted line), tutorial, sensors
+  std::string line = "sensors";    // line follower: sensors (LDRs), camera (fitted line), tutorial
   std::string model = "chroma";    // colour model: chroma, tutorial (BGR +- 10 box)
   bool tackle = false;             // knock criminals over instead of shooting
 };
@@ -33,9 +31,8 @@ std::unique_ptr<control::Controller> make_controller(const std::string& name, co
 
 const ControllerInfo& controller_info(const std::string& name);
 
-// The pieces the mission is built from, for tests and other commands.
-vision::CameraModel camera_model_of(const sim::Arena& arena);
-std::unique_ptr<control::LineFollower> make_line_follower(const std::string& line, const sim::Arena& arena);
+// The vision-based mission for this arena's robot (control/mission_factory.h);
+// bad settings are InputErrors.
 std::unique_ptr<control::Controller> make_mission(const sim::Arena& arena, const ControllerSettings& settings);
 
 }  // namespace robocop::cli

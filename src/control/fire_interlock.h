@@ -33,9 +33,9 @@ struct InterlockParams {
   double min_confidence = 0.3;
   int min_confirmations = 4;
   double min_range_m = 0.30;
-  double max_range_m = 1.8;
-  double centre_tolerance = 0.25;  // fraction of the box width either side of its centre
-  double band_factor = 0.75;       // half-width of the no-hostage band, in criminal box widths
+  double max_range_m = 1.6;
+  double centre_tolerance = 0.15;  // fraction of the box width either side of its centre
+  double band_factor = 0.60;       // half-width of the no-hostage band, in criminal box widths
   int hostage_min_area = 4;        // [px]
   double robot_width_m = 0.20;
 };

@@ -132,7 +132,8 @@ Command MissionController::follow_line(const Observation& obs) {
     }
     // The line ends at each exit door's centre: first carry straight on
     // through the door; only then let the follower search.
-    if (odometry_.distance_m() - coast_from_m_ < p_.coast_m) return drive(p_.cruise_duty * 0.7, p_.cruise_duty * 0.7);
+    if (state_ == State::Follow && odometry_.distance_m() - coast_from_m_ < p_.coast_m)
+      return drive(p_.cruise_duty * 0.7, p_.cruise_duty * 0.7);
   } else {
     line_lost_since_s_ = -1.0;
   }
@@ -177,7 +178,11 @@ int MissionController::choose_track() const {
   for (size_t i = 0; i < tracks.size(); ++i) {
     const Track& t = tracks[i];
     if (!tracker_.confirmed_criminal(t) || t.neutralised || t.abandoned) continue;
-    if (t.last_seen_s < station_time_s_) continue;  // not seen from this station: hidden, or a ghost
+    if (peek_) {
+      if (std::find(pending_.begin(), pending_.end(), static_cast<int>(i)) == pending_.end()) continue;
+    } else if (t.last_seen_s < station_time_s_) {
+      continue;  // not seen from this station: hidden, or a ghost
+    }
     if (std::find(tried_here_.begin(), tried_here_.end(), static_cast<int>(i)) != tried_here_.end()) continue;
     const double d = norm(t.position_m - Vec2{pose.x_m, pose.y_m});
     if (d < best_d) {
@@ -186,6 +191,18 @@ int MissionController::choose_track() const {
     }
   }
   return best;
+}
+
+void MissionController::prune_pending() {
+  const sim::Pose& pose = odometry_.pose();
+  const auto& tracks = tracker_.tracks();
+  pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
+                                [&](int i) {
+                                  const Track& t = tracks[static_cast<size_t>(i)];
+                                  return t.neutralised || t.abandoned ||
+                                         norm(t.position_m - Vec2{pose.x_m, pose.y_m}) > p_.engage_range_m + 0.3;
+                                }),
+                 pending_.end());
 }
 
 Command MissionController::step(const Observation& obs) {
@@ -211,12 +228,14 @@ Command MissionController::step(const Observation& obs) {
   Command cmd;
   switch (state_) {
     case State::Start: {
-      if (!new_perception_ && in_state < 0.2) return drive(0, 0);
-      const Command c = follow_line(obs);
-      if (line_lost_since_s_ < 0 || sensors_see_line()) {
+      // The robot is put down on the line: its sensors must see it (a camera
+      // alone can take a lit wall for the line).
+      if (in_state < 0.2) return drive(0, 0);
+      if (sensors_see_line()) {
+        follower_->reset();
         line_lost_since_s_ = -1.0;
         enter(State::Follow);
-        return c;
+        return drive(0, 0);
       }
       search_turned_ = 0.0;
       scan_last_heading_ = odometry_.pose().theta_rad;
@@ -225,13 +244,11 @@ Command MissionController::step(const Observation& obs) {
     }
     case State::Search: {
       line_lost_since_s_ = -1.0;  // searching is not "lost"
-      const Command probe = follow_line(obs);
-      if (line_lost_since_s_ < 0 || sensors_see_line()) {
+      if (sensors_see_line()) {
         follower_->reset();
         enter(State::Follow);
-        return probe;
+        return drive(0, 0);
       }
-      line_lost_since_s_ = -1.0;
       search_turned_ += std::fabs(wrap_angle(odometry_.pose().theta_rad - scan_last_heading_));
       scan_last_heading_ = odometry_.pose().theta_rad;
       if (search_turned_ >= kTwoPi || in_state > p_.search_timeout_s) return halt("no line visible at the start");
@@ -240,8 +257,11 @@ Command MissionController::step(const Observation& obs) {
     case State::Follow: {
       cmd = follow_line(obs);
       const double travelled = odometry_.distance_m();
-      if (travelled >= p_.first_station_m && travelled - last_station_m_ >= p_.station_spacing_m &&
+      prune_pending();
+      const double spacing = pending_.empty() ? p_.station_spacing_m : p_.peek_spacing_m;
+      if (travelled >= p_.first_station_m && travelled - last_station_m_ >= spacing &&
           travelled - last_door_near_m_ >= p_.door_clearance_m && line_lost_since_s_ < 0) {
+        peek_ = travelled - last_scan_m_ < p_.station_spacing_m && !pending_.empty();
         enter(State::Settle);
         return drive(0, 0);
       }
@@ -255,7 +275,12 @@ Command MissionController::step(const Observation& obs) {
         tried_here_.clear();
         last_station_m_ = odometry_.distance_m();
         station_time_s_ = now_s_;
-        enter(State::Scan);
+        if (peek_) {
+          enter(State::Choose);  // a peek: only the pending criminals, no full turn
+        } else {
+          last_scan_m_ = last_station_m_;
+          enter(State::Scan);
+        }
       }
       return drive(0, 0);
     case State::Scan:
@@ -324,6 +349,10 @@ Command MissionController::step(const Observation& obs) {
         if (!v.allowed) {
           ++refused_;
           ++refusals_[v.reason];
+          // Blocked by a hostage: look again from a little further along the line.
+          if (std::string(v.reason) == "hostage near the line of fire" &&
+              std::find(pending_.begin(), pending_.end(), track_) == pending_.end())
+            pending_.push_back(track_);
           enter(State::Choose);  // not from here; perhaps from a later station
           return drive(0, 0);
         }
@@ -355,6 +384,7 @@ Command MissionController::step(const Observation& obs) {
       if (verify_seen_ + verify_absent_ < p_.verify_frames) return drive(0, 0);
       if (verify_absent_ >= p_.verify_frames - 1) {
         t.neutralised = true;
+        pending_.erase(std::remove(pending_.begin(), pending_.end(), track_), pending_.end());
         enter(State::Choose);
       } else if (t.shots < p_.max_shots_per_target) {
         confirmations_ = 0;

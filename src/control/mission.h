@@ -24,10 +24,14 @@
 // most max_shots_per_target times). Then it turns back to the heading it had on
 // the line, and follows on. Stations are never taken within door_clearance_m
 // of travel after a door frame was seen close, so it never turns where its
-// corners could touch a wall.
+// corners could touch a wall. A criminal the interlock refused because of a
+// hostage is kept pending: every peek_spacing_m the robot stops, turns to it
+// and asks again from the new viewpoint, until it is down or out of reach.
 //
-// Faults end the run with the wheels stopped and the reason in
-// Command::halt_reason: no line at the start (after a search turn), the line
+// The robot must be put down on the line: it starts when its line sensors see
+// it, or after turning in place until they do. Faults end the run with the
+// wheels stopped and the reason in Command::halt_reason: no line at the start
+// (a whole search turn without the sensors seeing it), the line
 // lost for longer than line_lost_timeout_s, camera frames that stop arriving
 // (older than frame_timeout_s) or freeze (frozen_frames identical frames).
 // It never fires without a fresh, confirmed, interlock-cleared frame.
@@ -57,9 +61,10 @@ struct MissionParams {
   double aim_gain = 2.5;              // duty per radian of bearing error
   double station_spacing_m = 0.6;     // travel between scan stations
   double first_station_m = 0.8;       // travel before the first one
+  double peek_spacing_m = 0.2;        // while a criminal waits for a clear shot, look again this often
   double door_clearance_m = 0.60;     // no station until this far past a close door sighting
   double door_near_m = 0.7;           // a door frame closer than this is "close"
-  double engage_range_m = 1.9;        // tracks farther than this are left for later stations
+  double engage_range_m = 1.65;       // tracks farther than this are left for later stations
   int max_shots_per_target = 3;
   double verify_wait_s = 0.65;        // after a shot, before looking (cooldown is 0.5 s)
   int verify_frames = 4;
@@ -106,6 +111,7 @@ private:
   Command turn_towards(double heading_rad, double tolerance_rad, bool& done) const;
   const vision::Target* find_aimed(int track) const;
   int choose_track() const;
+  void prune_pending();
 
   vision::Perception perception_;
   vision::CameraModel camera_;
@@ -133,6 +139,9 @@ private:
   double station_time_s_ = 0.0;
   double scan_turned_ = 0.0, scan_last_heading_ = 0.0;
   std::vector<int> tried_here_;        // tracks engaged at this station
+  std::vector<int> pending_;           // criminals a hostage kept us from shooting, still in reach
+  bool peek_ = false;                  // this station only looks at pending_
+  double last_scan_m_ = -1e9;
   int track_ = -1;                     // track being engaged
   int confirmations_ = 0;
   int lost_frames_ = 0;

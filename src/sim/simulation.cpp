@@ -148,9 +148,13 @@ bool Simulation::tick(control::Controller& controller, Actuation& actuation, Tic
 
   control::Observation obs;
   obs.time_s = t;
-  if (options_.render && tick_ % options_.camera_every == 0) {
-    left_eye_->render(pose_, targets_, camera_rng_, frame_);
-    if (right_eye_) right_eye_->render(pose_, targets_, camera_rng_, frame_right_);
+  const bool stopped = options_.camera_stops_at_s >= 0 && t >= options_.camera_stops_at_s;
+  const bool frozen = options_.camera_freezes_at_s >= 0 && t >= options_.camera_freezes_at_s && !frame_.empty();
+  if (options_.render && !stopped && tick_ % options_.camera_every == 0) {
+    if (!frozen) {
+      left_eye_->render(pose_, targets_, camera_rng_, frame_);
+      if (right_eye_) right_eye_->render(pose_, targets_, camera_rng_, frame_right_);
+    }
     frame_time_s_ = t;
     ++frames_;
     obs.new_frame = true;

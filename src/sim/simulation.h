@@ -44,6 +44,9 @@ struct SimOptions {
   int camera_every = 4;        // render a frame every N physics ticks
   bool render = true;          // false: controllers that need no camera run faster
   std::uint64_t seed = 1;      // noise streams
+  // Camera faults, for testing how a controller copes (negative: never).
+  double camera_stops_at_s = -1.0;    // no frame after this time
+  double camera_freezes_at_s = -1.0;  // frames keep arriving but show the same picture
 };
 
 // What happened in one tick, for logs and pictures.
