@@ -36,7 +36,11 @@ std::pair<int, int> FakeFirmware::wheels() const {
 void FakeFirmware::on_wheels(int l, int r) {
   std::lock_guard<std::mutex> g(mu_);
   wheels_ = {l, r};
-  done_.wheels.emplace_back(l, r);
+  if (in_poll_) {
+    ++done_.failsafe_stops;
+  } else {
+    done_.wheels.emplace_back(l, r);
+  }
 }
 
 void FakeFirmware::on_fire() {

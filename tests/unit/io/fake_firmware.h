@@ -15,8 +15,9 @@
 namespace robocop::test {
 
 struct Executed {
-  std::vector<std::pair<int, int>> wheels;  // per mille, in execution order
+  std::vector<std::pair<int, int>> wheels;  // commanded, per mille, in execution order
   int fires = 0;
+  int failsafe_stops = 0;  // stops by the firmware's own failsafe (not commands)
 };
 
 class FakeFirmware {
@@ -24,7 +25,11 @@ public:
   FakeFirmware();
   ~FakeFirmware();
   void rx(std::uint8_t byte, std::uint16_t now_ms) { fw_link_rx(&link_, byte, now_ms); }
-  void poll(std::uint16_t now_ms) { fw_link_poll(&link_, now_ms); }
+  void poll(std::uint16_t now_ms) {
+    in_poll_ = true;  // a wheel change from fw_link_poll is the failsafe
+    fw_link_poll(&link_, now_ms);
+    in_poll_ = false;
+  }
   // Bytes the firmware sent since the last call.
   std::vector<std::uint8_t> take_tx();
   Executed executed() const;
@@ -38,6 +43,7 @@ public:
   void on_send(const std::uint8_t* p, std::uint8_t n);
 
 private:
+  bool in_poll_ = false;
   mutable std::mutex mu_;
   Executed done_;
   std::pair<int, int> wheels_{0, 0};

@@ -179,11 +179,11 @@ TEST(SerialPort, LinkRobotOverLossyPtyNeverExecutesAWrongCommand) {
   for (; j < sent.size(); ++j) EXPECT_FALSE(acked[j]);
   std::printf("pty, 1%% bytes bad: up %ld dropped + %ld corrupted of %ld, down %ld + %ld of %ld; "
               "%zu commands, %zu executed, %d failed after 4 attempts, %llu retries, %llu bad frames, "
-              "%.2f s\n",
+              "%.2f s, %d failsafe stops (host stalled > 298 ms)\n",
               robot_end.up_.dropped, robot_end.up_.corrupted, robot_end.up_.total, robot_end.down_.dropped,
               robot_end.down_.corrupted, robot_end.down_.total, sent.size(), lossy_executed, failures,
               static_cast<unsigned long long>(robot.stats().retries),
-              static_cast<unsigned long long>(robot.stats().bad_frames), secs);
+              static_cast<unsigned long long>(robot.stats().bad_frames), secs, ex.failsafe_stops);
   // Failed calls only cost time (no wrong command, checked above); bound them
   // loosely because a busy machine can delay the robot thread past 10 ms.
   EXPECT_LT(failures, 75);
