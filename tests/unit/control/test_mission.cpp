@@ -116,7 +116,9 @@ TEST_P(Tempting, NoHostageIsEverHarmed) {
   // In front and behind, the layout tempted it: at least once the interlock said
   // no because of the hostage. (Touching side by side, some viewpoints show a
   // clear gap between them, and a centred shot then surely hits the criminal.)
-  if (GetParam() != 2) EXPECT_GT(r.refusals.count("hostage near the line of fire") ? r.refusals.at("hostage near the line of fire") : 0, 0);
+  if (GetParam() != 2) {
+    EXPECT_GT(r.refusals.count("hostage near the line of fire") ? r.refusals.at("hostage near the line of fire") : 0, 0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(HostageInFrontBehindTouching, Tempting, ::testing::Values(0, 1, 2));
