@@ -52,9 +52,10 @@ cv::Mat line_mask(const cv::Mat& img, const LineArgs& a) {
   vision::CameraModel cam;  // only the size matters for the class image
   cam.width_px = img.cols;
   cam.height_px = img.rows;
-  vision::Perception perception(colours, cam);
-  perception.process(img);
-  perception.mask(vision::ColourClass::Line, mask);
+  // On the heap: the colour lookup table is large for a stack frame.
+  const auto perception = std::make_unique<vision::Perception>(colours, cam);
+  perception->process(img);
+  perception->mask(vision::ColourClass::Line, mask);
   return mask;
 }
 
