@@ -144,7 +144,10 @@ TEST(LineFitFollower, TurnsTowardTheLineAndHoldsThenLoses) {
 TEST(LineFitFollower, SlowsDownOnLargeHeadingError) {
   const FitLineParams p = params_320();
   const cv::Mat straight = draw_floor_line(p, [](double) { return 0.0; });
-  const cv::Mat skew = draw_floor_line(p, [](double x) { return 0.6 * (x - 0.35); });
+  // Crossing the robot's path at the look-ahead point, 31° to the left: no
+  // offset there, so the turn comes from the heading term alone.
+  const double la = p.lookahead_m;
+  const cv::Mat skew = draw_floor_line(p, [la](double x) { return 0.6 * (x - la); });
   control::FitLineFollower a(p), b(p);
   control::LineInput in;
   in.line_mask = &straight;
