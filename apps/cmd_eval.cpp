@@ -3,6 +3,7 @@
 // can run on different machines and be merged (docs/eval.md).
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -106,7 +107,16 @@ int run_merge(const EvalArgs& a) {
   return 0;
 }
 
+// Fails before a long sweep rather than after it.
+void check_out_folder(const std::string& out) {
+  if (out.empty()) return;
+  const std::filesystem::path folder = std::filesystem::path(out).parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder))
+    throw InputError("--out: folder '" + folder.string() + "' does not exist (for " + out + ")");
+}
+
 int run_eval(const EvalArgs& a) {
+  check_out_folder(a.out);
   if (!a.merge.empty()) return run_merge(a);
   if (a.arenas_opt->count() == 0 || a.seed_opt->count() == 0)
     throw InputError("eval: --arenas N and --seed S are required (or --merge FILES to combine shards)");

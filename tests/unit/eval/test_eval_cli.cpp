@@ -183,6 +183,8 @@ TEST_F(EvalCli, BadFlagsExitTwoWithAClearMessage) {
       {"--arenas 5 --seed 1 --line laser", "--line"},
       {"--seed 1", "--arenas N and --seed S are required"},
       {"--arenas 5", "--arenas N and --seed S are required"},
+      {"--arenas 5 --seed 1 --jobs 0", "--jobs: expected at least 1 worker, got 0"},
+      {"--arenas 5 --seed 1 --out /nonexistent-robocop-dir/x.json", "--out: folder '/nonexistent-robocop-dir'"},
   };
   for (const auto& c : cases) {
     const CliRun r = run(std::string(c.args) + " --progress off");
