@@ -11,6 +11,9 @@
 #include "sim/arena_yaml.h"
 #include "sim/run_json.h"
 #include "sim/run_recorder.h"
+#if defined(ROBOCOP_HAVE_FIL)
+#include "fil/firmware_actuation.h"
+#endif
 
 namespace robocop::cli {
 
@@ -26,6 +29,7 @@ struct SimArgs {
   bool video = false;
   bool json = false;
   std::string controller = "mission";
+  std::string firmware;
   ControllerSettings settings;
 };
 
@@ -58,7 +62,14 @@ int run_sim(const SimArgs& a) {
   options.render = info.needs_camera || !a.record_dir.empty();
   sim::Simulation simulation(arena, options);
   auto controller = make_controller(a.controller, simulation, a.settings);
-  sim::DirectActuation actuation;
+  std::unique_ptr<sim::Actuation> actuation = std::make_unique<sim::DirectActuation>();
+  if (!a.firmware.empty()) {
+#if defined(ROBOCOP_HAVE_FIL)
+    actuation = fil::make_firmware_actuation(a.firmware);
+#else
+    throw InputError("--firmware: this build has no simavr support (libsimavr-dev missing at build time)");
+#endif
+  }
 
   std::unique_ptr<sim::RunRecorder> recorder;
   if (!a.record_dir.empty()) {
@@ -68,7 +79,7 @@ int run_sim(const SimArgs& a) {
       throw InputError(std::string("--record: ") + e.what());
     }
   }
-  const sim::RunResult result = simulation.run(*controller, actuation, [&](const sim::TickInfo& t, const sim::Simulation& s) {
+  const sim::RunResult result = simulation.run(*controller, *actuation, [&](const sim::TickInfo& t, const sim::Simulation& s) {
     if (recorder) recorder->on_tick(t, s);
   });
   std::vector<std::string> written;
@@ -78,6 +89,7 @@ int run_sim(const SimArgs& a) {
     auto j = sim::result_to_json(result);
     j["arena"] = arena_desc;
     j["controller"] = a.controller;
+    j["actuation"] = actuation->name();
     if (a.controller == "mission") {
       j["line"] = a.settings.line;
       j["model"] = a.settings.model;
@@ -88,8 +100,8 @@ int run_sim(const SimArgs& a) {
   } else {
     const auto& o = result.outcome;
     const auto& s = result.score;
-    std::printf("arena: %s (%d rooms, ambient %.2f), controller: %s\n", arena_desc.c_str(), result.rooms_total,
-                arena.lighting.ambient, a.controller.c_str());
+    std::printf("arena: %s (%d rooms, ambient %.2f), controller: %s, motors: %s\n", arena_desc.c_str(),
+                result.rooms_total, arena.lighting.ambient, a.controller.c_str(), actuation->name().c_str());
     std::printf("result: %s after %.1f s simulated (%.2f s wall, %.0fx real time)\n", result.end_reason.c_str(),
                 o.sim_time_s, result.wall_time_s, o.sim_time_s / std::max(result.wall_time_s, 1e-9));
     std::printf("score: %d\n", s.total());
@@ -136,6 +148,10 @@ void add_sim_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--model", args->settings.model, "Mission's colour model: chroma, or tutorial (BGR +- 10 box)")
       ->check(CLI::IsMember({"chroma", "tutorial"}))->capture_default_str();
   cmd->add_flag("--tackle", args->settings.tackle, "Mission knocks criminals over instead of shooting");
+  cmd->add_option("--firmware", args->firmware,
+                  "Run the real AVR firmware ELF under simavr between the controller and the motors "
+                  "(commands over the wire protocol, PWM and pins measured, line sensors through its ADC)")
+      ->check(CLI::ExistingFile);
   cmd->callback([args, &exit_code] { exit_code = run_sim(*args); });
 }
 

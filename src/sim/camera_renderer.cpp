@@ -4,6 +4,14 @@
 #include <cmath>
 #include <limits>
 
+// GCC builds the two pixel loops for AVX2 as well as the baseline, and the
+// loader picks the best the CPU has; other compilers build the baseline only.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define ROBOCOP_MULTIVERSION __attribute__((target_clones("avx2", "default")))
+#else
+#define ROBOCOP_MULTIVERSION
+#endif
+
 namespace robocop::sim {
 
 namespace {
@@ -216,7 +224,7 @@ void CameraRenderer::cast_bins(const Pose& pose, const std::vector<TargetInstanc
   }
 }
 
-__attribute__((target_clones("avx2", "default")))
+ROBOCOP_MULTIVERSION
 void CameraRenderer::shade_surfaces(const Pose& pose, const std::vector<TargetInstance>& targets,
                                     Rng& rng, cv::Mat& bgr, cv::Mat* labels) {
   const Materials& mat = world_.materials();
@@ -291,8 +299,7 @@ void CameraRenderer::shade_surfaces(const Pose& pose, const std::vector<TargetIn
   }
 }
 
-// Built for AVX2 as well as the baseline; the loader picks the best the CPU has.
-__attribute__((target_clones("avx2", "default")))
+ROBOCOP_MULTIVERSION
 void CameraRenderer::add_noise_and_quantise(Rng& rng, std::uint8_t* out) {
   const float read2 = static_cast<float>(light_.read_noise_dn * light_.read_noise_dn);
   const float shot = static_cast<float>(light_.shot_noise_gain);
