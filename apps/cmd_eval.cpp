@@ -36,7 +36,7 @@ struct EvalArgs {
   std::optional<int> jobs;  // default: one per core
   std::string shard;
   std::string controller;
-  std::string line = "camera";
+  std::string line = "sensors";
   std::string model = "chroma";
   bool tackle = false;
   int rooms = 4;
