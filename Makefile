@@ -2,7 +2,8 @@
 # fresh Debian 12 machine first (scripts/install-deps.sh; sudo when not root).
 #
 #   make demo    install, build, run the simulated mission on the default arena
-#   make test    install, build, run every test (Release, then ASan+UBSan), fuzz briefly
+#   make test    install, build with ASan+UBSan, run every test, fuzz briefly (what CI runs)
+#   make check   install, build (Release), run every test
 #   make bench   run the benchmarks (bench/), results in build/bench-*.json
 #   make build   build only (Release, in build/)
 
@@ -32,7 +33,8 @@ check: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 600
 
 asan: setup
-	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROBOCOP_SANITIZE=ON -DROBOCOP_BENCH=OFF
+	cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" -DCMAKE_C_FLAGS_RELEASE="-O1" \
+	  -DROBOCOP_SANITIZE=ON -DROBOCOP_BENCH=OFF
 	cmake --build $(ASAN) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN) --output-on-failure -j $(JOBS) --timeout 1200
@@ -40,7 +42,7 @@ asan: setup
 fuzz: setup
 	@if [ -x scripts/run-fuzzers.sh ]; then bash scripts/run-fuzzers.sh $(FUZZ_SECONDS); else echo "no fuzzers"; fi
 
-test: check asan fuzz
+test: asan fuzz
 
 bench: build
 	./$(BUILD)/bench/bench_sim --benchmark_out=$(BUILD)/bench-sim.json --benchmark_out_format=json
