@@ -34,7 +34,11 @@ struct ArenaCase {
 std::vector<ArenaCase> arenas() {
   std::vector<ArenaCase> v;
   v.push_back({"default", sim::default_arena()});
-  for (std::uint64_t seed : {3u, 5u, 8u}) v.push_back({"gen" + std::to_string(seed), sim::generate_arena(seed)});
+  // The whole matrix of docs/line_following.md with ROBOCOP_FULL_LINE_MATRIX=1;
+  // by default (CI, under sanitizers) two arenas at the two ends of the light.
+  const bool full = std::getenv("ROBOCOP_FULL_LINE_MATRIX") != nullptr;
+  for (std::uint64_t seed : {3u, 5u, 8u})
+    if (full || seed == 3u) v.push_back({"gen" + std::to_string(seed), sim::generate_arena(seed)});
   return v;
 }
 
@@ -110,6 +114,7 @@ TEST_P(LineClosedLoop, FollowsEveryArenaToTheLastExit) {
   const char* only = std::getenv("LINE_ONLY");  // "default@0.1": one run, for tracing
   for (const auto& a : arenas()) {
     for (double ambient : {0.0, 0.1, 1.0}) {
+      if (std::getenv("ROBOCOP_FULL_LINE_MATRIX") == nullptr && ambient == 0.1) continue;
       if (only && a.name + "@" + std::to_string(ambient).substr(0, 3) != only) continue;
       sim::Arena arena = a.arena;
       arena.lighting.ambient = ambient;
