@@ -56,12 +56,6 @@ std::string default_controller() {
   return "oracle";
 }
 
-std::string controllers_help() {
-  std::string s = "Who drives the robot (default: mission if this build has it, else oracle). Available:";
-  for (const auto& c : controller_catalogue()) s += "\n  " + c.name + ": " + c.help;
-  return s;
-}
-
 eval::Progress::Mode progress_mode(const std::string& m) {
   if (m == "off") return eval::Progress::Mode::Off;
   if (m == "bar") return eval::Progress::Mode::Terminal;
@@ -173,7 +167,7 @@ void add_eval_command(CLI::App& root, int& exit_code) {
                        ->capture_default_str();
   auto* jobs = cmd->add_option("--jobs,-j", a->jobs, "Worker threads (default: one per core)");
   auto* shard = cmd->add_option("--shard", a->shard, "I/K: run only the runs i with i % K == I (0 <= I < K)");
-  auto* controller = cmd->add_option("--controller", a->controller, controllers_help());
+  auto* controller = cmd->add_option("--controller", a->controller, controllers_help("Who drives the robot (default: mission if this build has it, else oracle)."));
   auto* line = cmd->add_option("--line", a->line, "Line follower of the mission: camera, tutorial or sensors")
                    ->check(CLI::IsMember({"camera", "tutorial", "sensors"}))
                    ->capture_default_str();

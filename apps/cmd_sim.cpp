@@ -33,12 +33,6 @@ struct SimArgs {
   ControllerSettings settings;
 };
 
-std::string controllers_help() {
-  std::string s = "Who drives the robot. Available:";
-  for (const auto& c : controller_catalogue()) s += "\n  " + c.name + ": " + c.help;
-  return s;
-}
-
 int run_sim(const SimArgs& a) {
   sim::Arena arena;
   std::string arena_desc;
@@ -140,7 +134,7 @@ void add_sim_command(CLI::App& root, int& exit_code) {
       ->check(CLI::Range(0, 1000000))->capture_default_str();
   cmd->add_flag("--video", args->video, "With --record: also write every camera frame to frames.avi (MJPG)");
   cmd->add_flag("--json", args->json, "Print the result as one JSON object");
-  cmd->add_option("--controller", args->controller, controllers_help())->capture_default_str();
+  cmd->add_option("--controller", args->controller, controllers_help("Who drives the robot."))->capture_default_str();
   cmd->add_option("--line", args->settings.line,
                   "Mission's line follower: camera (line fitted on the floor, PID), tutorial (the tutorial's "
                   "4-group algorithm), sensors (the five LED-LDRs, PID)")

@@ -28,6 +28,12 @@ std::unique_ptr<control::Controller> make_mission(const sim::Arena& arena, const
   }
 }
 
+std::string controllers_help(const std::string& lead) {
+  std::string s = lead + " Available:";
+  for (const auto& c : controller_catalogue()) s += "\n  " + c.name + ": " + c.help;
+  return s;
+}
+
 const ControllerInfo& controller_info(const std::string& name) {
   for (const auto& c : controller_catalogue())
     if (c.name == name) return c;

@@ -31,6 +31,9 @@ std::unique_ptr<control::Controller> make_controller(const std::string& name, co
 
 const ControllerInfo& controller_info(const std::string& name);
 
+// `--controller` help text: `lead`, then one line per controller in the catalogue.
+std::string controllers_help(const std::string& lead);
+
 // The vision-based mission for this arena's robot (control/mission_factory.h);
 // bad settings are InputErrors.
 std::unique_ptr<control::Controller> make_mission(const sim::Arena& arena, const ControllerSettings& settings);

@@ -20,30 +20,19 @@
 #include "control/controller.h"
 #include "control/line_following.h"
 #include "control/line_steer.h"
+#include "control/mission_factory.h"
 #include "sim/simulation.h"
 #include "vision/colour_model.h"
 #include "vision/perception.h"
 
 namespace robocop::linetest {
 
-inline vision::CameraModel camera_model_of(const sim::Arena& arena) {
-  vision::CameraModel m;
-  m.width_px = arena.camera.width_px;
-  m.height_px = arena.camera.height_px;
-  m.hfov_deg = arena.camera.hfov_deg;
-  m.height_m = arena.camera.height_m;
-  m.tilt_deg = arena.camera.tilt_deg;
-  m.target_height_m = arena.target_height_m;
-  m.target_diameter_m = arena.target_diameter_m;
-  return m;
-}
-
 class LineDriveController final : public control::Controller {
 public:
   LineDriveController(control::LineFollower& follower, const sim::Arena& arena, bool use_camera,
                       double coast_s = 2.0)
       : follower_(follower), use_camera_(use_camera), coast_s_(coast_s) {
-    if (use_camera) perception_ = std::make_unique<vision::Perception>(vision::default_colours(), camera_model_of(arena));
+    if (use_camera) perception_ = std::make_unique<vision::Perception>(vision::default_colours(), control::camera_model_of(arena));
   }
 
   control::Command step(const control::Observation& obs) override {

@@ -172,7 +172,7 @@ TEST(LineFit, RenderedStartFrameSeesTheLineAhead) {
     Rng rng(3);
     cv::Mat frame;
     eye.render(sim.pose(), sim.targets(), rng, frame);
-    vision::Perception perception(vision::default_colours(), linetest::camera_model_of(arena));
+    vision::Perception perception(vision::default_colours(), control::camera_model_of(arena));
     perception.process(frame);
     cv::Mat mask;
     perception.mask(vision::ColourClass::Line, mask);
@@ -181,7 +181,7 @@ TEST(LineFit, RenderedStartFrameSeesTheLineAhead) {
       cv::imwrite("/tmp/line_mask_" + std::to_string(ambient) + ".png", mask);
     }
     FitLineParams p = params_320();
-    p.camera = linetest::camera_model_of(arena);
+    p.camera = control::camera_model_of(arena);
     std::vector<FloorPoint> pts;
     const auto f = control::fit_floor_line(mask, p, std::nullopt, pts);
     ASSERT_TRUE(f.has_value()) << "ambient " << ambient << ": " << cv::countNonZero(mask) << " line pixels, "
