@@ -81,6 +81,7 @@ int run_sim(const SimArgs& a) {
 
   if (a.json) {
     auto j = sim::result_to_json(result);
+    j["targets"] = sim::targets_to_json(simulation.world().arena(), result.record);
     j["arena"] = arena_desc;
     j["controller"] = a.controller;
     j["actuation"] = actuation->name();
@@ -142,6 +143,9 @@ void add_sim_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--model", args->settings.model, "Mission's colour model: chroma, or tutorial (BGR +- 10 box)")
       ->check(CLI::IsMember({"chroma", "tutorial"}))->capture_default_str();
   cmd->add_flag("--tackle", args->settings.tackle, "Mission knocks criminals over instead of shooting");
+  cmd->add_flag("--trace", args->settings.trace,
+                "Mission prints its decisions to stderr: states, scans with the criminal tracks (odometry frame), "
+                "the track it engages, interlock refusals");
   cmd->add_option("--firmware", args->firmware,
                   "Run the real AVR firmware ELF under simavr between the controller and the motors "
                   "(commands over the wire protocol, PWM and pins measured, line sensors through its ADC)")

@@ -22,7 +22,7 @@ const std::vector<ControllerInfo>& controller_catalogue() {
 
 std::unique_ptr<control::Controller> make_mission(const sim::Arena& arena, const ControllerSettings& settings) {
   try {
-    return control::make_mission_controller(arena, {settings.line, settings.model, settings.tackle});
+    return control::make_mission_controller(arena, {settings.line, settings.model, settings.tackle, settings.trace});
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("mission: ") + e.what());
   }

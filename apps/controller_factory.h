@@ -15,6 +15,7 @@ struct ControllerSettings {
   std::string line = "sensors";    // line follower: sensors (LDRs), camera (fitted line), tutorial
   std::string model = "chroma";    // colour model: chroma, tutorial (BGR +- 10 box)
   bool tackle = false;             // knock criminals over instead of shooting
+  bool trace = false;              // mission: print its decisions to stderr
 };
 
 struct ControllerInfo {

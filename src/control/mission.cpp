@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace robocop::control {
@@ -55,6 +56,7 @@ MissionController::MissionController(const vision::ColourSet& colours, const vis
 }
 
 void MissionController::enter(State s) {
+  if (p_.trace) std::fprintf(p_.trace, "%.3f state %s\n", now_s_, state_name(s));
   state_ = s;
   state_since_s_ = now_s_;
   transitions_.emplace_back(now_s_, s);
@@ -145,7 +147,7 @@ Command MissionController::turn_towards(double heading, double tolerance, bool& 
   const double err = wrap_angle(heading - odometry_.pose().theta_rad);
   done = std::fabs(err) < tolerance && std::fabs(odometry_.turn_rate_radps()) < 0.1;
   if (done) return drive(0, 0);
-  double duty = std::clamp(0.9 * err, -0.35, 0.35);
+  double duty = std::clamp(p_.turn_gain * err, -p_.turn_max_duty, p_.turn_max_duty);
   if (std::fabs(duty) < 0.03) duty = std::copysign(0.03, err);
   return drive(-duty, duty);
 }
@@ -171,9 +173,12 @@ const vision::Target* MissionController::find_aimed(int track) const {
 }
 
 int MissionController::choose_track() const {
+  // Of the criminals in reach, the one needing the smallest turn from the
+  // present heading: a station's engagements sweep round instead of swinging
+  // back and forth.
   const sim::Pose& pose = odometry_.pose();
   int best = -1;
-  double best_d = p_.engage_range_m;
+  double best_turn = 1e9;
   const auto& tracks = tracker_.tracks();
   for (size_t i = 0; i < tracks.size(); ++i) {
     const Track& t = tracks[i];
@@ -184,9 +189,11 @@ int MissionController::choose_track() const {
       continue;  // not seen from this station: hidden, or a ghost
     }
     if (std::find(tried_here_.begin(), tried_here_.end(), static_cast<int>(i)) != tried_here_.end()) continue;
-    const double d = norm(t.position_m - Vec2{pose.x_m, pose.y_m});
-    if (d < best_d) {
-      best_d = d;
+    const Vec2 rel = t.position_m - Vec2{pose.x_m, pose.y_m};
+    if (norm(rel) >= p_.engage_range_m) continue;
+    const double turn = std::fabs(wrap_angle(std::atan2(rel.y, rel.x) - pose.theta_rad));
+    if (turn < best_turn) {
+      best_turn = turn;
       best = static_cast<int>(i);
     }
   }
@@ -203,6 +210,19 @@ void MissionController::prune_pending() {
                                          norm(t.position_m - Vec2{pose.x_m, pose.y_m}) > p_.engage_range_m + 0.3;
                                 }),
                  pending_.end());
+}
+
+void MissionController::trace_tracks() const {
+  std::fprintf(p_.trace, "%.3f scanned at (%.3f, %.3f); criminal tracks:", now_s_, odometry_.pose().x_m,
+               odometry_.pose().y_m);
+  const auto& tracks = tracker_.tracks();
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    const Track& t = tracks[i];
+    if (t.criminal_votes == 0) continue;
+    std::fprintf(p_.trace, " [%zu (%.2f, %.2f) %d/%d%s%s]", i, t.position_m.x, t.position_m.y, t.criminal_votes,
+                 t.hostage_votes, t.neutralised ? " down" : "", t.abandoned ? " abandoned" : "");
+  }
+  std::fprintf(p_.trace, "\n");
 }
 
 Command MissionController::step(const Observation& obs) {
@@ -287,6 +307,7 @@ Command MissionController::step(const Observation& obs) {
       scan_turned_ += wrap_angle(odometry_.pose().theta_rad - scan_last_heading_);
       scan_last_heading_ = odometry_.pose().theta_rad;
       if (scan_turned_ >= kTwoPi - 2 * kDeg) {
+        if (p_.trace) trace_tracks();
         enter(State::Choose);
         return drive(0, 0);
       }
@@ -298,6 +319,12 @@ Command MissionController::step(const Observation& obs) {
         return drive(0, 0);
       }
       tried_here_.push_back(track_);
+      if (p_.trace) {
+        const Track& t = tracker_.tracks()[static_cast<size_t>(track_)];
+        std::fprintf(p_.trace, "%.3f choose track %d at (%.3f, %.3f) votes %d/%d%s from (%.3f, %.3f)\n", now_s_, track_,
+                     t.position_m.x, t.position_m.y, t.criminal_votes, t.hostage_votes, peek_ ? " peek" : "",
+                     odometry_.pose().x_m, odometry_.pose().y_m);
+      }
       enter(State::TurnTo);
       return drive(0, 0);
     }
@@ -317,6 +344,7 @@ Command MissionController::step(const Observation& obs) {
     case State::Aim: {
       Track& t = tracker_.tracks()[static_cast<size_t>(track_)];
       if (t.is_hostage() || in_state > p_.aim_timeout_s) {
+        if (p_.trace) std::fprintf(p_.trace, "%.3f gave up aiming at track %d\n", now_s_, track_);
         enter(State::Choose);
         return drive(0, 0);
       }
@@ -328,7 +356,10 @@ Command MissionController::step(const Observation& obs) {
       const vision::Target* aim = find_aimed(track_);
       if (!aim) {
         confirmations_ = 0;
-        if (++lost_frames_ > 12) enter(State::Choose);
+        if (++lost_frames_ > 12) {
+          if (p_.trace) std::fprintf(p_.trace, "%.3f lost track %d from view\n", now_s_, track_);
+          enter(State::Choose);
+        }
         return drive(0, 0);
       }
       lost_frames_ = 0;
@@ -347,6 +378,7 @@ Command MissionController::step(const Observation& obs) {
         const InterlockVerdict v = p_.tackle ? check_tackle(interlock_, in) : check_shot(interlock_, in);
         last_reason_ = v.reason;
         if (!v.allowed) {
+          if (p_.trace) std::fprintf(p_.trace, "%.3f interlock refused track %d: %s\n", now_s_, track_, v.reason);
           ++refused_;
           ++refusals_[v.reason];
           // Blocked by a hostage: look again from a little further along the line.
@@ -392,6 +424,7 @@ Command MissionController::step(const Observation& obs) {
         enter(State::Aim);
       } else {
         t.abandoned = true;
+        if (p_.trace) std::fprintf(p_.trace, "%.3f abandoned track %d after %d shots\n", now_s_, track_, t.shots);
         enter(State::Choose);
       }
       return drive(0, 0);

@@ -22,9 +22,13 @@
 // fire interlock (fire_interlock.h) — the only code that can set Command::fire
 // — fires, and checks over several frames that the criminal fell (re-fires at
 // most max_shots_per_target times). Then it turns back to the heading it had on
-// the line, and follows on. Stations are never taken within door_clearance_m
-// of travel after a door frame was seen close, so it never turns where its
-// corners could touch a wall. A criminal the interlock refused because of a
+// the line, and follows on. Of the criminals in reach it engages first the one
+// needing the smallest turn, so a station's engagements sweep round. Stations
+// are taken anywhere on the line (door_clearance_m = 0): a generated line keeps
+// 0.17 m from the walls beyond its door legs and runs through the middle of
+// each 0.45 m door, while the robot's corners are 0.141 m from its axle; for
+// arenas with tighter lines or doors, door_clearance_m > 0 skips stations for
+// that much travel after a door frame was seen close. A criminal the interlock refused because of a
 // hostage is kept pending: every peek_spacing_m the robot stops, turns to it
 // and asks again from the new viewpoint, until it is down or out of reach.
 //
@@ -38,6 +42,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
@@ -55,14 +60,16 @@
 namespace robocop::control {
 
 struct MissionParams {
-  double cruise_duty = 0.70;          // line following, ~0.29 m/s with the default robot
+  double cruise_duty = 0.85;          // line following, ~0.36 m/s with the default robot
   double turn_duty = 0.45;            // follower's full turn
   double scan_duty = 0.50;            // in-place turn while scanning (~2.6 rad/s)
+  double turn_gain = 1.4;             // duty per radian when turning to a heading…
+  double turn_max_duty = 0.60;        // …at most this
   double aim_gain = 2.5;              // duty per radian of bearing error
-  double station_spacing_m = 0.6;     // travel between scan stations
+  double station_spacing_m = 0.8;     // travel between scan stations
   double first_station_m = 0.8;       // travel before the first one
   double peek_spacing_m = 0.2;        // while a criminal waits for a clear shot, look again this often
-  double door_clearance_m = 0.60;     // no station until this far past a close door sighting
+  double door_clearance_m = 0.0;      // no station until this far past a close door sighting (0: none)
   double door_near_m = 0.7;           // a door frame closer than this is "close"
   double engage_range_m = 1.65;       // tracks farther than this are left for later stations
   int max_shots_per_target = 3;
@@ -76,6 +83,7 @@ struct MissionParams {
   double search_timeout_s = 7.0;
   bool tackle = false;                // knock criminals over instead of shooting
   double tackle_duty = 0.85;          // ~0.36 m/s, above the tackle speed
+  std::FILE* trace = nullptr;         // if set: one line per decision (state, choice, refusal), for debugging
 };
 
 class MissionController final : public Controller {
@@ -112,6 +120,7 @@ private:
   const vision::Target* find_aimed(int track) const;
   int choose_track() const;
   void prune_pending();
+  void trace_tracks() const;
 
   vision::Perception perception_;
   vision::CameraModel camera_;

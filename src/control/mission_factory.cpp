@@ -1,5 +1,6 @@
 #include "control/mission_factory.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "control/line_fit.h"
@@ -38,6 +39,7 @@ std::unique_ptr<MissionController> make_mission_controller(const sim::Arena& are
   const auto model = vision::parse_model(settings.model);
   if (!model) throw std::invalid_argument("unknown colour model '" + settings.model + "', expected chroma or tutorial");
   params.tackle = settings.tackle;
+  if (settings.trace) params.trace = stderr;
   interlock.robot_width_m = arena.robot.width_m;
   return std::make_unique<MissionController>(vision::default_colours(*model), camera_model_of(arena), arena.robot,
                                              make_line_follower(settings.line, arena), params, interlock);

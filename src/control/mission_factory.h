@@ -17,6 +17,7 @@ struct MissionSettings {
   std::string line = "sensors";  // sensors (LDRs, the default), camera (fitted line), tutorial (4-group)
   std::string model = "chroma";  // chroma, tutorial (BGR +- 10 box)
   bool tackle = false;
+  bool trace = false;            // one line per decision on stderr (MissionParams::trace)
 };
 
 // The robot's published camera geometry (not ground truth: the robot's spec).

@@ -2,7 +2,9 @@
 //
 // Each camera detection (kind, bearing, distance to the axis) becomes a floor
 // point: camera position + distance along (heading + bearing). A detection
-// joins the nearest track within `associate_m` (else starts a new one); a
+// joins the nearest track of its own kind within `associate_m`, else a track
+// of the other kind within `confuse_m` (a misclassification: two cylinders
+// cannot stand that close), else starts a new one; a
 // track counts its criminal and hostage votes and the frames it was seen in.
 // The mission marks tracks neutralised (fell) or abandoned.
 #pragma once
@@ -17,7 +19,7 @@
 namespace robocop::control {
 
 struct Track {
-  Vec2 position_m;            // odometry frame, running mean
+  Vec2 position_m;            // odometry frame: running mean, then exponential (min_weight)
   int criminal_votes = 0;
   int hostage_votes = 0;
   int views = 0;
@@ -30,6 +32,8 @@ struct Track {
 
 struct TrackerParams {
   double associate_m = 0.15;
+  double min_weight = 0.0;       // floor of a new detection's weight in the track position (0: plain running mean)
+  double confuse_m = 0.06;       // < the 0.10 m diameter: closer than two cylinders can stand
   int min_views = 3;
   int criminal_ratio = 8;
   double max_distance_m = 2.6;   // ignore detections farther than this (distance is unreliable)

@@ -1,6 +1,9 @@
 #include "sim/run_json.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace robocop::sim {
 
@@ -27,6 +30,29 @@ nlohmann::json result_to_json(const RunResult& r) {
                           {"collisions", r.score.collisions},
                           {"time_bonus", r.score.time_bonus}};
   return j;
+}
+
+nlohmann::json targets_to_json(const Arena& arena, const RunRecord& record) {
+  const std::vector<FlatTarget> targets = flat_targets(arena);
+  nlohmann::json out = nlohmann::json::array();
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const FlatTarget& t = targets[i];
+    double nearest = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < targets.size(); ++k)
+      if (k != i && targets[k].room == t.room && targets[k].target.kind == TargetKind::Hostage)
+        nearest = std::min(nearest, std::hypot(targets[k].target.position_m.x - t.target.position_m.x,
+                                               targets[k].target.position_m.y - t.target.position_m.y));
+    const TargetState state = i < record.target_states.size() ? record.target_states[i] : TargetState::Standing;
+    nlohmann::json j;
+    j["room"] = t.room;
+    j["kind"] = t.target.kind == TargetKind::Criminal ? "criminal" : "hostage";
+    j["x"] = t.target.position_m.x;
+    j["y"] = t.target.position_m.y;
+    j["state"] = state == TargetState::Standing ? "standing" : state == TargetState::Shot ? "shot" : "tackled";
+    if (std::isfinite(nearest)) j["nearest_hostage_m"] = nearest;
+    out.push_back(std::move(j));
+  }
+  return out;
 }
 
 std::string tick_to_json_line(const TickInfo& t) {

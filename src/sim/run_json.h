@@ -17,6 +17,12 @@ namespace robocop::sim {
 // finished, sim_time_s, wall_time_s, end_reason, score_breakdown, ...
 nlohmann::json result_to_json(const RunResult& result);
 
+// Each target's outcome, in flat order (run_record.h): [{room, kind
+// ("criminal"|"hostage"), x, y, state ("standing"|"shot"|"tackled"),
+// nearest_hostage_m (centre distance to the nearest other hostage of its
+// room; absent when there is none)}].
+nlohmann::json targets_to_json(const Arena& arena, const RunRecord& record);
+
 // One line (no trailing newline) describing a tick.
 std::string tick_to_json_line(const TickInfo& tick);
 

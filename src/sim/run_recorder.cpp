@@ -116,7 +116,9 @@ std::vector<std::string> RunRecorder::finish(const Simulation& sim, const RunRes
   {
     const std::string tmp = (dir / "result.json.tmp").string();
     std::ofstream out(tmp);
-    out << result_to_json(result).dump(2) << "\n";
+    nlohmann::json j = result_to_json(result);
+    j["targets"] = targets_to_json(sim.world().arena(), result.record);
+    out << j.dump(2) << "\n";
     if (!out) throw std::runtime_error("cannot write " + tmp);
     out.close();
     fs::rename(tmp, dir / "result.json");

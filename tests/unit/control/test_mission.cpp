@@ -73,7 +73,7 @@ TEST(Mission, DefaultArenaAllCriminalsDownNoHostageHarmed) {
   for (size_t i = 1; i < r.transitions.size(); ++i) {
     const State a = r.transitions[i - 1].second, b = r.transitions[i].second;
     const bool legal = (a == State::Start && b == State::Follow) || (a == State::Follow && b == State::Settle) ||
-                       (a == State::Settle && b == State::Scan) || (a == State::Scan && b == State::Choose) ||
+                       (a == State::Settle && (b == State::Scan || b == State::Choose)) || (a == State::Scan && b == State::Choose) ||
                        (a == State::Choose && (b == State::TurnTo || b == State::Realign)) ||
                        (a == State::TurnTo && b == State::Aim) || (a == State::Aim && (b == State::Verify || b == State::Choose)) ||
                        (a == State::Verify && (b == State::Choose || b == State::Aim)) || (a == State::Realign && b == State::Follow);
