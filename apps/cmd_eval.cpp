@@ -168,8 +168,8 @@ void add_eval_command(CLI::App& root, int& exit_code) {
   auto* jobs = cmd->add_option("--jobs,-j", a->jobs, "Worker threads (default: one per core)");
   auto* shard = cmd->add_option("--shard", a->shard, "I/K: run only the runs i with i % K == I (0 <= I < K)");
   auto* controller = cmd->add_option("--controller", a->controller, controllers_help("Who drives the robot (default: mission if this build has it, else oracle)."));
-  auto* line = cmd->add_option("--line", a->line, "Line follower of the mission: camera, tutorial or sensors")
-                   ->check(CLI::IsMember({"camera", "tutorial", "sensors"}))
+  auto* line = cmd->add_option("--line", a->line, "Line follower of the mission: camera, tutorial, sensors or door (experimental: no line, steers for the exit door by its colour)")
+                   ->check(CLI::IsMember({"camera", "tutorial", "sensors", "door"}))
                    ->capture_default_str();
   auto* model = cmd->add_option("--model", a->model, "Colour model of the mission: chroma or tutorial")
                     ->check(CLI::IsMember({"chroma", "tutorial"}))

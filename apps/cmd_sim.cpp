@@ -138,8 +138,8 @@ void add_sim_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--controller", args->controller, controllers_help("Who drives the robot."))->capture_default_str();
   cmd->add_option("--line", args->settings.line,
                   "Mission's line follower: camera (line fitted on the floor, PID), tutorial (the tutorial's "
-                  "4-group algorithm), sensors (the five LED-LDRs, PID)")
-      ->check(CLI::IsMember({"camera", "tutorial", "sensors"}))->capture_default_str();
+                  "4-group algorithm), sensors (the five LED-LDRs, PID), door (experimental, no line: steers for the exit door by its colour; docs/line_following.md)")
+      ->check(CLI::IsMember({"camera", "tutorial", "sensors", "door"}))->capture_default_str();
   cmd->add_option("--model", args->settings.model, "Mission's colour model: chroma, or tutorial (BGR +- 10 box)")
       ->check(CLI::IsMember({"chroma", "tutorial"}))->capture_default_str();
   cmd->add_flag("--tackle", args->settings.tackle, "Mission knocks criminals over instead of shooting");

@@ -12,14 +12,18 @@
 //
 // Implementations: TutorialLineFollower (the tutorial's 4-group algorithm),
 // FitLineFollower (a line fitted on the floor plane, PID on offset and
-// heading), SensorLineFollower (weighted average of calibrated LDRs, PID).
+// heading), SensorLineFollower (weighted average of calibrated LDRs, PID),
+// DoorFollower (no line: steers for the exit door by its colour).
 #pragma once
 
+#include <span>
 #include <string>
 
 #include <opencv2/core.hpp>
 
 #include "common/line_sensors.h"
+#include "vision/blobs.h"
+#include "vision/targets.h"
 
 namespace robocop::control {
 
@@ -27,6 +31,9 @@ struct LineInput {
   double time_s = 0.0;
   const cv::Mat* line_mask = nullptr;  // new camera evidence this tick, or nullptr
   LineSensorReadings sensors{};
+  // The same frame's blobs of every colour class (empty without a new frame);
+  // only the door follower uses them.
+  std::span<const vision::Blob> blobs{};
 };
 
 struct Steer {

@@ -126,6 +126,7 @@ Command MissionController::follow_line(const Observation& obs) {
   in.time_s = obs.time_s;
   in.line_mask = new_perception_ ? &line_mask_ : nullptr;
   in.sensors = obs.line_sensors;
+  if (new_perception_) in.blobs = perception_.blobs();
   const Steer s = follower_->update(in);
   if (!s.line_seen) {
     if (line_lost_since_s_ < 0) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "control/door_follow.h"
 #include "control/line_fit.h"
 #include "control/line_sensors_follow.h"
 #include "control/line_tutorial.h"
@@ -30,8 +31,19 @@ std::unique_ptr<LineFollower> make_line_follower(const std::string& line, const 
     return std::make_unique<FitLineFollower>(p);
   }
   if (line == "tutorial") return std::make_unique<TutorialLineFollower>();
+  if (line == "door") {
+    // The mission drives Steer::forward = 1 at cruise_duty and Steer::turn = 1
+    // at ±turn_duty on the wheels (its default parameters).
+    const MissionParams m;
+    const sim::RobotParams& r = arena.robot;
+    DoorFollowParams p;
+    p.camera = camera_model_of(arena);
+    p.cruise_mps = m.cruise_duty * r.max_wheel_speed_radps * r.wheel_radius_m;
+    p.turn_rate_radps = 2.0 * m.turn_duty * r.max_wheel_speed_radps * r.wheel_radius_m / r.wheel_separation_m;
+    return std::make_unique<DoorFollower>(p);
+  }
   if (line == "sensors") return std::make_unique<SensorLineFollower>(SensorLineParams{});
-  throw std::invalid_argument("unknown line follower '" + line + "', expected camera, tutorial or sensors");
+  throw std::invalid_argument("unknown line follower '" + line + "', expected camera, tutorial, sensors or door");
 }
 
 std::unique_ptr<MissionController> make_mission_controller(const sim::Arena& arena, const MissionSettings& settings,

@@ -14,7 +14,7 @@
 namespace robocop::control {
 
 struct MissionSettings {
-  std::string line = "sensors";  // sensors (LDRs, the default), camera (fitted line), tutorial (4-group)
+  std::string line = "sensors";  // sensors (LDRs, the default), camera (fitted line), tutorial (4-group), door (no line)
   std::string model = "chroma";  // chroma, tutorial (BGR +- 10 box)
   bool tackle = false;
   bool trace = false;            // one line per decision on stderr (MissionParams::trace)
