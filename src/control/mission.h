@@ -3,11 +3,11 @@
 //
 // A state machine (docs/mission.md has the diagram):
 //
-//   Start ──line seen──▶ Follow ──every station_spacing_m, away from doors──▶ Settle ─▶ Scan (one full turn)
+//   Start ──line seen──▶ Follow ──every station_spacing_m──────────────────▶ Settle ─▶ Scan (one full turn)
 //     │                   ▲  │                                                            │
 //     │ no line           │  └─line lost too long─▶ Halted                                ▼
 //     ▼                   │                                                   ┌──────▶ Choose ──none left──▶ Realign ─▶ Follow
-//   Search ─none─▶ Halted │                                                   │          │ nearest confirmed criminal in range
+//   Search ─none─▶ Halted │                                                   │          │ confirmed criminal in range, smallest turn
 //                         │                                                   │          ▼
 //                         └──────────────────────── Realign ◀─────────────────┤       TurnTo ─▶ Aim (visual servo, confirm)
 //                                                                              │          │ interlock says clear
