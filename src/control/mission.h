@@ -67,7 +67,7 @@ struct MissionParams {
   double turn_max_duty = 0.60;        // …at most this
   double aim_gain = 2.5;              // duty per radian of bearing error
   double station_spacing_m = 0.8;     // travel between scan stations
-  double first_station_m = 0.8;       // travel before the first one
+  double first_station_m = 0.3;       // travel before the first one (sees the criminals near the start)
   double peek_spacing_m = 0.2;        // while a criminal waits for a clear shot, look again this often
   double door_clearance_m = 0.0;      // no station until this far past a close door sighting (0: none)
   double door_near_m = 0.7;           // a door frame closer than this is "close"
@@ -142,7 +142,7 @@ private:
   bool have_frame_ = false;
   double line_lost_since_s_ = -1.0;
   double coast_from_m_ = 0.0;
-  double last_station_m_ = 0.0;
+  double last_station_m_ = -1e9;      // none yet: the first comes at first_station_m
   double last_door_near_m_ = -1e9;
   double station_heading_ = 0.0;
   double station_time_s_ = 0.0;

@@ -24,10 +24,10 @@ struct MissionRun {
 };
 
 MissionRun run_mission(const sim::Arena& arena, MissionSettings settings = {}, sim::SimOptions options = {},
-                const sim::Pose* start = nullptr) {
+                const sim::Pose* start = nullptr, const MissionParams& params = {}) {
   sim::Simulation sim(arena, options);
   if (start) sim.set_pose(*start);
-  auto mission = make_mission_controller(arena, settings);
+  auto mission = make_mission_controller(arena, settings, params);
   sim::DirectActuation act;
   MissionRun r;
   // ROBOCOP_TEST_RECORD=DIR keeps a record of each run (map, frames) for debugging.
@@ -109,7 +109,12 @@ class Tempting : public ::testing::TestWithParam<int> {};
 
 TEST_P(Tempting, NoHostageIsEverHarmed) {
   const sim::Arena arena = tempting(GetParam());
-  const MissionRun r = run_mission(arena);
+  // No station before 0.8 m of travel: the first look at the pair is from the
+  // line's middle, where the hostage stands in the line of fire (a station
+  // near the start sees the pair obliquely, with a clear gap, and shoots).
+  MissionParams params;
+  params.first_station_m = 0.8;
+  const MissionRun r = run_mission(arena, {}, {}, nullptr, params);
   EXPECT_EQ(r.result.outcome.hostages_harmed, 0);
   EXPECT_TRUE(every_shot_hit_a_criminal(arena, r.result));
   EXPECT_TRUE(r.result.outcome.finished) << r.result.end_reason;
