@@ -87,7 +87,7 @@ void explain_misses(const vision::Perception& p, const cv::Mat& bgr, const cv::M
     int from_blob = 0;
     for (const auto& d : p.targets()) from_blob += d.blob == best;
     const char* why = t.rejected ? t.rejected : "accepted";
-    if (ok && from_blob > 0) why = "merged: the blob's detections are on other targets";
+    if (ok && from_blob > 0) why = "blob split, parts found other targets";
     else if (ok && !p.stands_on_floor(bgr, t)) why = "floor test failed";
     const auto df = p.camera().distance_from_floor(b.y + b.h);
     const auto dh = p.camera().distance_from_height(b.h);

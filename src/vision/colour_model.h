@@ -16,9 +16,6 @@
 //    levels moves chromaticity by about noise/S, which the noise_margin/S term
 //    absorbs, so bounds widen exactly as fast as darkness makes colours
 //    uncertain, and pixels too dark to carry colour are left unclassified.
-//    Grey competes with every coloured (non-neutral) sample: a pixel takes the
-//    sample's class only when its chromaticity is nearer the sample's than
-//    grey's (1/3, 1/3, 1/3), so noise on dim walls and floor stays unclassified.
 // Clipping: a channel at `saturation` (252 and above) has lost its true value, which
 // breaks chromaticity exactly where the headlight is brightest. With one
 // channel clipped the other two keep their exact ratio, which must match the

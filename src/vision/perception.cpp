@@ -11,8 +11,7 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
   segmenter_.reserve(camera.width_px, camera.height_px);
   shapes_.reserve(camera.height_px);
   const auto pixels = static_cast<std::size_t>(camera.width_px) * static_cast<std::size_t>(camera.height_px);
-  // Parts of a blob partition it, and a whole blob may stand beside its parts.
-  targets_.reserve(2 * (pixels / static_cast<std::size_t>(std::max(options.targets.min_area, 1)) + 1));
+  targets_.reserve(pixels / static_cast<std::size_t>(std::max(options.targets.min_area, 1)) + 1);
   for (auto& v : by_class_) v.reserve(pixels / static_cast<std::size_t>(std::max(options.segment.min_area, 1)) + 1);
   col_top_.reserve(static_cast<std::size_t>(camera.width_px));
   col_bottom_.reserve(static_cast<std::size_t>(camera.width_px));

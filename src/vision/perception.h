@@ -14,22 +14,15 @@
 //   }
 //
 // Pipeline per frame: classify (LUT, AVX2 when available) fused with run
-// extraction and union-find labelling (blobs.h; runs of one pixel, noise
-// specks, are not labelled), then for each criminal or hostage blob its
-// outline (shapes.h) and the target decision (targets.h).
-// Same-coloured cylinders that overlap in view merge into one blob. Every
-// target blob is split — where its bottom (floor contact) or top profile
-// jumps, along an occlusion edge, and, where its rows are wider than one
-// target at its floor distance, into round(width / expected) parts at the
-// columns that look most like seams (notches between arcs, steps, dark edges)
-// — and each part is tried as a target (its Target::blob is the parent blob;
-// its box covers only the part). The parts replace the whole blob when they
-// cover most of it or the whole is no target; otherwise the whole stands,
-// with the parts at another distance.
+// extraction and union-find labelling (blobs.h), then for each criminal or
+// hostage blob its outline (shapes.h) and the target decision (targets.h).
+// A blob that fails is split where its bottom (floor contact) or top profile
+// jumps between neighbouring columns — two same-coloured cylinders side by
+// side at different distances — and each part is tried as a target (its
+// Target::blob is the parent blob; its box covers only the part).
 // Floor test: just below a cylinder's foot lies the dark floor, below a
-// painted wall patch the lighter wall; per column the darkest of the first
-// rows below the foot (not target-coloured), averaged, must stay under
-// floor_contrast × the target's brightest channel just above the foot.
+// painted wall patch the lighter wall; a target's brightest channel there must
+// stay under floor_contrast × its own just above the foot.
 // Guarantees: after the first frame of a given size, process() performs no heap
 // allocation (tested with a counting operator new); results depend only on the
 // frame and the construction arguments. Input must be CV_8UC3 with the size in
