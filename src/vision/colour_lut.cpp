@@ -68,26 +68,13 @@ __attribute__((target("avx2"))) bool classify_avx2(const std::uint8_t* table, in
     const __m256i a = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
     const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 32));
     const __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 64));
-    // One bit per byte at or above dark_below, 96 bits for the 32 pixels.
-    const auto bright_a = static_cast<std::uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(_mm256_max_epu8(a, dark), a)));
-    const auto bright_b = static_cast<std::uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(_mm256_max_epu8(b, dark), b)));
-    const auto bright_c = static_cast<std::uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(_mm256_max_epu8(c, dark), c)));
-    const std::uint64_t lo = all_dark_possible ? (bright_a | static_cast<std::uint64_t>(bright_b) << 32) : ~0ull;
-    const std::uint32_t hi = all_dark_possible ? bright_c : ~0u;
-    if ((lo | hi) == 0) {
+    const __m256i m = _mm256_max_epu8(_mm256_max_epu8(a, b), c);
+    const __m256i bright = _mm256_cmpeq_epi8(_mm256_max_epu8(m, dark), m);  // m >= dark
+    if (all_dark_possible && _mm256_movemask_epi8(bright) == 0) {
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + i), _mm256_setzero_si256());
       continue;
     }
-    // Bytes 24k .. 24k+23 are the k-th group of 8 pixels.
-    const std::uint32_t group[4] = {static_cast<std::uint32_t>(lo & 0xFFFFFF),
-                                    static_cast<std::uint32_t>((lo >> 24) & 0xFFFFFF),
-                                    static_cast<std::uint32_t>((lo >> 48) | ((hi & 0xFF) << 16)),
-                                    hi >> 8};
     for (int k = 0; k < 4; ++k) {
-      if (group[k] == 0) {  // eight dark pixels: no lookups
-        std::memset(out + i + 8 * k, 0, 8);
-        continue;
-      }
       const std::uint8_t* q = p + 24 * k;
       __m256i v;
       if (3 * i + 24 * k + 32 <= n_total_bytes) {

@@ -9,8 +9,8 @@
 // unquantised model.
 //
 // classify_row() is the vectorised pass (AVX2 when the CPU has it: a block of
-// 32 pixels, or a group of 8, whose bytes are all below dark_below() is
-// written as 0 without lookups, other groups go through 8-wide gathers); classify_row_scalar() is the
+// 32 pixels whose bytes are all below dark_below() is written as 0 without
+// lookups, others go through 8-wide gathers); classify_row_scalar() is the
 // plain loop it is tested against. Neither allocates.
 #pragma once
 
