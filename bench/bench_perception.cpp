@@ -106,7 +106,7 @@ void BM_Segment(benchmark::State& state, int w, int h) {
   seg.reserve(w, h);
   std::size_t i = 0;
   for (auto _ : state) {
-    seg.process(f.bgr[i++ % f.bgr.size()], lut, vision::PerceptionOptions{}.segment);
+    seg.process(f.bgr[i++ % f.bgr.size()], lut, {8, false});
     benchmark::DoNotOptimize(seg.blobs().data());
   }
   state.SetItemsProcessed(state.iterations());

@@ -35,14 +35,8 @@ void Segmenter::add_row_runs(const std::uint8_t* row, int y) {
   const int w = width_;
   int x = 0;
   while (x < w) {
-    // Skip zero bytes 32 and then eight at a time; the first non-zero byte of
-    // a word is its lowest set byte (little-endian load).
-    while (x + 32 <= w) {
-      std::uint64_t q[4];
-      std::memcpy(q, row + x, 32);
-      if ((q[0] | q[1] | q[2] | q[3]) != 0) break;
-      x += 32;
-    }
+    // Skip zero bytes eight at a time; the first non-zero byte of a word is
+    // its lowest set byte (little-endian load).
     while (x + 8 <= w) {
       std::uint64_t word;
       std::memcpy(&word, row + x, 8);
@@ -70,7 +64,6 @@ void Segmenter::add_row_runs(const std::uint8_t* row, int y) {
       x += 8;
     }
     while (x < w && row[x] == bit) ++x;
-    if (x - x0 < min_run_) continue;  // a speck of noise: not a run
     const auto idx = static_cast<std::int32_t>(runs_.size());
     runs_.push_back(Run{y, x0, x, bit});
     parent_.push_back(idx);
@@ -204,7 +197,6 @@ void Segmenter::open_classes() {
 }
 
 void Segmenter::label(const SegmentOptions& options) {
-  min_run_ = std::max(1, options.min_run);
   runs_.clear();
   parent_.clear();
   prev_begin_ = prev_end_ = 0;
@@ -225,7 +217,6 @@ void Segmenter::process(const cv::Mat& bgr, const ColourLut& lut, const SegmentO
     return;
   }
   // Fused pass: classify a row, cut it into runs, join them with the row above.
-  min_run_ = std::max(1, options.min_run);
   runs_.clear();
   parent_.clear();
   prev_begin_ = prev_end_ = 0;
@@ -246,7 +237,6 @@ void Segmenter::process_classes(const cv::Mat& classes, const SegmentOptions& op
   if (classes.cols != width_ || classes.rows != height_) reserve(classes.cols, classes.rows);
   classes.copyTo(classes_);
   if (!options.open3x3) {
-    min_run_ = std::max(1, options.min_run);
     runs_.clear();
     parent_.clear();
     prev_begin_ = prev_end_ = 0;

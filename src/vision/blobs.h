@@ -12,9 +12,7 @@
 //
 // Guarantees, tested against cv::connectedComponentsWithStats(…, 8) on each
 // class mask: the same set of blobs with identical areas, boxes and centroids.
-// Noise removal: runs shorter than `min_run` pixels (isolated specks in a
-// row; 1 = none) are not labelled, though they stay in classes(); blobs
-// smaller than `min_area` pixels are dropped, and an
+// Noise removal: blobs smaller than `min_area` pixels are dropped, and an
 // optional 3×3 opening (erode then dilate, pixels outside the image ignored —
 // cv::morphologyEx(MORPH_OPEN) with its default border) is applied to the class
 // image first, which then costs a second pass over the class bytes.
@@ -52,7 +50,6 @@ struct Blob {
 struct SegmentOptions {
   int min_area = 1;      // drop blobs with fewer pixels
   bool open3x3 = false;  // 3×3 opening of the class image before labelling
-  int min_run = 1;       // shorter runs (specks of noise) are not labelled
 };
 
 class Segmenter {
@@ -100,7 +97,6 @@ private:
   std::vector<std::int32_t> cursor_;
   std::vector<Run> sorted_runs_;
   int prev_begin_ = 0, prev_end_ = 0;  // runs of the previous row
-  int min_run_ = 1;
 };
 
 }  // namespace robocop::vision

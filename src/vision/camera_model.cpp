@@ -52,15 +52,6 @@ double CameraModel::width_rows_at(double near_m) const {
   return depth > 0.0 ? focal_px() * target_diameter_m / depth : 0.0;
 }
 
-std::optional<double> CameraModel::distance_from_width(double w_px) const {
-  if (!(w_px > 0.0)) return std::nullopt;
-  const double t = rad(tilt_deg);
-  const double depth = focal_px() * target_diameter_m / w_px;
-  const double near = (depth - (height_m - target_height_m / 2.0) * std::sin(t)) / std::cos(t) - target_diameter_m / 2.0;
-  if (!(near > 0.01 && near < 100.0)) return std::nullopt;
-  return near;
-}
-
 double CameraModel::box_width_at(double near_m, double x, double height_rows) const {
   const double u = (x - cx()) / focal_px();
   return width_rows_at(near_m) * (1.0 + u * u) + height_rows * std::abs(u) * std::sin(rad(tilt_deg));

@@ -43,9 +43,6 @@ struct CameraModel {
   // Pixel width of the target whose near surface is at `near_m` (its diameter
   // seen at the distance of its axis).
   double width_rows_at(double near_m) const;
-  // Its inverse (closed form): the near-surface distance at which the target
-  // is `w_px` wide; nullopt outside 0.01..100 m.
-  std::optional<double> distance_from_width(double w_px) const;
   // Bounding-box width of that target centred on column `x` and `height_rows`
   // tall: off-axis columns stretch by 1 + u²/f² (u = x − cx), and with the
   // camera tilted, verticals lean by about u/f · sin(tilt), widening the box

@@ -21,7 +21,6 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
   col_light_.reserve(static_cast<std::size_t>(camera.width_px));
   col_count_.reserve(static_cast<std::size_t>(camera.width_px));
   row_left_.reserve(static_cast<std::size_t>(camera.height_px));
-  light_row_.resize(static_cast<std::size_t>(camera.width_px));
   row_right_.reserve(static_cast<std::size_t>(camera.height_px));
 }
 
@@ -31,16 +30,12 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
   col_top_.assign(w, b.y + b.h);
   col_bottom_.assign(w, b.y - 1);
   const auto runs = segmenter_.runs_of(b);
-  // Runs come in raster order: the last run over a column is its bottom.
-  for (const Run& r : runs) {
-    int* __restrict top = col_top_.data() + (r.x0 - b.x);
-    int* __restrict bottom = col_bottom_.data() + (r.x0 - b.x);
-    const int n = r.x1 - r.x0, y = r.y;
-    for (int i = 0; i < n; ++i) {
-      top[i] = std::min(top[i], y);
-      bottom[i] = y;
+  for (const Run& r : runs)
+    for (int x = r.x0; x < r.x1; ++x) {
+      const auto k = static_cast<std::size_t>(x - b.x);
+      col_top_[k] = std::min(col_top_[k], r.y);
+      col_bottom_[k] = std::max(col_bottom_[k], r.y);
     }
-  }
   auto filled = [&](std::size_t k) { return col_bottom_[k] >= col_top_[k]; };
   // 1. Cuts where the bottom or the (uncut) top jumps between neighbours.
   const int jump = std::max(6, static_cast<int>(0.12 * b.h));
@@ -66,13 +61,14 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
     for (const Run& r : runs) {
       if (r.y < band0 || r.y >= band1) continue;
       const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
-      const int n = r.x1 - r.x0;
-      int* __restrict light = light_row_.data();
-      for (int i = 0; i < n; ++i) light[i] = std::max({p[3 * i], p[3 * i + 1], p[3 * i + 2]});
-      int* __restrict votes = edge_votes_.data() + (r.x0 - b.x);
-      for (int i = 1; i < n; ++i) {
-        const int v = light[i], prev = light[i - 1];
-        votes[i] += std::abs(v - prev) * 256 > frac * std::max(v, prev) + 6 * 256;
+      int prev = std::max({p[0], p[1], p[2]});
+      int* votes = edge_votes_.data() + (r.x0 - b.x);
+      for (int x = r.x0 + 1; x < r.x1; ++x) {
+        p += 3;
+        const int v = std::max({p[0], p[1], p[2]});
+        ++votes;
+        *votes += std::abs(v - prev) * 256 > frac * std::max(v, prev) + 6 * 256;
+        prev = v;
       }
     }
     for (std::size_t k = 2; k + 2 < w; ++k) {

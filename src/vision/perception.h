@@ -46,7 +46,7 @@
 namespace robocop::vision {
 
 struct PerceptionOptions {
-  SegmentOptions segment{8, false, 2};  // min_area [px], 3×3 opening, min_run [px]
+  SegmentOptions segment{8, false};  // min_area [px], 3×3 opening
   TargetOptions targets;
 };
 
@@ -92,7 +92,6 @@ private:
   std::vector<int> edge_votes_;
   std::vector<int> col_light_, col_count_;
   std::vector<int> row_left_, row_right_;
-  std::vector<int> light_row_;
 };
 
 }  // namespace robocop::vision

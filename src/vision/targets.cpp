@@ -33,7 +33,17 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
   std::optional<double> d_floor, d_height, d_width;
   if (!cut_bottom) d_floor = camera.distance_from_floor(blob.y + blob.h);
   if (!cut_top && !cut_bottom) d_height = camera.distance_from_height(blob.h);
-  if (!cut_side && blob.w > 0) d_width = camera.distance_from_width(blob.w);
+  if (!cut_side && blob.w > 0) {
+    // Invert width_rows_at() by bisection (it decreases with distance).
+    double lo = 0.01, hi = 100.0;
+    if (camera.width_rows_at(hi) < blob.w && camera.width_rows_at(lo) > blob.w) {
+      for (int i = 0; i < 32; ++i) {
+        const double mid = std::sqrt(lo * hi);
+        (camera.width_rows_at(mid) > blob.w ? lo : hi) = mid;
+      }
+      d_width = std::sqrt(lo * hi);
+    }
+  }
   double near = 0.0;
   if (d_height) {
     near = *d_height;

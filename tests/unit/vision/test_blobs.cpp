@@ -172,18 +172,3 @@ TEST(Blobs, EmptyAndFullImages) {
   EXPECT_DOUBLE_EQ(seg.blobs()[0].cx, 3.0);
   EXPECT_DOUBLE_EQ(seg.blobs()[0].cy, 2.0);
 }
-
-TEST(Blobs, MinRunDropsSpecksButKeepsLongerRuns) {
-  cv::Mat m(6, 12, CV_8UC1, cv::Scalar(0));
-  m.at<std::uint8_t>(0, 1) = 1;                            // a one-pixel speck
-  m(cv::Rect(4, 1, 5, 3)).setTo(cv::Scalar(2));            // a 5×3 block
-  m.at<std::uint8_t>(5, 10) = 2;                           // another speck
-  Segmenter seg;
-  seg.process_classes(m, {1, false, 1});
-  EXPECT_EQ(seg.blobs().size(), 3u);
-  seg.process_classes(m, {1, false, 2});
-  ASSERT_EQ(seg.blobs().size(), 1u);
-  EXPECT_EQ(seg.blobs()[0].area, 15);
-  EXPECT_EQ(seg.blobs()[0].cls, ColourClass::Hostage);
-  EXPECT_EQ(seg.classes().at<std::uint8_t>(0, 1), 1);  // the class image keeps the speck
-}

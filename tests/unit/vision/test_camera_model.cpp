@@ -31,10 +31,3 @@ TEST(CameraModel, WidthShrinksWithDistance) {
   EXPECT_NEAR(w, cam.focal_px() * 0.1 / (1.0 * std::cos(0.2617993877991494) + 0.025 * std::sin(0.2617993877991494)), 1e-9);
   EXPECT_GT(cam.width_rows_at(0.5), cam.width_rows_at(1.0));
 }
-
-TEST(CameraModel, DistanceFromWidthInvertsWidth) {
-  CameraModel cam;
-  for (double d : {0.2, 0.5, 1.0, 2.5, 6.0}) EXPECT_NEAR(*cam.distance_from_width(cam.width_rows_at(d)), d, 1e-9 * d);
-  EXPECT_FALSE(cam.distance_from_width(0.0));
-  EXPECT_FALSE(cam.distance_from_width(1e6));  // nearer than 1 cm
-}

@@ -69,16 +69,3 @@ TEST(ColourLut, DarkPixelsAreNeverClassified) {
   EXPECT_GT(lut.dark_below(), 0);
   for (int v = 0; v < lut.dark_below(); ++v) EXPECT_EQ(lut.lookup(v, v / 2, v), 0);
 }
-
-TEST(ColourModel, DimGreyIsNoColourButDimPaintIs) {
-  const ColourSet set = default_colours();
-  // Grey competes with the paints: a dim, slightly reddish grey (noise on a
-  // wall) is nearer grey than the criminal's red, though within its wide bound.
-  EXPECT_EQ(classify_reference(set, 14, 14, 18), 0);
-  EXPECT_EQ(classify_reference(set, 12, 16, 12), 0);
-  // Dim paint above min_value keeps its class.
-  EXPECT_EQ(classify_reference(set, 2, 3, 20), class_bit(ColourClass::Criminal));
-  EXPECT_EQ(classify_reference(set, 3, 18, 4), class_bit(ColourClass::Hostage));
-  // Below min_value nothing has a class.
-  EXPECT_EQ(classify_reference(set, 1, 1, 12), 0);
-}

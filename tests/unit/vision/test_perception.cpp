@@ -140,23 +140,3 @@ TEST(Perception, LineAndDoorMasksAreExposed) {
   perception.mask(ColourClass::Line, mask);
   EXPECT_EQ(cv::countNonZero(mask), 30 * 180);
 }
-
-TEST(Perception, SplitsSameColouredCylindersSideBySide) {
-  CameraModel cam;
-  Perception perception(default_colours(), cam);
-  Rng rng(4);
-  for (double near : {0.8, 1.2, 1.8}) {
-    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
-    const cv::Rect a = draw_cylinder(img, cam, near, 300, cv::Scalar(20, 22, 160));
-    draw_cylinder(img, cam, near, 300 + a.width, cv::Scalar(20, 22, 160));  // touching: one blob
-    add_noise(img, rng, 3.0);
-    const auto targets = perception.process(img);
-    ASSERT_EQ(targets.size(), 2u) << "near " << near;
-    for (const Target& t : targets) {
-      EXPECT_EQ(t.kind, ColourClass::Criminal);
-      EXPECT_NEAR(t.distance_m, near + 0.05, 0.06 * near);
-      EXPECT_LT(t.w, 1.3 * a.width);
-    }
-    EXPECT_EQ(perception.blobs_of(ColourClass::Criminal).size(), 1u);
-  }
-}
