@@ -57,8 +57,8 @@ vision::CameraModel camera_model(const sim::Arena& arena, const sim::CameraParam
 }
 
 // For each missed target, the largest blob on it and why it was not a target.
-void explain_misses(const vision::Perception& p, const cv::Mat& bgr, const cv::Mat& labels,
-                    const std::vector<int>& missed, double ambient, int frame) {
+void explain_misses(const vision::Perception& p, const cv::Mat& labels, const std::vector<int>& missed,
+                    double ambient, int frame) {
   vision::ShapeAnalyser sa;
   for (int m : missed) {
     const auto label = static_cast<std::uint8_t>(m + 1);
@@ -83,19 +83,14 @@ void explain_misses(const vision::Perception& p, const cv::Mat& bgr, const cv::M
     const auto& b = blobs[static_cast<std::size_t>(best)];
     const auto shape = sa.analyse(b, p.segmenter().runs_of(b), p.options().targets.shape);
     vision::Target t;
-    const bool ok = vision::evaluate_target(b, shape, p.camera(), p.options().targets, t);
-    int from_blob = 0;
-    for (const auto& d : p.targets()) from_blob += d.blob == best;
-    const char* why = t.rejected ? t.rejected : "accepted";
-    if (ok && from_blob > 0) why = "blob split, parts found other targets";
-    else if (ok && !p.stands_on_floor(bgr, t)) why = "floor test failed";
+    vision::evaluate_target(b, shape, p.camera(), p.options().targets, t);
     const auto df = p.camera().distance_from_floor(b.y + b.h);
     const auto dh = p.camera().distance_from_height(b.h);
     std::printf("miss amb %.2f frame %d target %d (%d px): blob %s area %d (%d on target) box %d,%d %dx%d corners %d "
                 "solidity %.2f angle_err %.1f d_floor %.2f d_height %.2f exp_w %.1f: %s\n",
                 ambient, frame, m, px, vision::class_name(b.cls), b.area, best_overlap, b.x, b.y, b.w, b.h,
                 shape.corners, shape.solidity, shape.max_angle_error_deg, df.value_or(-1), dh.value_or(-1),
-                df ? p.camera().width_rows_at(*df) : -1.0, why);
+                df ? p.camera().width_rows_at(*df) : -1.0, t.rejected ? t.rejected : "accepted");
   }
 }
 
@@ -175,7 +170,7 @@ void run(const EvalArgs& a) {
                           static_cast<int>(t.distance_source), t.confidence);
             }
           m.by_level[static_cast<std::size_t>(level)] += s;
-          if (a.explain && &m == &models.front()) explain_misses(*m.perception, bgr, labels, missed, ambient, f);
+          if (a.explain && &m == &models.front()) explain_misses(*m.perception, labels, missed, ambient, f);
           if (!a.dump.empty() && &m == &models.front() && (s.found < s.visible || s.false_positives || s.confusions) &&
               dumped < 200) {
             cv::Mat shot = bgr.clone();

@@ -85,33 +85,6 @@ void BM_Perception(benchmark::State& state, int w, int h) {
   state.counters["px_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()) * w * h, benchmark::Counter::kIsRate);
 }
 
-// The first stages alone, to show where the time goes: the LUT classification
-// of every pixel, then classification fused with runs and union-find (blobs).
-void BM_Classify(benchmark::State& state, int w, int h) {
-  const Frames& f = frames(w, h);
-  const vision::ColourLut lut(vision::default_colours());
-  cv::Mat classes(h, w, CV_8UC1);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    lut.classify_image(f.bgr[i++ % f.bgr.size()], classes);
-    benchmark::DoNotOptimize(classes.data);
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-
-void BM_Segment(benchmark::State& state, int w, int h) {
-  const Frames& f = frames(w, h);
-  const vision::ColourLut lut(vision::default_colours());
-  vision::Segmenter seg;
-  seg.reserve(w, h);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    seg.process(f.bgr[i++ % f.bgr.size()], lut, {8, false});
-    benchmark::DoNotOptimize(seg.blobs().data());
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-
 void BM_OpenCVChain(benchmark::State& state, int w, int h) {
   const Frames& f = frames(w, h);
   cv::setNumThreads(1);
@@ -146,8 +119,6 @@ int main(int argc, char** argv) {
     const std::string size = std::to_string(w) + "x" + std::to_string(h);
     benchmark::RegisterBenchmark(("BM_Perception/" + size).c_str(), BM_Perception, w, h);
     benchmark::RegisterBenchmark(("BM_OpenCVChain/" + size).c_str(), BM_OpenCVChain, w, h);
-    benchmark::RegisterBenchmark(("BM_Classify/" + size).c_str(), BM_Classify, w, h);
-    benchmark::RegisterBenchmark(("BM_Segment/" + size).c_str(), BM_Segment, w, h);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -110,17 +110,8 @@ std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
       const double implied = sum * y[clipped_channel] / sy;  // the clipped channel's true value
       if (implied < 0.9 * (set.saturation - bl)) continue;
     } else {
-      double d_grey = 0.0, sample_grey = 0.0;
-      for (int k = 0; k < 3; ++k) {
-        d = std::max(d, std::abs(x[k] / sum - y[k] / sy_all));
-        d_grey = std::max(d_grey, std::abs(x[k] / sum - 1.0 / 3.0));
-        sample_grey = std::max(sample_grey, std::abs(y[k] / sy_all - 1.0 / 3.0));
-      }
+      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(x[k] / sum - y[k] / sy_all));
       allow = tol + set.noise_margin / sum;
-      // Grey (walls, floor, line) competes with every coloured sample: a dark
-      // pixel, whose bound is wide, takes the sample's class only when its
-      // chromaticity is nearer the sample's than grey.
-      if (sample_grey > 2.0 * tol && d >= d_grey) continue;
     }
     if (d > allow) continue;
     const double score = allow > 0.0 ? d / allow : 0.0;

@@ -1,7 +1,6 @@
 #include "vision/perception.h"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 namespace robocop::vision {
@@ -18,10 +17,8 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
   sub_runs_.reserve(pixels);
   cuts_.reserve(2 * static_cast<std::size_t>(camera.width_px) + 4);
   edge_votes_.reserve(static_cast<std::size_t>(camera.width_px));
-  col_light_.reserve(static_cast<std::size_t>(camera.width_px));
-  col_count_.reserve(static_cast<std::size_t>(camera.width_px));
-  row_left_.reserve(static_cast<std::size_t>(camera.height_px));
-  row_right_.reserve(static_cast<std::size_t>(camera.height_px));
+  notch_left_.reserve(static_cast<std::size_t>(camera.width_px));
+  notch_right_.reserve(static_cast<std::size_t>(camera.width_px));
 }
 
 bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index) {
@@ -86,135 +83,43 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
   std::sort(cuts_.begin(), cuts_.end());
   cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
   cuts_.push_back(w);
-  // 2. A part whose rows are wider than one target at its floor distance holds
-  // several side by side or one peeking out behind another: cut it into
-  // n = round(row width / expected) parts, each cut at the column that looks
-  // most like the seam between two cylinders — a notch between two bottom (or
-  // top) arcs, a step of the bottom or top, and the dark edges or brightness
-  // step of two shaded cylinders — or at the even position without evidence.
-  // Row widths, not the box, because the box of a leaning cylinder is wider.
-  const std::size_t first_cuts = cuts_.size();
-  for (std::size_t s = 0; s + 1 < first_cuts; ++s) {
-    const std::size_t a = cuts_[s], e = cuts_[s + 1];
-    if (e - a < 6) continue;
-    int bottom = b.y - 1, top = b.y + b.h;
-    for (std::size_t k = a; k < e; ++k)
-      if (filled(k)) {
-        bottom = std::max(bottom, col_bottom_[k]);
-        top = std::min(top, col_top_[k]);
-      }
-    if (bottom < top) continue;
-    const auto d = camera_.distance_from_floor(bottom + 1);
-    if (!d) continue;
-    const double centre = b.x + static_cast<double>(a + e) / 2.0;
-    const double expected = camera_.box_width_at(*d, centre, 0.0);
-    const double expected_box = camera_.box_width_at(*d, centre, bottom - top + 1);
-    if (expected < 2.0) continue;
-    const auto width = static_cast<double>(e - a);
-    const bool too_wide = width > expected_box * (1.0 + options_.targets.width_tol) + 2.0;
-    // Mean span of the part's rows.
-    const int xa = b.x + static_cast<int>(a), xe = b.x + static_cast<int>(e);
-    row_left_.assign(static_cast<std::size_t>(b.h), xe);
-    row_right_.assign(static_cast<std::size_t>(b.h), xa);
-    for (const Run& r : runs) {
-      const int ra = std::max(r.x0, xa), re = std::min(r.x1, xe);
-      if (ra >= re) continue;
-      const auto k = static_cast<std::size_t>(r.y - b.y);
-      row_left_[k] = std::min(row_left_[k], ra);
-      row_right_[k] = std::max(row_right_[k], re);
-    }
-    long span = 0, span_rows = 0;
-    for (std::size_t k = 0; k < row_left_.size(); ++k)
-      if (row_right_[k] > row_left_[k]) {
-        span += row_right_[k] - row_left_[k];
-        ++span_rows;
-      }
-    if (span_rows == 0) continue;
-    const double ratio = static_cast<double>(span) / static_cast<double>(span_rows) / expected;
-    if (!too_wide && ratio <= 1.0 + options_.targets.split_row_tol) continue;
-    const int n = std::max(2, static_cast<int>(std::lround(too_wide ? width / expected_box : ratio)));
-    const bool peek = !too_wide;  // one target peeking out behind another
-    // Column brightness (mean brightest channel over the middle rows).
-    col_light_.assign(e - a, 0);
-    col_count_.assign(e - a, 0);
-    const int band0 = top + (bottom - top) / 4, band1 = bottom - (bottom - top) / 4;
-    for (const Run& r : runs) {
-      if (r.y < band0 || r.y > band1) continue;
-      const int x0 = std::max(r.x0, b.x + static_cast<int>(a)), x1 = std::min(r.x1, b.x + static_cast<int>(e));
-      const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * x0;
-      for (int x = x0; x < x1; ++x, p += 3) {
-        col_light_[static_cast<std::size_t>(x - b.x) - a] += std::max({p[0], p[1], p[2]});
-        ++col_count_[static_cast<std::size_t>(x - b.x) - a];
-      }
-    }
-    for (std::size_t k = 0; k < e - a; ++k)
-      if (col_count_[k] > 0) col_light_[k] /= col_count_[k];
-    const auto reach = static_cast<std::size_t>(std::max(2.0, expected / 2.0));
-    const auto margin = static_cast<std::size_t>(std::max(2.0, options_.targets.min_width_frac * expected));
-    const double step = width / n;
-    for (int j = 1; j < n; ++j) {
-      const auto nominal = static_cast<std::size_t>(std::lround(static_cast<double>(a) + j * step));
-      // A target peeking out behind another: the seam may be anywhere;
-      // targets side by side: near the even positions.
-      const std::size_t lo = peek ? a + margin : nominal - std::min(nominal - a, static_cast<std::size_t>(0.3 * step));
-      const std::size_t hi = peek ? e - std::min(e - a, margin) : nominal + static_cast<std::size_t>(0.3 * step);
-      std::size_t best = nominal;
-      double best_score = 1.0;  // below this, no evidence: the even position
-      for (std::size_t k = std::max(lo, a + 2); k <= hi && k + 2 < e; ++k) {
-        if (!filled(k) || !filled(k - 1)) continue;
-        int bl = b.y - 1, br = b.y - 1, tl = b.y + b.h, tr = b.y + b.h, vl = 0, vr = 0;
-        for (std::size_t i = k - std::min(k - a, reach); i < k; ++i)
-          if (filled(i)) {
-            bl = std::max(bl, col_bottom_[i]);
-            tl = std::min(tl, col_top_[i]);
-            vl = std::max(vl, col_light_[i - a]);
-          }
-        for (std::size_t i = k + 1; i < std::min(e, k + 1 + reach); ++i)
-          if (filled(i)) {
-            br = std::max(br, col_bottom_[i]);
-            tr = std::min(tr, col_top_[i]);
-            vr = std::max(vr, col_light_[i - a]);
-          }
-        const double notch_bottom = std::max(0, std::min(bl, br) - col_bottom_[k]);
-        const double notch_top = col_top_[k] <= 0 ? 0.0 : std::max(0, col_top_[k] - std::max(tl, tr));
-        const int side = std::min(vl, vr);
-        const double valley = side > 0 ? std::max(0.0, static_cast<double>(side - col_light_[k - a]) / side) : 0.0;
-        // Steps between the three columns on each side of the seam.
-        double t3l = 0, t3r = 0, b3l = 0, b3r = 0, v3l = 0, v3r = 0;
-        int nl = 0, nr = 0;
-        for (std::size_t i = k - std::min<std::size_t>(k - a, 3); i < k; ++i)
-          if (filled(i)) {
-            t3l += col_top_[i];
-            b3l += col_bottom_[i];
-            v3l += col_light_[i - a];
-            ++nl;
-          }
-        for (std::size_t i = k; i < std::min(e, k + 3); ++i)
-          if (filled(i)) {
-            t3r += col_top_[i];
-            b3r += col_bottom_[i];
-            v3r += col_light_[i - a];
-            ++nr;
-          }
-        double steps = 0.0;
-        if (nl > 0 && nr > 0) {
-          const bool top_cut = col_top_[k] <= 0 || col_top_[k - 1] <= 0;
-          steps = std::abs(b3l / nl - b3r / nr) + (top_cut ? 0.0 : std::abs(t3l / nl - t3r / nr));
-          const double vmax = std::max(v3l / nl, v3r / nr);
-          if (vmax > 0.0) steps += 20.0 * std::abs(v3l / nl - v3r / nr) / vmax;
-        }
-        const double score = notch_bottom + notch_top + 20.0 * valley + steps;
-        if (score > best_score) {
-          best_score = score;
+  // 2. A part much wider than one target at its floor distance: cut at the
+  // deepest notch between two bottom arcs (repeat while parts stay too wide).
+  for (int round = 0; round < 4; ++round) {
+    bool added = false;
+    for (std::size_t s = 0; s + 1 < cuts_.size() && !added; ++s) {
+      const std::size_t a = cuts_[s], e = cuts_[s + 1];
+      int bottom = b.y - 1;
+      for (std::size_t k = a; k < e; ++k) bottom = std::max(bottom, col_bottom_[k]);
+      const auto d = camera_.distance_from_floor(bottom + 1);
+      if (!d) continue;
+      const double expected = camera_.box_width_at(*d, b.x + static_cast<double>(a + e) / 2.0, b.h);
+      if (static_cast<double>(e - a) < 1.6 * expected) continue;
+      // Deepest notch: prefix and suffix maxima of the bottom profile.
+      std::size_t best = 0;
+      int best_depth = 1;
+      notch_left_.assign(e - a, b.y - 1);
+      notch_right_.assign(e - a, b.y - 1);
+      for (std::size_t k = a + 1; k < e; ++k)
+        notch_left_[k - a] = std::max(notch_left_[k - a - 1], col_bottom_[k - 1]);
+      for (std::size_t k = e - 1; k-- > a;)
+        notch_right_[k - a] = std::max(notch_right_[k - a + 1], col_bottom_[k + 1]);
+      const std::size_t lo = a + (e - a) / 5, hi = e - (e - a) / 5;
+      for (std::size_t k = lo; k < hi; ++k) {
+        if (!filled(k)) continue;
+        const int depth = std::min(notch_left_[k - a], notch_right_[k - a]) - col_bottom_[k];
+        if (depth > best_depth) {
+          best_depth = depth;
           best = k;
         }
       }
-      if (peek && best_score < options_.targets.peek_evidence) continue;  // no seam seen: leave it whole
-      cuts_.push_back(best);
+      if (best > a) {
+        cuts_.insert(cuts_.begin() + static_cast<std::ptrdiff_t>(s + 1), best);
+        added = true;
+      }
     }
+    if (!added) break;
   }
-  std::sort(cuts_.begin(), cuts_.end());
-  cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
   if (cuts_.size() <= 2) return false;  // no split point: nothing new to try
   bool any = false;
   for (std::size_t s = 0; s + 1 < cuts_.size(); ++s) {
@@ -276,25 +181,16 @@ bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t) const {
       }
   }
   // …and of what lies just below it: the dark floor for a cylinder, the wall
-  // for a painted patch. Per column the darkest of the first rows below counts,
-  // so that a thin bright line crossing the floor there does not hide it; a
-  // patch is at least 0.02 m above the floor, over 1/10 of its own height,
-  // so these rows (at most h/10) still see only wall below a patch.
-  const int rows = std::max(4, t.h / 10);
-  const std::uint8_t targets_bits = class_bit(ColourClass::Criminal) | class_bit(ColourClass::Hostage);
-  const int y_end = std::min(bottom + 1 + rows, camera_.height_px);
+  // for a painted patch.
   long below = 0, below_n = 0;
-  for (int x = x0; x < x1; ++x) {
-    int darkest = 256;
-    for (int y = bottom + 1; y < y_end; ++y) {
-      if (cls.ptr<std::uint8_t>(y)[x] & targets_bits) continue;  // itself or a target in front
-      const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x;
-      darkest = std::min(darkest, static_cast<int>(std::max({p[0], p[1], p[2]})));
-    }
-    if (darkest < 256) {
-      below += darkest;
-      ++below_n;
-    }
+  for (int y = bottom + 1; y < std::min(bottom + 4, camera_.height_px); ++y) {
+    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
+    const std::uint8_t* c = cls.ptr<std::uint8_t>(y);
+    for (int x = x0; x < x1; ++x)
+      if (c[x] != bit) {
+        below += std::max({p[3 * x], p[3 * x + 1], p[3 * x + 2]});
+        ++below_n;
+      }
   }
   if (own_n == 0 || below_n == 0) return true;
   return static_cast<double>(below) / static_cast<double>(below_n) <
@@ -317,30 +213,13 @@ std::span<const Target> Perception::process(const cv::Mat& bgr) {
     if (options_.targets.filter == ShapeFilter::Cylinder)
       shape = shapes_.analyse(b, segmenter_.runs_of(b), options_.targets.shape);
     // Same-coloured targets side by side merge into one blob: split it where
-    // the floor contact (or the top) jumps, along occlusion edges, or where its
-    // rows are wider than one target, and try each part. The parts replace the
-    // whole blob when they explain most of it or the whole is no target;
-    // otherwise the whole stands, with the parts at another distance (a
-    // target behind or in front of it).
-    const std::size_t first_part = targets_.size();
-    const bool split = options_.targets.filter == ShapeFilter::Cylinder && b.w >= 6 &&
-                       split_and_evaluate(bgr, b, static_cast<int>(i));
+    // the floor contact (or the top) jumps, or at the notch between two
+    // bottom arcs, and try each part; the whole blob counts only when no part does.
+    if (options_.targets.filter == ShapeFilter::Cylinder && b.w >= 6 && split_and_evaluate(bgr, b, static_cast<int>(i)))
+      continue;
     Target t;
-    const bool whole = evaluate_target(b, shape, camera_, options_.targets, t) &&
-                       (options_.targets.filter == ShapeFilter::Any || stands_on_floor(bgr, t));
-    if (split) {
-      long parts_area = 0;
-      for (std::size_t k = first_part; k < targets_.size(); ++k) parts_area += targets_[k].area;
-      if (!whole || static_cast<double>(parts_area) >= options_.targets.parts_cover * b.area) continue;
-      const double tol = std::log(1.0 + options_.targets.distance_tol);
-      std::size_t keep = first_part;
-      for (std::size_t k = first_part; k < targets_.size(); ++k)
-        if (t.distance_m > 0.0 && targets_[k].distance_m > 0.0 &&
-            std::abs(std::log(targets_[k].distance_m / t.distance_m)) > tol)
-          targets_[keep++] = targets_[k];
-      targets_.resize(keep);
-    }
-    if (whole) {
+    if (evaluate_target(b, shape, camera_, options_.targets, t) &&
+        (options_.targets.filter == ShapeFilter::Any || stands_on_floor(bgr, t))) {
       t.blob = static_cast<int>(i);
       targets_.push_back(t);
     }

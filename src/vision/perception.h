@@ -73,11 +73,10 @@ public:
   const ColourLut& lut() const { return lut_; }
   const CameraModel& camera() const { return camera_; }
   const PerceptionOptions& options() const { return options_; }
-  // The floor test on a candidate target of the last frame (for diagnostics).
-  bool stands_on_floor(const cv::Mat& bgr, const Target& t) const;
 
 private:
   bool split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index);
+  bool stands_on_floor(const cv::Mat& bgr, const Target& t) const;
 
   ColourLut lut_;
   CameraModel camera_;
@@ -90,8 +89,7 @@ private:
   std::vector<Run> sub_runs_;
   std::vector<std::size_t> cuts_;
   std::vector<int> edge_votes_;
-  std::vector<int> col_light_, col_count_;
-  std::vector<int> row_left_, row_right_;
+  std::vector<int> notch_left_, notch_right_;
 };
 
 }  // namespace robocop::vision

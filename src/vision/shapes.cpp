@@ -32,7 +32,6 @@ void ShapeAnalyser::reserve(int max_height) {
   pts_.reserve(2 * rows + 2);
   hull_.reserve(2 * rows + 4);
   poly_.reserve(2 * rows + 4);
-  cost_.reserve(2 * rows + 4);
 }
 
 Shape ShapeAnalyser::analyse(const Blob& blob, std::span<const Run> runs, const ShapeOptions& options) {
@@ -77,29 +76,22 @@ Shape ShapeAnalyser::analyse(const Blob& blob, std::span<const Run> runs, const 
   }
   hull_.pop_back();
   shape.hull_area = polygon_area(hull_);
-  // Visvalingam simplification: each vertex's cost is the area its removal
-  // adds; remove the cheapest while it stays within budget, then update only
-  // its two neighbours' costs.
+  // Visvalingam simplification.
   poly_.assign(hull_.begin(), hull_.end());
   const double budget = options.simplify_area * shape.hull_area;
-  cost_.resize(poly_.size());
-  auto cost_at = [this](std::size_t i) {
-    const std::size_t n = poly_.size();
-    return triangle_area(poly_[i == 0 ? n - 1 : i - 1], poly_[i], poly_[i + 1 == n ? 0 : i + 1]);
-  };
-  for (std::size_t i = 0; i < poly_.size(); ++i) cost_[i] = cost_at(i);
   while (poly_.size() > 3) {
     const std::size_t n = poly_.size();
     std::size_t best = 0;
-    for (std::size_t i = 1; i < n; ++i)
-      if (cost_[i] < cost_[best]) best = i;
-    if (cost_[best] > budget) break;
+    double best_cost = 1e300;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double c = triangle_area(poly_[(i + n - 1) % n], poly_[i], poly_[(i + 1) % n]);
+      if (c < best_cost) {
+        best_cost = c;
+        best = i;
+      }
+    }
+    if (best_cost > budget) break;
     poly_.erase(poly_.begin() + static_cast<std::ptrdiff_t>(best));
-    cost_.erase(cost_.begin() + static_cast<std::ptrdiff_t>(best));
-    const std::size_t m = n - 1;
-    const std::size_t prev = best == 0 ? m - 1 : best - 1, next = best == m ? 0 : best;
-    cost_[prev] = cost_at(prev);
-    cost_[next] = cost_at(next);
   }
   shape.corners = static_cast<int>(poly_.size());
   const double poly_area = polygon_area(poly_);

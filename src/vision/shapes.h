@@ -57,7 +57,6 @@ public:
 private:
   std::vector<int> left_, right_;
   std::vector<PointF> pts_, hull_, poly_;
-  std::vector<double> cost_;
 };
 
 double polygon_area(std::span<const PointF> poly);

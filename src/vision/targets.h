@@ -43,13 +43,10 @@ struct TargetOptions {
   double min_width_frac = 0.15; // and must reach this fraction of it (rejects slivers)
   int narrow_px = 20;           // narrower blobs (and side-cut ones) skip the angle test…
   double narrow_solidity = 0.75;  // …and need only this solidity
-  double floor_contrast = 0.50;  // Perception's floor test (perception.h)
+  double floor_contrast = 0.50;
   double edge_step_frac = 0.15;  // occlusion edge: step > this × brightness + 6 levels…
-  double edge_rows_frac = 0.5;   // …on at least this fraction of the rows
+  double edge_rows_frac = 0.5;   // …on at least this fraction of the rows  // Perception's floor test (perception.h)
   double cut_min_height_frac = 0.25;  // side-cut: height ≥ this × expected at its floor distance
-  double split_row_tol = 0.15;   // Perception: a part whose rows are wider than (1 + this) × one target…
-  double peek_evidence = 3.0;    // …but whose box is not too wide is cut only where a seam scores this
-  double parts_cover = 0.75;     // accepted parts replace an accepted whole blob when they cover this fraction of it
   ShapeOptions shape;
 };
 
