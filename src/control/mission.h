@@ -67,7 +67,7 @@ struct MissionParams {
   double turn_max_duty = 0.60;        // …at most this
   double aim_gain = 2.5;              // duty per radian of bearing error
   double station_spacing_m = 0.8;     // travel between scan stations
-  double first_station_m = 0.3;       // travel before the first one (sees the criminals near the start)
+  double first_station_m = 0.8;       // travel before the first one
   double peek_spacing_m = 0.2;        // while a criminal waits for a clear shot, look again this often
   double door_clearance_m = 0.0;      // no station until this far past a close door sighting (0: none)
   double door_near_m = 0.7;           // a door frame closer than this is "close"
