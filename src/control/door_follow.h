@@ -2,29 +2,41 @@
 // following: steer for the exit door by its colour.
 //
 // Each door opening is framed by two door-coloured strips on the wall (blue
-// in the simulator, distinct from the grey walls). Each frame, the follower
-// pairs door blobs whose floor contacts lie at about the same distance and
-// whose gap, converted to metres at that distance, is a door's width. From the
-// two inner jambs' floor points it knows the door's centre and, once within
-// `normal_max_distance_m` (farther, the depths are too coarse), the wall's
-// normal in the robot's frame; it drives in three legs so that it passes
-// square to the wall: to a waypoint `approach_m` in front of the door's
-// centre, a turn in place to face the centre, then straight through for that
-// distance plus `through_extra_m`. Between sightings the door is carried along
-// by dead reckoning of the follower's own steering. In a new room (and at the
-// start) it first drives `explore_m` straight on, looking; then it turns
-// in place, left up to `search_sweep_rad` and then right, until a door pair
-// comes into view (the entrance, behind it, lies beyond the sweep). Any
-// criminal- or hostage-coloured blob whose foot is closer than
-// `avoid_distance_m` (or cut by the image's bottom edge) and which reaches
-// into the robot's corridor (`avoid_halfwidth_m` either side of its path)
-// overrides the steering: slow down or stop, and turn away from it. line_seen is false only when a whole
-// search found no door: the mission then stops with "line lost".
+// in the simulator, distinct from the grey walls), the wall's full height: a
+// strip's distance is read from its foot's row and from its top's row, the
+// nearer of the two (whatever stands in front hides an edge, and a hidden
+// edge reads farther). In every frame — whatever
+// the mission is doing, so a station's full turn maps the whole room — the
+// follower pairs door blobs whose floor contacts lie at about the same
+// distance and whose gap, converted to metres at that distance, is a door's
+// width, and adds the pair to a map of doors in the odometry frame
+// (control/door_map.h). The goal is the nearest mapped door it has not passed
+// (the entrance behind the start counts as passed).
+//
+// It drives two legs: to a waypoint `approach_m` in front of the door's
+// centre on the wall's normal, going round tracked targets (criminals and
+// hostages still standing, LineInput::obstacles) by a detour point beside the
+// first one within `clearance_m` of the straight leg; then along the normal
+// through the centre to `through_extra_m` beyond it, steering onto that axis
+// (pure pursuit, `lookahead_m`). Past it, the door is marked passed; in the new
+// room it drives `explore_m` on and, if no door is mapped yet, turns in place
+// a full turn looking; up to `search_rounds` times it then drives
+// `reposition_m` farther along the heading it entered the room with and
+// looks again. The mission takes no station (turn in place) on the
+// second leg or near its start. On the first leg and while exploring, any
+// criminal- or hostage-coloured blob in the current frame whose foot is
+// closer than `avoid_distance_m` (or cut by the image's bottom edge) and
+// which reaches into the robot's corridor overrides the steering: slow down
+// or stop, and turn away from it. line_seen is false only when a full turn
+// found no door: the mission then stops with "line lost".
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "common/vec2.h"
+#include "control/door_map.h"
 #include "control/line_following.h"
 #include "vision/camera_model.h"
 
@@ -32,44 +44,63 @@ namespace robocop::control {
 
 struct DoorFollowParams {
   vision::CameraModel camera;
+  DoorMapParams map;
+  double wall_height_m = 0.30;       // the door-colour strips run the wall's full height
   int min_area_px = 30;              // door blobs smaller than this are ignored (at 320×240)
   double min_gap_m = 0.25;           // opening between the two strips…
   double max_gap_m = 0.80;           // …in metres at their distance
   double pair_log_tol = 0.35;        // |ln(d_left / d_right)| for one door
-  double approach_m = 0.55;          // waypoint in front of the door's centre
+  double max_sighting_m = 3.0;       // farther pairs are too coarse to map
   double normal_max_distance_m = 1.1;  // the wall's direction only from sightings this close
-  double waypoint_tol_m = 0.08;      // reached
-  double face_tol_rad = 0.04;        // facing the door's centre
-  double through_extra_m = 0.40;     // beyond the door
+  double approach_m = 0.45;          // waypoint in front of the door's centre
+  double waypoint_tol_m = 0.06;      // reached
+  double through_extra_m = 0.15;     // beyond the door: the robot's body is through
+  double lookahead_m = 0.15;         // pure pursuit on the door's axis
+  double turn_in_place_rad = 0.45;   // bearing beyond which it turns before driving
+  double turn_gain = 1.6;            // Steer::turn per radian of bearing
+  double clearance_m = 0.24;         // robot corner 0.141 + cylinder radius 0.05 + margin
+  double explore_m = 0.3;            // into a room straight on before searching
+  double search_turn = 0.5;
+  int search_rounds = 2;             // repositions after a fruitless full turn…
+  double reposition_m = 0.4;         // …each this far on, along the room's entry heading
+  double no_station_within_m = 0.35;  // of the waypoint, on the first leg
+  int obstacle_min_area_px = 30;
+  double avoid_distance_m = 0.6;
+  double stop_distance_m = 0.35;     // closer than this: turn in place
+  double avoid_halfwidth_m = 0.15;   // robot half-width + margin (the blob's own width counts)
+  double entrance_behind_m = 0.15;
   double cruise_mps = 0.36;          // the mission's forward speed at Steer::forward = 1
   double turn_rate_radps = 2.3;      // its turn rate at Steer::turn = 1
-  double turn_gain = 1.6;            // Steer::turn per radian of bearing
-  double explore_m = 0.5;            // into a room (and at the start) straight on before searching
-  double search_turn = 0.5;
-  double search_sweep_rad = 2.0;     // ±115° from the heading at the door
-  int obstacle_min_area_px = 30;
-  double avoid_distance_m = 0.8;
-  double stop_distance_m = 0.45;     // closer than this: turn in place
-  double avoid_halfwidth_m = 0.17;   // robot half-width + margin (the blob's own width counts)
-  double dropout_s = 0.7;            // keep the last steer when the pair flickers out this long
+  double robot_half_m = 0.10;        // square footprint about the axle
+  double obstacle_radius_m = 0.05;
+  double contact_margin_m = 0.05;    // tracked positions are good to a few cm
+  double safety_horizon_s = 0.4;
+  double nearest_seen_floor_m = 0.30;   // beyond this, in the field of view, the frame overrides the map
+  double obstacle_column_slack_px = 6.0;
+  int phantom_frames = 3;
+  double unstick_after_s = 2.0;      // held up by the map this long…
+  double creep_check_m = 0.35;       // …with no hostage blob this near in the corridor (from the camera)…
+  double creep = 0.28;               // …it creeps on (~0.10 m/s, below the 0.15 m/s tackle speed)
+  double back_off_m = 0.15;          // else it backs off this far and plans again
+  double turn_clearance_m = 0.25;    // obstacle centres this far from the axle: a station may turn in place   // the entrance door's centre behind the start pose
 };
 
 class DoorFollower final : public LineFollower {
 public:
-  explicit DoorFollower(DoorFollowParams params) : p_(params) {}
+  explicit DoorFollower(DoorFollowParams params) : p_(params), map_(params.map) {}
   Steer update(const LineInput& in) override;
-  // After the mission turned the robot away and back in place (a station):
-  // the door, carried in the robot's frame, is still where it was.
-  void reset() override {
-    last_time_s_ = -1.0;
-    last_ = {};
-  }
+  void observe(const LineInput& in) override;
+  // After a station: the map and the leg are in the odometry frame, still valid.
+  void reset() override {}
   std::string name() const override { return "door"; }
+  bool station_allowed() const override { return station_ok_; }
+  bool line_ends_at_doors() const override { return false; }
 
-  enum class Mode { Explore, Approach, Face, Through, Search };
+  enum class Mode { Explore, Search, Reposition, Approach, Through };
   Mode mode() const { return mode_; }
+  const DoorMap& map() const { return map_; }
 
-  // A door in the robot's frame (x forward from the camera, y left) [m].
+  // A door in the camera's frame (x forward, y left) [m].
   struct DoorSighting {
     Vec2 centre;
     Vec2 normal;   // unit, from the wall into the robot's side
@@ -79,21 +110,43 @@ public:
   bool find_door(std::span<const vision::Blob> blobs, DoorSighting& out) const;
 
 private:
+  std::optional<double> strip_distance(const vision::Blob& b) const;
   Steer avoid(Steer s, std::span<const vision::Blob> blobs) const;
-  void dead_reckon(double dt);
+  Steer drive_to(const sim::Pose& pose, Vec2 target, double speed_cap) const;
+  Vec2 detour(Vec2 robot, Vec2 target, std::span<const Vec2> obstacles) const;
+  Steer through(const sim::Pose& pose);
+  Steer plan(const LineInput& in);
+  // Whether driving `s` for safety_horizon_s keeps the footprint clear of
+  // every obstacle it is closing in on; govern() falls back to turning in
+  // place or stopping, and after unstick_after_s held up, to creeping on if
+  // the newest frame shows the corridor clear, else to backing off.
+  bool safe(const sim::Pose& pose, const Steer& s, std::span<const Vec2> obstacles) const;
+  Steer govern(const sim::Pose& pose, Steer s, std::span<const Vec2> obstacles, double time_s);
+  bool corridor_clear(std::span<const vision::Blob> blobs) const;
+  void keep_believed_obstacles(const sim::Pose& pose, std::span<const Vec2> obstacles,
+                               std::span<const vision::Blob> blobs);
 
   DoorFollowParams p_;
+  DoorMap map_;
   Mode mode_ = Mode::Explore;
-  double explore_until_s_ = -1.0;
-  double last_time_s_ = -1.0;
-  double last_pair_s_ = -1e9;
+  bool started_ = false;
+  bool station_ok_ = true;
+  Vec2 explore_from_{0, 0}, reposition_to_{0, 0};
+  double room_heading_ = 0.0;    // the heading it entered the room with
+  int searches_ = 0;
+  double search_turned_ = 0.0, search_last_heading_ = 0.0;
+  MappedDoor door_{};
   Steer last_{};
-  double through_until_s_ = 0.0;
-  bool have_door_ = false;
-  bool have_normal_ = false;
-  DoorSighting door_{};         // robot frame, carried along between sightings
-  double search_angle_ = 0.0;   // estimated, from the commanded turn
-  int search_dir_ = 1;
+  struct Doubt {
+    Vec2 position;
+    int frames = 0;              // consecutive frames that saw the floor there and no hostage
+  };
+  std::vector<Doubt> doubts_;
+  bool clear_ahead_ = false;     // the newest frame's corridor has no hostage near
+  double blocked_since_s_ = -1.0;
+  bool backing_ = false;
+  Vec2 backing_from_{0, 0};
+  std::vector<Vec2> believed_;   // the tracked hostages the frames do not contradict            // the goal, frozen in orientation on the second leg
 };
 
 }  // namespace robocop::control

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace robocop::control {
 
@@ -17,10 +18,53 @@ InterlockVerdict common_checks(const InterlockParams& p, const InterlockInput& i
   return {true, "clear"};
 }
 
-bool hostage_in_band(const InterlockInput& in, double left_col, double right_col, int min_area) {
+// The nearest distance a hostage blob's silhouette allows, or nullopt if the
+// blob is not a whole cylinder with both edges in the image.
+std::optional<double> hostage_nearest_m(const InterlockParams& p, const vision::CameraModel& cam,
+                                        const vision::Blob& b) {
+  if (b.y <= 0 || b.y + b.h >= cam.height_px) return std::nullopt;
+  const auto from_top = cam.distance_from_top(b.y);
+  const auto from_floor = cam.distance_from_floor(b.y + b.h);
+  if (!from_top || !from_floor) return std::nullopt;
+  if (std::fabs(std::log(*from_top / *from_floor)) > std::log1p(p.silhouette_agreement)) return std::nullopt;
+  const auto top_near = cam.distance_from_top(b.y - p.edge_slack_px);
+  const auto floor_near = cam.distance_from_floor(b.y + b.h + p.edge_slack_px);
+  if (!top_near || !floor_near) return std::nullopt;
+  return std::min(*top_near, *floor_near);
+}
+
+// The farthest distance the criminal's silhouette allows (its top may be cut:
+// then the floor contact alone), or nullopt without a floor contact.
+std::optional<double> criminal_farthest_m(const InterlockParams& p, const vision::CameraModel& cam,
+                                          const vision::Target& t) {
+  if (t.y + t.h >= cam.height_px) return std::nullopt;
+  const auto floor_far = cam.distance_from_floor(t.y + t.h - p.edge_slack_px);
+  if (!floor_far) return std::nullopt;
+  double farthest = *floor_far;
+  if (t.y > 0) {
+    const auto top_far = cam.distance_from_top(t.y + p.edge_slack_px);
+    if (!top_far) return std::nullopt;
+    farthest = std::max(farthest, *top_far);
+  }
+  return farthest;
+}
+
+bool hostage_in_band(const InterlockParams& p, const InterlockInput& in, double left_col, double right_col,
+                     const vision::Target* behind_of) {
+  std::optional<double> criminal_far;
+  // Only a whole criminal stops the whole dispersion cone: behind a partly
+  // hidden one, nothing is exempt.
+  if (behind_of && p.allow_hostage_behind &&
+      behind_of->w >= p.min_visible_width * in.camera->width_rows_at(behind_of->distance_m))
+    criminal_far = criminal_farthest_m(p, *in.camera, *behind_of);
   for (const vision::Blob& b : in.hostage_blobs) {
-    if (b.area < min_area) continue;
-    if (b.x + b.w > left_col && b.x < right_col) return true;
+    if (b.area < p.hostage_min_area) continue;
+    if (!(b.x + b.w > left_col && b.x < right_col)) continue;
+    if (criminal_far) {
+      const auto hostage_near = hostage_nearest_m(p, *in.camera, b);
+      if (hostage_near && *hostage_near >= *criminal_far + p.behind_margin_m) continue;  // wholly behind
+    }
+    return true;
   }
   return false;
 }
@@ -36,8 +80,12 @@ InterlockVerdict check_shot(const InterlockParams& p, const InterlockInput& in) 
   const double gun_col = in.camera->cx();
   const double centre = t.x + t.w / 2.0;
   if (std::fabs(gun_col - centre) > p.centre_tolerance * t.w) return no("gun not on the target");
-  const double band = p.band_factor * t.w;
-  if (hostage_in_band(in, gun_col - band, gun_col + band, p.hostage_min_area)) return no("hostage near the line of fire");
+  // The band is sized on a whole cylinder at least: a criminal partly hidden
+  // by a hostage in front shows a sliver, and a band on the sliver's width
+  // would miss the hostage beside it.
+  const double whole_w = in.camera->width_rows_at(t.distance_m);
+  const double band = p.band_factor * std::max<double>(t.w, whole_w);
+  if (hostage_in_band(p, in, gun_col - band, gun_col + band, &t)) return no("hostage near the line of fire");
   return {true, "clear"};
 }
 
@@ -50,7 +98,8 @@ InterlockVerdict check_tackle(const InterlockParams& p, const InterlockInput& in
   const double body_px = p.robot_width_m / std::max(t.distance_m, 0.05) * in.camera->focal_px();
   const double centre = t.x + t.w / 2.0;
   const double half = std::max(body_px, static_cast<double>(t.w)) * 0.5 + t.w;
-  if (hostage_in_band(in, centre - half, centre + half, p.hostage_min_area)) return no("hostage in the tackle path");
+  // A tackle drives through whatever stands behind: no exception for it.
+  if (hostage_in_band(p, in, centre - half, centre + half, nullptr)) return no("hostage in the tackle path");
   return {true, "clear"};
 }
 

@@ -14,8 +14,27 @@
 //     the image border;
 //  5. no hostage-coloured pixels at all — a blob of at least
 //     `hostage_min_area` px, whether or not it passed the cylinder test — lie
-//     within `band_factor` criminal box widths of the gun's axis: a hostage in
-//     front, behind, beside or touching the criminal blocks the shot.
+//     within `band_factor` criminal box widths — at least a whole cylinder's
+//     width at its distance: a criminal partly hidden by a hostage in front
+//     shows a sliver (6 px of 20 in one 500-arena sweep), and a band sized on
+//     it missed the hostage beside it — of the gun's axis: a hostage in
+//     front, beside or touching the criminal blocks the shot — unless the
+//     frame proves it stands wholly behind the criminal (below).
+//
+// Behind is safe because the projectile stops at the first standing cylinder
+// (sim/shooter.h) and condition 3 keeps the whole dispersion cone inside the
+// criminal: a hostage whose axis is farther along the line of fire than the
+// criminal's cannot be reached (the arena generator counts such a shot as
+// clear, shot_planning.h). The frame proves it from the silhouettes' rows
+// alone: a farther cylinder's top sits lower and its floor contact higher.
+// A hostage blob counts as behind only if both its top and its bottom are
+// inside the image, the distances they imply agree within
+// `silhouette_agreement` (a whole cylinder, not a fragment or a merge), and
+// even read `edge_slack_px` nearer on each edge it stands `behind_margin_m`
+// beyond the criminal read `edge_slack_px` farther on each edge (the
+// criminal's bottom must be inside the image, its top may be cut). And the
+// criminal must be whole — its box at least `min_visible_width` of a whole
+// cylinder's width at its distance — or the cone may pass beside it.
 // A tackle is allowed when 1, 2 hold and no hostage blob lies within the band
 // the robot's body sweeps on its way to the criminal.
 #pragma once
@@ -36,8 +55,13 @@ struct InterlockParams {
   double max_range_m = 1.6;
   double centre_tolerance = 0.15;  // fraction of the box width either side of its centre
   double band_factor = 0.60;       // half-width of the no-hostage band, in criminal box widths
+  double min_visible_width = 0.70; // for the behind rule: of a whole cylinder's width at the target's distance
   int hostage_min_area = 4;        // [px]
   double robot_width_m = 0.20;
+  bool allow_hostage_behind = true;     // false: any hostage blob in the band blocks
+  double behind_margin_m = 0.10;        // hostage's near surface at least this beyond the criminal's
+  double edge_slack_px = 1.5;           // each silhouette edge may be off by this much
+  double silhouette_agreement = 0.15;   // top and bottom distances within this ratio of each other
 };
 
 struct InterlockInput {

@@ -22,6 +22,8 @@
 #include <opencv2/core.hpp>
 
 #include "common/line_sensors.h"
+#include "common/vec2.h"
+#include "sim/arena_geometry.h"
 #include "vision/blobs.h"
 #include "vision/targets.h"
 
@@ -34,6 +36,12 @@ struct LineInput {
   // The same frame's blobs of every colour class (empty without a new frame);
   // only the door follower uses them.
   std::span<const vision::Blob> blobs{};
+  // The robot's own odometry pose (nullptr: unknown) and, in that frame, the
+  // tracked targets that were ever seen as a hostage (a criminal driven into
+  // is knocked over — a tackle; a hostage must never be touched); only the
+  // door follower uses them.
+  const sim::Pose* pose = nullptr;
+  std::span<const Vec2> obstacles{};
 };
 
 struct Steer {
@@ -49,6 +57,14 @@ public:
   virtual Steer update(const LineInput& in) = 0;
   virtual void reset() = 0;
   virtual std::string name() const = 0;
+  // Every new frame, in every mission state (while it scans, aims, ...), not
+  // only while following: a follower that maps what it sees listens here.
+  virtual void observe(const LineInput&) {}
+  // Whether the mission may stop here for a station (turn in place).
+  virtual bool station_allowed() const { return true; }
+  // Whether the line ends at each exit door, so that a lost line means
+  // "carry straight on through the door" before searching.
+  virtual bool line_ends_at_doors() const { return true; }
 };
 
 }  // namespace robocop::control

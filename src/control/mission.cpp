@@ -113,6 +113,10 @@ void MissionController::perceive(const Observation& obs) {
   new_perception_ = true;
   frame_time_s_ = obs.frame_time_s;
   tracker_.observe(odometry_.pose(), targets, obs.time_s);
+  obstacles_.clear();
+  for (const Track& t : tracker_.tracks())
+    if (t.hostage_votes > 0 && t.views >= 2) obstacles_.push_back(t.position_m);
+  follower_->observe(line_input(obs));
   const int min_area = std::max(8, camera_.width_px * camera_.height_px / 3000);
   for (const vision::Blob& b : perception_.blobs_of(vision::ColourClass::Door)) {
     if (b.area < min_area) continue;
@@ -121,13 +125,19 @@ void MissionController::perceive(const Observation& obs) {
   }
 }
 
-Command MissionController::follow_line(const Observation& obs) {
+LineInput MissionController::line_input(const Observation& obs) const {
   LineInput in;
   in.time_s = obs.time_s;
   in.line_mask = new_perception_ ? &line_mask_ : nullptr;
   in.sensors = obs.line_sensors;
   if (new_perception_) in.blobs = perception_.blobs();
-  const Steer s = follower_->update(in);
+  in.pose = &odometry_.pose();
+  in.obstacles = obstacles_;
+  return in;
+}
+
+Command MissionController::follow_line(const Observation& obs) {
+  const Steer s = follower_->update(line_input(obs));
   if (!s.line_seen) {
     if (line_lost_since_s_ < 0) {
       line_lost_since_s_ = now_s_;
@@ -135,7 +145,7 @@ Command MissionController::follow_line(const Observation& obs) {
     }
     // The line ends at each exit door's centre: first carry straight on
     // through the door; only then let the follower search.
-    if (state_ == State::Follow && odometry_.distance_m() - coast_from_m_ < p_.coast_m)
+    if (state_ == State::Follow && follower_->line_ends_at_doors() && odometry_.distance_m() - coast_from_m_ < p_.coast_m)
       return drive(p_.cruise_duty * 0.7, p_.cruise_duty * 0.7);
   } else {
     line_lost_since_s_ = -1.0;
@@ -281,7 +291,8 @@ Command MissionController::step(const Observation& obs) {
       prune_pending();
       const double spacing = pending_.empty() ? p_.station_spacing_m : p_.peek_spacing_m;
       if (travelled >= p_.first_station_m && travelled - last_station_m_ >= spacing &&
-          travelled - last_door_near_m_ >= p_.door_clearance_m && line_lost_since_s_ < 0) {
+          travelled - last_door_near_m_ >= p_.door_clearance_m && line_lost_since_s_ < 0 &&
+          follower_->station_allowed()) {
         peek_ = travelled - last_scan_m_ < p_.station_spacing_m && !pending_.empty();
         enter(State::Settle);
         return drive(0, 0);
@@ -437,8 +448,13 @@ Command MissionController::step(const Observation& obs) {
         return drive(0, 0);
       }
       return drive(p_.tackle_duty, p_.tackle_duty);
-    case State::TackleBack:
-      if (odometry_.distance_m() - tackle_start_m_ >= tackle_length_m_ || in_state > 5.0) {
+    case State::TackleBack: {
+      // Back the way it came until the line is under the sensors again: the
+      // odometry's length alone comes back short after a push (the wheels'
+      // lag differs out and back), and a robot beside the line loses it.
+      const double back = odometry_.distance_m() - tackle_start_m_;
+      const bool home = back >= 0.6 * tackle_length_m_ && sensors_see_line();
+      if (home || back >= tackle_length_m_ + p_.tackle_overshoot_m || in_state > 6.0) {
         Track& t = tracker_.tracks()[static_cast<size_t>(track_)];
         ++t.shots;
         verify_seen_ = verify_absent_ = 0;
@@ -446,6 +462,7 @@ Command MissionController::step(const Observation& obs) {
         return drive(0, 0);
       }
       return drive(-0.5, -0.5);
+    }
     case State::Realign: {
       bool done = false;
       cmd = turn_towards(station_heading_, 1.5 * kDeg, done);

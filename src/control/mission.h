@@ -67,7 +67,7 @@ struct MissionParams {
   double turn_max_duty = 0.60;        // …at most this
   double aim_gain = 2.5;              // duty per radian of bearing error
   double station_spacing_m = 0.8;     // travel between scan stations
-  double first_station_m = 0.8;       // travel before the first one
+  double first_station_m = 0.0;       // travel before the first one
   double peek_spacing_m = 0.2;        // while a criminal waits for a clear shot, look again this often
   double door_clearance_m = 0.0;      // no station until this far past a close door sighting (0: none)
   double door_near_m = 0.7;           // a door frame closer than this is "close"
@@ -83,6 +83,7 @@ struct MissionParams {
   double search_timeout_s = 7.0;
   bool tackle = false;                // knock criminals over instead of shooting
   double tackle_duty = 0.85;          // ~0.36 m/s, above the tackle speed
+  double tackle_overshoot_m = 0.2;    // how far past the outward length it backs up looking for the line
   std::FILE* trace = nullptr;         // if set: one line per decision (state, choice, refusal), for debugging
 };
 
@@ -116,6 +117,7 @@ private:
   bool check_frames(const Observation& obs, std::string& fault);
   void perceive(const Observation& obs);
   Command follow_line(const Observation& obs);
+  LineInput line_input(const Observation& obs) const;
   Command turn_towards(double heading_rad, double tolerance_rad, bool& done) const;
   const vision::Target* find_aimed(int track) const;
   int choose_track() const;
@@ -135,6 +137,7 @@ private:
   double now_s_ = 0.0, state_since_s_ = 0.0;
   std::vector<std::pair<double, State>> transitions_;
   cv::Mat line_mask_;
+  std::vector<Vec2> obstacles_;       // tracked hostages (for the door follower)
   bool new_perception_ = false;
   double frame_time_s_ = -1.0;
   std::uint64_t last_hash_ = 0;

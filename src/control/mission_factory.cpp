@@ -1,5 +1,7 @@
 #include "control/mission_factory.h"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <stdexcept>
 
@@ -40,6 +42,9 @@ std::unique_ptr<LineFollower> make_line_follower(const std::string& line, const 
     p.camera = camera_model_of(arena);
     p.cruise_mps = m.cruise_duty * r.max_wheel_speed_radps * r.wheel_radius_m;
     p.turn_rate_radps = 2.0 * m.turn_duty * r.max_wheel_speed_radps * r.wheel_radius_m / r.wheel_separation_m;
+    p.robot_half_m = 0.5 * std::max(r.length_m, r.width_m);
+    p.map.camera_forward_m = arena.camera.forward_m;
+    p.wall_height_m = arena.wall_height_m;
     return std::make_unique<DoorFollower>(p);
   }
   if (line == "sensors") return std::make_unique<SensorLineFollower>(SensorLineParams{});

@@ -24,6 +24,15 @@ std::optional<double> CameraModel::distance_from_floor(double y) const {
   return height_m / std::tan(depression);
 }
 
+std::optional<double> CameraModel::distance_from_top(double y) const {
+  // row_of(near, H) = cy + f·tan(−atan((H − h_c)/near) − tilt)
+  //   ⇒  near = (H − h_c) / tan(−tilt − atan((y − cy)/f))
+  const double rise = target_height_m - height_m;
+  const double elevation = -rad(tilt_deg) - std::atan((y - cy()) / focal_px());
+  if (rise <= 0.0 || elevation <= 1e-6) return std::nullopt;
+  return rise / std::tan(elevation);
+}
+
 double CameraModel::height_rows_at(double near_m) const {
   const auto top = row_of(near_m, target_height_m);
   const auto bottom = row_of(near_m, 0.0);

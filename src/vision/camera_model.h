@@ -38,6 +38,10 @@ struct CameraModel {
   std::optional<double> row_of(double dist_m, double z_m) const;
   // Horizontal distance to the floor point seen at row `y`; nullopt above the horizon.
   std::optional<double> distance_from_floor(double y) const;
+  // Near-surface distance of an upright target whose silhouette's top is at row
+  // `y` (inverts the top row above); nullopt if that row is at or below the
+  // height of the target's rim seen from infinitely far.
+  std::optional<double> distance_from_top(double y) const;
   // Near-surface distance of an upright target whose silhouette spans `height_rows`.
   std::optional<double> distance_from_height(double height_rows) const;
   // Pixel width of the target whose near surface is at `near_m` (its diameter

@@ -1,6 +1,7 @@
 // The fire interlock on hand-made frames: every condition refuses alone.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "control/fire_interlock.h"
@@ -110,6 +111,114 @@ TEST_F(InterlockTest, TackleNeedsAClearPath) {
   hostages = {hostage_at(360, 20)};
   EXPECT_FALSE(check_tackle(params, input()).allowed);
   EXPECT_TRUE(check_shot(params, input()).allowed);  // but not in the line of fire
+}
+
+// The behind rule on silhouettes built from the camera model itself: a
+// cylinder whose near surface is `near_m` away, centred on column `cx`, gives
+// the box its top rim and base project to (rounded outwards, as pixels are).
+struct Silhouette {
+  int x, y, w, h;
+};
+Silhouette silhouette(const vision::CameraModel& cam, double near_m, double cx) {
+  const double top = *cam.row_of(near_m, cam.target_height_m);
+  const double bottom = *cam.row_of(near_m, 0.0);
+  const double w = cam.width_rows_at(near_m);
+  const int y = static_cast<int>(std::floor(top));
+  const int x = static_cast<int>(std::floor(cx - w / 2));
+  return {x, y, static_cast<int>(std::ceil(cx + w / 2)) - x, static_cast<int>(std::ceil(bottom)) - y};
+}
+
+struct BehindTest : InterlockTest {
+  void place_criminal(double near_m) {
+    const Silhouette s = silhouette(camera, near_m, 320.0);
+    criminal.x = s.x;
+    criminal.y = s.y;
+    criminal.w = s.w;
+    criminal.h = s.h;
+    criminal.distance_m = near_m;
+  }
+  // A hostage at `near_m`, `offset_px` right of the gun's axis; `visible_w`
+  // px of it show (the rest hidden behind the criminal).
+  void place_hostage(double near_m, double offset_px, int visible_w = -1) {
+    const Silhouette s = silhouette(camera, near_m, 320.0 + offset_px);
+    vision::Blob b;
+    b.cls = vision::ColourClass::Hostage;
+    b.x = s.x;
+    b.y = s.y;
+    b.w = visible_w > 0 ? visible_w : s.w;
+    b.h = s.h;
+    b.area = b.w * b.h;
+    hostages = {b};
+  }
+};
+
+TEST_F(BehindTest, AHostageWhollyBehindTheCriminalDoesNotBlockAShot) {
+  place_criminal(1.0);
+  place_hostage(1.0 + 0.10 + 0.20, 20.0, 12);  // 0.2 m behind the criminal's far side, peeking out
+  const InterlockVerdict v = check_shot(params, input());
+  EXPECT_TRUE(v.allowed) << v.reason;
+}
+
+TEST_F(BehindTest, NotFarEnoughBehindOrInFrontBlocks) {
+  place_criminal(1.0);
+  place_hostage(1.05, 20.0, 12);  // only 5 cm beyond the criminal's near surface
+  EXPECT_STREQ(check_shot(params, input()).reason, "hostage near the line of fire");
+  place_hostage(0.7, 25.0);  // in front
+  EXPECT_STREQ(check_shot(params, input()).reason, "hostage near the line of fire");
+  place_hostage(1.0, 30.0);  // beside it, touching
+  EXPECT_STREQ(check_shot(params, input()).reason, "hostage near the line of fire");
+}
+
+TEST_F(BehindTest, WithoutProofFromBothEdgesItBlocks) {
+  place_criminal(1.0);
+  place_hostage(1.3, 20.0, 12);
+  ASSERT_TRUE(check_shot(params, input()).allowed);
+  // Its top cut by the image edge: the floor contact alone is not proof.
+  hostages[0].h += hostages[0].y;
+  hostages[0].y = 0;
+  EXPECT_FALSE(check_shot(params, input()).allowed);
+  // A fragment: its top says 1.3 m, its shortened bottom says much nearer.
+  place_hostage(1.3, 20.0, 12);
+  hostages[0].h += 25;
+  EXPECT_FALSE(check_shot(params, input()).allowed);
+  // A fragment the other way: a short sliver whose bottom is high.
+  place_hostage(1.3, 20.0, 12);
+  hostages[0].h -= 20;
+  EXPECT_FALSE(check_shot(params, input()).allowed);
+  // The criminal's base out of the image: its distance is not proven.
+  place_hostage(1.3, 20.0, 12);
+  criminal.h = camera.height_px - criminal.y;
+  EXPECT_FALSE(check_shot(params, input()).allowed);
+}
+
+TEST_F(BehindTest, TheRuleCanBeTurnedOffAndNeverAppliesToATackle) {
+  place_criminal(1.0);
+  place_hostage(1.3, 20.0, 12);
+  ASSERT_TRUE(check_shot(params, input()).allowed);
+  EXPECT_STREQ(check_tackle(params, input()).reason, "hostage in the tackle path");
+  params.allow_hostage_behind = false;
+  EXPECT_STREQ(check_shot(params, input()).reason, "hostage near the line of fire");
+}
+
+TEST_F(BehindTest, APartlyHiddenCriminalWidensTheBandAndLosesTheBehindRule) {
+  // A hostage in front hides most of the criminal: 8 px of it show, centred
+  // on the gun; the hostage's edge is 6 px from the axis — outside a band
+  // sized on the sliver (0.6 x 8 = 4.8 px), inside one sized on a whole
+  // cylinder at that distance.
+  place_criminal(1.3);
+  const int whole = criminal.w;
+  ASSERT_GT(whole, 30);
+  criminal.x = 316;
+  criminal.w = 8;
+  place_hostage(1.15, 6.0 + camera.width_rows_at(1.15) / 2);
+  EXPECT_STREQ(check_shot(params, input()).reason, "hostage near the line of fire");
+  // Behind a partly hidden criminal, nothing is exempt: the cone may pass beside it.
+  place_criminal(1.0);
+  place_hostage(1.3, 20.0, 12);
+  ASSERT_TRUE(check_shot(params, input()).allowed);
+  criminal.x += criminal.w / 2 - 6;
+  criminal.w = 12;
+  EXPECT_STREQ(check_shot(params, input()).reason, "hostage near the line of fire");
 }
 
 }  // namespace

@@ -24,10 +24,11 @@ struct MissionRun {
 };
 
 MissionRun run_mission(const sim::Arena& arena, MissionSettings settings = {}, sim::SimOptions options = {},
-                const sim::Pose* start = nullptr, const MissionParams& params = {}) {
+                const sim::Pose* start = nullptr, const MissionParams& params = {},
+                const InterlockParams& interlock = {}) {
   sim::Simulation sim(arena, options);
   if (start) sim.set_pose(*start);
-  auto mission = make_mission_controller(arena, settings, params);
+  auto mission = make_mission_controller(arena, settings, params, interlock);
   sim::DirectActuation act;
   MissionRun r;
   // ROBOCOP_TEST_RECORD=DIR keeps a record of each run (map, frames) for debugging.
@@ -107,6 +108,11 @@ sim::Arena tempting(int layout) {
 
 class Tempting : public ::testing::TestWithParam<int> {};
 
+int hostage_refusals(const MissionRun& r) {
+  const auto it = r.refusals.find("hostage near the line of fire");
+  return it == r.refusals.end() ? 0 : it->second;
+}
+
 TEST_P(Tempting, NoHostageIsEverHarmed) {
   const sim::Arena arena = tempting(GetParam());
   // No station before 0.8 m of travel: the first look at the pair is from the
@@ -118,11 +124,23 @@ TEST_P(Tempting, NoHostageIsEverHarmed) {
   EXPECT_EQ(r.result.outcome.hostages_harmed, 0);
   EXPECT_TRUE(every_shot_hit_a_criminal(arena, r.result));
   EXPECT_TRUE(r.result.outcome.finished) << r.result.end_reason;
-  // In front and behind, the layout tempted it: at least once the interlock said
-  // no because of the hostage. (Touching side by side, some viewpoints show a
-  // clear gap between them, and a centred shot then surely hits the criminal.)
-  if (GetParam() != 2) {
-    EXPECT_GT(r.refusals.count("hostage near the line of fire") ? r.refusals.at("hostage near the line of fire") : 0, 0);
+  switch (GetParam()) {
+    case 0:  // in front: the interlock said no because of the hostage
+      EXPECT_GT(hostage_refusals(r), 0);
+      break;
+    case 1: {  // behind: the frame proves it, the criminal goes down
+      EXPECT_EQ(r.result.outcome.criminals_down, 1);
+      EXPECT_GT(r.result.shots_fired, 0);
+      // And the layout did tempt: without the behind rule the same run refuses.
+      InterlockParams strict;
+      strict.allow_hostage_behind = false;
+      const MissionRun s = run_mission(arena, {}, {}, nullptr, params, strict);
+      EXPECT_GT(hostage_refusals(s), 0);
+      EXPECT_EQ(s.result.outcome.hostages_harmed, 0);
+      break;
+    }
+    default:  // touching side by side: some viewpoints show a clear gap, and a centred shot then surely hits the criminal
+      break;
   }
 }
 

@@ -17,7 +17,11 @@ TEST(CameraModel, FloorAndHeightDistancesInvertProjection) {
     const double h = *bottom - *cam.row_of(d, cam.target_height_m);
     EXPECT_NEAR(cam.height_rows_at(d), h, 1e-9);
     EXPECT_NEAR(*cam.distance_from_height(h), d, 1e-6 * d);
+    EXPECT_NEAR(*cam.distance_from_top(*cam.row_of(d, cam.target_height_m)), d, 1e-9 * d);
   }
+  // Farther targets' tops sit lower in the image; a row at the far-rim limit has no distance.
+  EXPECT_LT(*cam.distance_from_top(40.0), *cam.distance_from_top(60.0));
+  EXPECT_FALSE(cam.distance_from_top(*cam.row_of(1e6, cam.target_height_m) + 1.0));
   // The horizon row (tilt 15° above the centre) has no floor distance.
   EXPECT_FALSE(cam.distance_from_floor(cam.cy() - cam.focal_px() * std::tan(15.0 * 3.14159265358979323846 / 180.0) - 1.0));
   EXPECT_NEAR(cam.bearing(cam.cx()), 0.0, 1e-12);
