@@ -265,9 +265,18 @@ Vec2 DoorFollower::detour(Vec2 robot, Vec2 target, std::span<const Vec2> obstacl
   return *first + side_dir * (away * (p_.clearance_m + 0.06));
 }
 
-Steer DoorFollower::through(const sim::Pose& pose) {
+Steer DoorFollower::through(const sim::Pose& pose, double time_s) {
   station_ok_ = false;
   const Vec2 robot{pose.x_m, pose.y_m};
+  // A passage that takes far longer than it should is against a jamb or a
+  // wall (odometry cannot tell): back to the approach, a bounded number of times.
+  if (time_s - through_since_s_ > p_.through_timeout_s) {
+    if (++through_retries_ > p_.through_retries) gave_up_ = true;
+    mode_ = Mode::Approach;
+    Steer s;
+    s.line_seen = !gave_up_;
+    return s;
+  }
   // Later sightings of the same door refine it; its side stays the one it was approached from.
   if (const auto g = map_.goal(robot); g && norm(g->centre - door_.centre) < 0.3) {
     door_.centre = g->centre;
@@ -276,6 +285,7 @@ Steer DoorFollower::through(const sim::Pose& pose) {
   const double along = dot(robot - door_.centre, door_.normal);
   if (along < -p_.through_extra_m) {
     map_.mark_passed(door_.centre);
+    through_retries_ = 0;
     mode_ = Mode::Explore;
     explore_from_ = robot;
     room_heading_ = std::atan2(-door_.normal.y, -door_.normal.x);
@@ -311,7 +321,11 @@ Steer DoorFollower::plan(const LineInput& in) {
     room_heading_ = pose.theta_rad;
   }
   station_ok_ = true;
-  if (mode_ == Mode::Through) return through(pose);
+  if (gave_up_) {
+    Steer none;
+    return none;  // line_seen false: the mission stops
+  }
+  if (mode_ == Mode::Through) return through(pose, in.time_s);
 
   const auto goal = map_.goal(robot);
   if (goal) {
@@ -324,7 +338,8 @@ Steer DoorFollower::plan(const LineInput& in) {
     const bool on_axis = along > 0.0 && along < p_.approach_m + 0.02 && std::fabs(lateral) < 0.04;
     if (norm(waypoint - robot) < p_.waypoint_tol_m || on_axis) {
       mode_ = Mode::Through;
-      return through(pose);
+      through_since_s_ = in.time_s;
+      return through(pose, in.time_s);
     }
     station_ok_ = norm(waypoint - robot) > p_.no_station_within_m;
     return avoid(drive_to(pose, detour(robot, waypoint, in.obstacles), 1.0), in.blobs);

@@ -55,6 +55,8 @@ struct DoorFollowParams {
   double approach_m = 0.45;          // waypoint in front of the door's centre
   double waypoint_tol_m = 0.06;      // reached
   double through_extra_m = 0.15;     // beyond the door: the robot's body is through
+  double through_timeout_s = 8.0;    // a passage (about 2 s) this long is stuck: approach again…
+  int through_retries = 2;           // …this many times, then give up
   double lookahead_m = 0.15;         // pure pursuit on the door's axis
   double turn_in_place_rad = 0.45;   // bearing beyond which it turns before driving
   double turn_gain = 1.6;            // Steer::turn per radian of bearing
@@ -114,7 +116,7 @@ private:
   Steer avoid(Steer s, std::span<const vision::Blob> blobs) const;
   Steer drive_to(const sim::Pose& pose, Vec2 target, double speed_cap) const;
   Vec2 detour(Vec2 robot, Vec2 target, std::span<const Vec2> obstacles) const;
-  Steer through(const sim::Pose& pose);
+  Steer through(const sim::Pose& pose, double time_s);
   Steer plan(const LineInput& in);
   // Whether driving `s` for safety_horizon_s keeps the footprint clear of
   // every obstacle it is closing in on; govern() falls back to turning in
@@ -137,6 +139,9 @@ private:
   double search_turned_ = 0.0, search_last_heading_ = 0.0;
   MappedDoor door_{};
   Steer last_{};
+  double through_since_s_ = 0.0;
+  int through_retries_ = 0;
+  bool gave_up_ = false;
   struct Doubt {
     Vec2 position;
     int frames = 0;              // consecutive frames that saw the floor there and no hostage

@@ -1,5 +1,6 @@
 #include "control/door_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -9,7 +10,7 @@ void DoorMap::add_sighting(const sim::Pose& pose, Vec2 centre_cam, Vec2 normal_c
   const Vec2 camera = Vec2{pose.x_m, pose.y_m} + unit(pose.theta_rad) * p_.camera_forward_m;
   const Vec2 centre = camera + rotate(centre_cam, pose.theta_rad);
   const double d = std::max(norm(centre_cam), 0.3);
-  const double w = 1.0 / (d * d);
+  const double w = 1.0 / (d * d * d * d);  // a near sighting's depths are much finer
   Door* best = nullptr;
   double best_d = p_.associate_m;
   for (Door& door : doors_) {
@@ -26,6 +27,8 @@ void DoorMap::add_sighting(const sim::Pose& pose, Vec2 centre_cam, Vec2 normal_c
   }
   best->centre_sum = best->centre_sum + centre * w;
   best->weight += w;
+  // The wall's direction only from close sightings: far ones, measured, led
+  // more doors astray than the direction the door was first seen from.
   if (normal_valid) best->normal_sum = best->normal_sum + rotate(normal_cam, pose.theta_rad) * w;
   ++best->views;
 }
@@ -44,14 +47,18 @@ Vec2 DoorMap::snap(Vec2 n) const {
 
 std::optional<MappedDoor> DoorMap::goal(Vec2 robot) const {
   std::optional<MappedDoor> out;
+  // A door seen well (its weight) beats a stray pairing seen from afar once.
+  double best_weight = 0.0;
+  for (const Door& door : doors_)
+    if (door.views >= p_.min_views && !is_passed(door.centre())) best_weight = std::max(best_weight, door.weight);
   double best = std::numeric_limits<double>::infinity();
   for (const Door& door : doors_) {
-    if (door.views < p_.min_views) continue;
+    if (door.views < p_.min_views || door.weight < p_.min_weight_share * best_weight) continue;
     const Vec2 c = door.centre();
     if (is_passed(c)) continue;
     const double d = norm(c - robot);
     if (d >= best) continue;
-    Vec2 n = norm(door.normal_sum) > 1e-9 ? door.normal_sum : door.first_seen_from - c;
+    Vec2 n = norm(door.normal_sum) > 1e-12 ? door.normal_sum : door.first_seen_from - c;
     n = snap(n);
     if (dot(n, robot - c) < 0) n = n * -1.0;  // into the robot's side of the wall
     best = d;

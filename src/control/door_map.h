@@ -3,17 +3,19 @@
 // Each sighting of a door (its centre and, when seen close, the wall's normal,
 // both in the camera's frame) is carried into the odometry frame by the pose
 // it was seen from, and joins the door within `associate_m`, else starts a new
-// one. A door's centre is the mean of its sightings weighted by 1/d² (a near
-// sighting's floor depths are finer); its normal the weighted mean of the
-// valid sighting normals — or, before any, the direction from the door to
-// where it was first seen from — snapped, when `snap_to_axes`, to the nearest
+// one. A door's centre is the mean of its sightings weighted by 1/d⁴ (a near
+// sighting's floor depths are much finer); its normal the weighted mean of the
+// close sightings' normals (`normal_valid`) — or, before any, the direction
+// from the door to where it was first seen from — snapped, when `snap_to_axes`, to the nearest
 // of the four directions of the odometry frame: the arena's rooms are
 // axis-aligned rectangles and the robot starts square to the entrance wall,
 // so every wall is square to the start heading (up to the odometry's drift).
 //
 // Doors passed through (and the entrance behind the start) are remembered
 // too: the goal is the nearest door, seen at least `min_views` times, farther
-// than `passed_exclusion_m` from every passed one. The normal is oriented
+// than `passed_exclusion_m` from every passed one, whose total weight is at
+// least `min_weight_share` of the best-seen such door's (a stray pairing seen
+// from afar does not lead the robot into a wall). The normal is oriented
 // towards the side the robot is on when asked.
 #pragma once
 
@@ -29,6 +31,7 @@ struct DoorMapParams {
   double associate_m = 0.35;       // doors are metres apart; a sighting's error is decimetres
   double passed_exclusion_m = 0.45;
   int min_views = 2;
+  double min_weight_share = 0.25;  // of the best-seen unpassed door's weight, to be a goal
   bool snap_to_axes = true;
   double camera_forward_m = 0.08;  // camera ahead of the axle centre
 };
