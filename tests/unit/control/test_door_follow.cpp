@@ -55,10 +55,13 @@ struct DoorRun {
   bool crossed = false;
   bool gave_up = false;
   sim::Pose at{};
+  int passages = 0;  // times it began the second leg
 };
+// With `stuck_in_passage`, the robot stops moving once on the second leg (as
+// against a jamb: the wheels turn, odometry cannot tell).
 template <typename Each>
 DoorRun run_to_door(DoorFollower& f, const DoorFollowParams& p, Vec2 centre, std::span<const Vec2> hostages,
-                    double seconds, Each each) {
+                    double seconds, Each each, bool stuck_in_passage = false) {
   const cv::Mat frame(240, 320, CV_8UC1, cv::Scalar(0));
   sim::Pose pose{};
   DoorRun out;
@@ -74,13 +77,16 @@ DoorRun run_to_door(DoorFollower& f, const DoorFollowParams& p, Vec2 centre, std
     in.pose = &pose;
     in.obstacles = hostages;
     f.observe(in);
+    const DoorFollower::Mode before_mode = f.mode();
     const Steer s = f.update(in);
     if (!s.line_seen) {
       out.gave_up = true;
       break;
     }
+    const bool passing = f.mode() == DoorFollower::Mode::Through;
+    if (passing && before_mode != DoorFollower::Mode::Through) ++out.passages;
     const double before = pose.x_m;
-    integrate(pose, s, p, 1.0 / 30);
+    if (!(stuck_in_passage && passing)) integrate(pose, s, p, 1.0 / 30);
     each(pose);
     if (before < centre.x && pose.x_m >= centre.x) {
       out.crossed = true;
@@ -238,6 +244,14 @@ TEST(DoorFollow, NoStationBesideARememberedHostage) {
   f.observe(in);
   f.update(in);
   EXPECT_FALSE(f.station_allowed());  // a turn in place would sweep a corner into it
+}
+
+TEST(DoorFollow, APassageThatNeverEndsIsRetriedThenGivenUp) {
+  const DoorFollowParams p = params();
+  DoorFollower f(p);
+  const DoorRun r = run_to_door(f, p, {1.2, 0.0}, {}, 120.0, [](const sim::Pose&) {}, true);
+  EXPECT_TRUE(r.gave_up);
+  EXPECT_EQ(r.passages, 1 + p.through_retries);
 }
 
 TEST(DoorFollow, LooksFromThreePlacesThenGivesUp) {
