@@ -2,16 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace robocop::control {
 
 namespace {
+constexpr double kTwoPi = 6.283185307179586;
+
 // A floor point seen at image column u, at forward distance z [m], in the
 // camera's frame (x forward, y left).
 Vec2 floor_point(const vision::CameraModel& cam, double u, double z) { return {z, z * std::tan(cam.bearing(u))}; }
-}  // namespace
 
-namespace {
+// Distance to a blob's foot on the floor: 0 when the foot is below the
+// image (nearer than anything seen), nullopt at or above the horizon.
+std::optional<double> foot_distance_m(const vision::CameraModel& cam, const vision::Blob& b) {
+  if (b.y + b.h >= cam.height_px) return 0.0;
+  return cam.distance_from_floor(b.y + b.h);
+}
+
 // How far an obstacle's centre is from the robot's square footprint (centred
 // on the axle, `half` m each way) at `pose`; negative inside.
 double footprint_distance(const sim::Pose& pose, Vec2 obstacle, double half) {
@@ -26,13 +34,9 @@ bool DoorFollower::corridor_clear(std::span<const vision::Blob> blobs) const {
   const double f = p_.camera.focal_px(), cx = p_.camera.cx();
   for (const vision::Blob& b : blobs) {
     if (b.cls != vision::ColourClass::Hostage || b.area < p_.obstacle_min_area_px / 4) continue;
-    double d = 0.0;  // a foot below the image is nearer than anything seen
-    if (b.y + b.h < p_.camera.height_px) {
-      const auto foot = p_.camera.distance_from_floor(b.y + b.h);
-      if (!foot) continue;
-      d = *foot;
-    }
-    if (d > p_.creep_check_m) continue;
+    const auto foot = foot_distance_m(p_.camera, b);
+    if (!foot || *foot > p_.creep_check_m) continue;
+    const double d = *foot;
     const double half_px = (p_.robot_half_m + p_.obstacle_radius_m + p_.contact_margin_m) * f / std::max(d, 0.2);
     if (b.x + b.w >= cx - half_px && b.x <= cx + half_px) return false;
   }
@@ -49,7 +53,7 @@ void DoorFollower::keep_believed_obstacles(const sim::Pose& pose, std::span<cons
   // (closer than the nearest floor the camera sees), until supported again.
   const double f = p_.camera.focal_px(), half_fov = std::atan(p_.camera.cx() / f);
   const Vec2 cam = Vec2{pose.x_m, pose.y_m} + unit(pose.theta_rad) * p_.map.camera_forward_m;
-  std::vector<Doubt> doubts;
+  next_doubts_.clear();
   believed_.clear();
   for (const Vec2& o : obstacles) {
     int contradicted = 0;
@@ -65,17 +69,17 @@ void DoorFollower::keep_believed_obstacles(const sim::Pose& pose, std::span<cons
         if (b.cls != vision::ColourClass::Hostage || b.area < p_.obstacle_min_area_px / 4 || b.x + b.w < col - slack ||
             b.x > col + slack)
           continue;
-        const auto foot = b.y + b.h < p_.camera.height_px ? p_.camera.distance_from_floor(b.y + b.h) : std::nullopt;
+        const auto foot = foot_distance_m(p_.camera, b);
         if (foot && *foot > 1.3 * rel.x + 0.1) continue;  // another hostage, beyond it
         supported = true;
         break;
       }
       contradicted = supported ? 0 : contradicted + 1;
     }
-    if (contradicted > 0) doubts.push_back({o, contradicted});
+    if (contradicted > 0) next_doubts_.push_back({o, contradicted});
     if (contradicted == 0 || (!in_view && contradicted < p_.phantom_frames)) believed_.push_back(o);
   }
-  doubts_ = std::move(doubts);
+  doubts_.swap(next_doubts_);
 }
 
 bool DoorFollower::safe(const sim::Pose& pose, const Steer& s, std::span<const Vec2> obstacles) const {
@@ -191,14 +195,9 @@ Steer DoorFollower::avoid(Steer s, std::span<const vision::Blob> blobs) const {
     if ((b.cls != vision::ColourClass::Criminal && b.cls != vision::ColourClass::Hostage) ||
         b.area < p_.obstacle_min_area_px)
       continue;
-    // Its foot's distance; a foot below the image is nearer than anything seen.
-    double d = 0.0;
-    if (b.y + b.h < p_.camera.height_px) {
-      const auto foot = p_.camera.distance_from_floor(b.y + b.h);
-      if (!foot) continue;
-      d = *foot;
-    }
-    if (d >= nearest) continue;
+    const auto foot = foot_distance_m(p_.camera, b);
+    if (!foot || *foot >= nearest) continue;
+    const double d = *foot;
     // The corridor in columns at that distance (at least the nearest floor row's).
     const double at = std::max(d, 0.25);
     const double half_px = p_.avoid_halfwidth_m * f / at;
@@ -303,16 +302,14 @@ Steer DoorFollower::through(const sim::Pose& pose, double time_s) {
 Steer DoorFollower::update(const LineInput& in) {
   static const sim::Pose unknown{};
   const sim::Pose& pose = in.pose ? *in.pose : unknown;
-  const Steer s = govern(pose, plan(in), believed_, in.time_s);
+  const Steer s = govern(pose, plan(in, pose), believed_, in.time_s);
   // A station turns in place: not with a hostage within reach of the corners.
   for (const Vec2& o : believed_)
     if (norm(o - Vec2{pose.x_m, pose.y_m}) < p_.turn_clearance_m) station_ok_ = false;
-  return last_ = s;
+  return s;
 }
 
-Steer DoorFollower::plan(const LineInput& in) {
-  static const sim::Pose unknown{};
-  const sim::Pose& pose = in.pose ? *in.pose : unknown;
+Steer DoorFollower::plan(const LineInput& in, const sim::Pose& pose) {
   const Vec2 robot{pose.x_m, pose.y_m};
   if (!started_) {
     started_ = true;
@@ -368,7 +365,7 @@ Steer DoorFollower::plan(const LineInput& in) {
   }
   search_turned_ += std::fabs(wrap_angle(pose.theta_rad - search_last_heading_));
   search_last_heading_ = pose.theta_rad;
-  if (search_turned_ >= 2.0 * 3.14159265358979323846) {
+  if (search_turned_ >= kTwoPi) {
     if (searches_ < p_.search_rounds) {
       ++searches_;
       mode_ = Mode::Reposition;

@@ -14,9 +14,9 @@
 // (the entrance behind the start counts as passed).
 //
 // It drives two legs: to a waypoint `approach_m` in front of the door's
-// centre on the wall's normal, going round tracked targets (criminals and
-// hostages still standing, LineInput::obstacles) by a detour point beside the
-// first one within `clearance_m` of the straight leg; then along the normal
+// centre on the wall's normal, going round remembered hostages
+// (LineInput::obstacles) by a detour point beside the first one within
+// `clearance_m` of the straight leg; then along the normal
 // through the centre to `through_extra_m` beyond it, steering onto that axis
 // (pure pursuit, `lookahead_m`). Past it, the door is marked passed; in the new
 // room it drives `explore_m` on and, if no door is mapped yet, turns in place
@@ -27,8 +27,12 @@
 // criminal- or hostage-coloured blob in the current frame whose foot is
 // closer than `avoid_distance_m` (or cut by the image's bottom edge) and
 // which reaches into the robot's corridor overrides the steering: slow down
-// or stop, and turn away from it. line_seen is false only when a full turn
-// found no door: the mission then stops with "line lost".
+// or stop, and turn away from it. Every command then passes a governor
+// (safe(), govern()) that refuses any motion bringing the footprint near a
+// remembered hostage the frames do not contradict. A passage still going after
+// `through_timeout_s` is retried from the approach, then given up. line_seen
+// is false only when the search or the retries are exhausted: the mission
+// then stops with "line lost".
 #pragma once
 
 #include <optional>
@@ -70,7 +74,7 @@ struct DoorFollowParams {
   double avoid_distance_m = 0.6;
   double stop_distance_m = 0.35;     // closer than this: turn in place
   double avoid_halfwidth_m = 0.15;   // robot half-width + margin (the blob's own width counts)
-  double entrance_behind_m = 0.15;
+  double entrance_behind_m = 0.15;   // the entrance door's centre behind the start pose
   double cruise_mps = 0.36;          // the mission's forward speed at Steer::forward = 1
   double turn_rate_radps = 2.3;      // its turn rate at Steer::turn = 1
   double robot_half_m = 0.10;        // square footprint about the axle
@@ -84,7 +88,7 @@ struct DoorFollowParams {
   double creep_check_m = 0.35;       // …with no hostage blob this near in the corridor (from the camera)…
   double creep = 0.28;               // …it creeps on (~0.10 m/s, below the 0.15 m/s tackle speed)
   double back_off_m = 0.15;          // else it backs off this far and plans again
-  double turn_clearance_m = 0.25;    // obstacle centres this far from the axle: a station may turn in place   // the entrance door's centre behind the start pose
+  double turn_clearance_m = 0.25;    // no station with a hostage centre nearer the axle than this
 };
 
 class DoorFollower final : public LineFollower {
@@ -117,7 +121,7 @@ private:
   Steer drive_to(const sim::Pose& pose, Vec2 target, double speed_cap) const;
   Vec2 detour(Vec2 robot, Vec2 target, std::span<const Vec2> obstacles) const;
   Steer through(const sim::Pose& pose, double time_s);
-  Steer plan(const LineInput& in);
+  Steer plan(const LineInput& in, const sim::Pose& pose);
   // Whether driving `s` for safety_horizon_s keeps the footprint clear of
   // every obstacle it is closing in on; govern() falls back to turning in
   // place or stopping, and after unstick_after_s held up, to creeping on if
@@ -137,8 +141,7 @@ private:
   double room_heading_ = 0.0;    // the heading it entered the room with
   int searches_ = 0;
   double search_turned_ = 0.0, search_last_heading_ = 0.0;
-  MappedDoor door_{};
-  Steer last_{};
+  MappedDoor door_{};            // the goal, frozen in orientation on the second leg
   double through_since_s_ = 0.0;
   int through_retries_ = 0;
   bool gave_up_ = false;
@@ -146,12 +149,12 @@ private:
     Vec2 position;
     int frames = 0;              // consecutive frames that saw the floor there and no hostage
   };
-  std::vector<Doubt> doubts_;
+  std::vector<Doubt> doubts_, next_doubts_;  // next_: reused each frame, no allocation after warm-up
   bool clear_ahead_ = false;     // the newest frame's corridor has no hostage near
   double blocked_since_s_ = -1.0;
   bool backing_ = false;
   Vec2 backing_from_{0, 0};
-  std::vector<Vec2> believed_;   // the tracked hostages the frames do not contradict            // the goal, frozen in orientation on the second leg
+  std::vector<Vec2> believed_;   // the tracked hostages the frames do not contradict
 };
 
 }  // namespace robocop::control

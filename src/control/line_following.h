@@ -37,9 +37,8 @@ struct LineInput {
   // only the door follower uses them.
   std::span<const vision::Blob> blobs{};
   // The robot's own odometry pose (nullptr: unknown) and, in that frame, the
-  // tracked targets that were ever seen as a hostage (a criminal driven into
-  // is knocked over — a tackle; a hostage must never be touched); only the
-  // door follower uses them.
+  // tracked targets that were ever seen as a hostage (a hostage must never be
+  // touched; criminals are not listed); only the door follower uses them.
   const sim::Pose* pose = nullptr;
   std::span<const Vec2> obstacles{};
 };

@@ -1,7 +1,6 @@
 #include "control/mission_factory.h"
 
 #include <algorithm>
-
 #include <cstdio>
 #include <stdexcept>
 

@@ -192,7 +192,6 @@ TEST(DoorFollow, DrivesThroughAnObliqueDoorNearItsCentre) {
 
 TEST(DoorFollow, TheEntranceBehindTheStartIsNotTheGoal) {
   DoorMap map;
-  const sim::Pose start{};
   map.mark_passed({-0.15, 0.0});
   // The entrance, seen over the shoulder (camera frame), twice.
   map.add_sighting(sim::Pose{0, 0, 3.14159}, {0.07, 0.0}, {-1, 0}, true);
