@@ -82,15 +82,24 @@ void explain_misses(const vision::Perception& p, const cv::Mat& labels, const st
     }
     const auto& b = blobs[static_cast<std::size_t>(best)];
     const auto shape = sa.analyse(b, p.segmenter().runs_of(b), p.options().targets.shape);
-    vision::Target t;
-    vision::evaluate_target(b, shape, p.camera(), p.options().targets, t);
     const auto df = p.camera().distance_from_floor(b.y + b.h);
     const auto dh = p.camera().distance_from_height(b.h);
     std::printf("miss amb %.2f frame %d target %d (%d px): blob %s area %d (%d on target) box %d,%d %dx%d corners %d "
-                "solidity %.2f angle_err %.1f d_floor %.2f d_height %.2f exp_w %.1f: %s\n",
+                "solidity %.2f angle_err %.1f d_floor %.2f d_height %.2f exp_w %.1f\n",
                 ambient, frame, m, px, vision::class_name(b.cls), b.area, best_overlap, b.x, b.y, b.w, b.h,
                 shape.corners, shape.solidity, shape.max_angle_error_deg, df.value_or(-1), dh.value_or(-1),
-                df ? p.camera().width_rows_at(*df) : -1.0, t.rejected ? t.rejected : "accepted");
+                df ? p.camera().width_rows_at(*df) : -1.0);
+    // What the pipeline judged on this blob: the whole blob or its split parts.
+    for (const auto& c : p.candidates()) {
+      if (c.blob != best) continue;
+      int ov = 0;
+      for (const auto& r : p.segmenter().runs_of(b)) {
+        const std::uint8_t* row = labels.ptr<std::uint8_t>(r.y);
+        for (int x = std::max(r.x0, c.x); x < std::min(r.x1, c.x + c.w); ++x) ov += row[x] == label;
+      }
+      std::printf("    %s box %d,%d %dx%d (%d on target): %s\n", c.part ? "part" : "whole", c.x, c.y, c.w, c.h, ov,
+                  c.verdict);
+    }
   }
 }
 
@@ -138,7 +147,10 @@ void run(const EvalArgs& a) {
       vision::PerceptionOptions po;
       po.targets.filter = a.shape == "any" ? vision::ShapeFilter::Any : vision::ShapeFilter::Cylinder;
       po.targets.min_area = std::max(1, static_cast<int>(std::lround(60.0 * a.width * a.height / (640.0 * 480.0))));
-      for (auto& m : models) m.perception = std::make_unique<vision::Perception>(m.colours, cm, po);
+      for (auto& m : models) {
+        m.perception = std::make_unique<vision::Perception>(m.colours, cm, po);
+        m.perception->record_candidates(a.explain);
+      }
       std::vector<sim::TargetInstance> targets;
       std::vector<vision::ColourClass> kinds;
       for (const auto& t : world.targets()) {

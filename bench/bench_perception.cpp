@@ -73,15 +73,19 @@ void BM_Perception(benchmark::State& state, int w, int h) {
   vision::PerceptionOptions po;
   po.targets.min_area = std::max(1, static_cast<int>(60.0 * w * h / (640.0 * 480.0)));
   vision::Perception perception(vision::default_colours(), f.camera, po);
-  std::size_t i = 0, blobs = 0;
+  std::size_t i = 0, blobs = 0, runs = 0, all_blobs = 0;
   for (auto _ : state) {
     const auto t = perception.process(f.bgr[i++ % f.bgr.size()]);
     benchmark::DoNotOptimize(t.data());
+    runs += perception.segmenter().runs_found();
+    all_blobs += perception.segmenter().blobs_found();
     blobs += perception.blobs_of(vision::ColourClass::Criminal).size() +
              perception.blobs_of(vision::ColourClass::Hostage).size();
   }
   if (blobs == 0) state.SkipWithError("perception found no target blobs");
   state.SetItemsProcessed(state.iterations());
+  state.counters["runs"] = benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kAvgIterations);
+  state.counters["blobs"] = benchmark::Counter(static_cast<double>(all_blobs), benchmark::Counter::kAvgIterations);
   state.counters["px_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()) * w * h, benchmark::Counter::kIsRate);
 }
 

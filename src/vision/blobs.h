@@ -69,6 +69,9 @@ public:
   std::span<const Blob> blobs() const { return {blobs_.data(), blobs_.size()}; }
   // Runs grouped by blob; Blob::first_run/run_count index this.
   std::span<const Run> runs() const { return {sorted_runs_.data(), sorted_runs_.size()}; }
+  // Runs and blobs found in the last frame before `min_area` dropped any.
+  std::size_t runs_found() const { return runs_.size(); }
+  std::size_t blobs_found() const { return acc_.size(); }
   std::span<const Run> runs_of(const Blob& b) const {
     return {sorted_runs_.data() + b.first_run, static_cast<std::size_t>(b.run_count)};
   }

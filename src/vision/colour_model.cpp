@@ -32,7 +32,7 @@ ColourSet default_colours(ModelKind model) {
         {ColourClass::Criminal, {20.0, 23.0, 184.0}, std::nullopt, std::nullopt},
         {ColourClass::Hostage, {31.0, 148.0, 36.0}, std::nullopt, std::nullopt},
         {ColourClass::Line, {200.0, 200.0, 200.0}, 0.05, 120.0},
-        {ColourClass::Door, {184.0, 97.0, 20.0}, std::nullopt, std::nullopt},
+        {ColourClass::Door, {184.0, 97.0, 20.0}, std::nullopt, 24.0},
     };
   } else {
     // The tutorial's way: the mean colour of each class where it was clicked in
@@ -65,6 +65,9 @@ std::uint8_t classify_tutorial(const ColourSet& set, int b, int g, int r) {
   }
   return bit;
 }
+
+// A sample whose chromaticity lies farther than this from grey is coloured.
+constexpr double kNeutralChroma = 0.10;
 
 std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
   const int v[3] = {b, g, r};
@@ -110,8 +113,17 @@ std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
       const double implied = sum * y[clipped_channel] / sy;  // the clipped channel's true value
       if (implied < 0.9 * (set.saturation - bl)) continue;
     } else {
-      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(x[k] / sum - y[k] / sy_all));
+      double sample_to_grey = 0.0, pixel_to_grey = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        d = std::max(d, std::abs(x[k] / sum - y[k] / sy_all));
+        sample_to_grey = std::max(sample_to_grey, std::abs(y[k] / sy_all - 1.0 / 3.0));
+        pixel_to_grey = std::max(pixel_to_grey, std::abs(x[k] / sum - 1.0 / 3.0));
+      }
       allow = tol + set.noise_margin / sum;
+      // A coloured sample never claims a pixel nearer to grey than to itself:
+      // the widened bounds of a dark pixel would otherwise reach the noisy
+      // grey of a dim floor or wall.
+      if (sample_to_grey > kNeutralChroma && d >= pixel_to_grey) continue;
     }
     if (d > allow) continue;
     const double score = allow > 0.0 ? d / allow : 0.0;

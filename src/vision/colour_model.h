@@ -54,7 +54,7 @@ struct ColourSet {
   // chromaticity (a fraction, 0..1).
   double tolerance = 0.07;
   double noise_margin = 6.0;  // Chroma: [levels]; bound widens by noise_margin/S
-  double min_value = 24.0;    // Chroma: darkest max(B,G,R) given a class [levels]
+  double min_value = 16.0;    // Chroma: darkest max(B,G,R) given a class [levels]
   double black_level = 0.0;   // Chroma: sensor offset subtracted first [levels]
   double saturation = 252.0;  // Chroma: a channel at or above this is clipped [levels]
                               // (252: the LUT cell 252..255 as a whole counts as clipped)

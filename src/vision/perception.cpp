@@ -19,6 +19,7 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
   edge_votes_.reserve(static_cast<std::size_t>(camera.width_px));
   notch_left_.reserve(static_cast<std::size_t>(camera.width_px));
   notch_right_.reserve(static_cast<std::size_t>(camera.width_px));
+  candidates_.reserve(targets_.capacity());
 }
 
 bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index) {
@@ -35,7 +36,7 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
     }
   auto filled = [&](std::size_t k) { return col_bottom_[k] >= col_top_[k]; };
   // 1. Cuts where the bottom or the (uncut) top jumps between neighbours.
-  const int jump = std::max(6, static_cast<int>(0.12 * b.h));
+  const int jump = std::max(3, static_cast<int>(0.03 * b.h));
   cuts_.clear();
   cuts_.push_back(0);
   for (std::size_t k = 1; k < w; ++k) {
@@ -85,7 +86,7 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
   cuts_.push_back(w);
   // 2. A part much wider than one target at its floor distance: cut at the
   // deepest notch between two bottom arcs (repeat while parts stay too wide).
-  for (int round = 0; round < 4; ++round) {
+  for (int round = 0; round < 8; ++round) {
     bool added = false;
     for (std::size_t s = 0; s + 1 < cuts_.size() && !added; ++s) {
       const std::size_t a = cuts_[s], e = cuts_[s + 1];
@@ -94,7 +95,8 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
       const auto d = camera_.distance_from_floor(bottom + 1);
       if (!d) continue;
       const double expected = camera_.box_width_at(*d, b.x + static_cast<double>(a + e) / 2.0, b.h);
-      if (static_cast<double>(e - a) < 1.6 * expected) continue;
+      const double width = static_cast<double>(e - a);
+      if (width <= expected * (1.0 + options_.targets.width_tol) + 2.0) continue;
       // Deepest notch: prefix and suffix maxima of the bottom profile.
       std::size_t best = 0;
       int best_depth = 1;
@@ -104,7 +106,7 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
         notch_left_[k - a] = std::max(notch_left_[k - a - 1], col_bottom_[k - 1]);
       for (std::size_t k = e - 1; k-- > a;)
         notch_right_[k - a] = std::max(notch_right_[k - a + 1], col_bottom_[k + 1]);
-      const std::size_t lo = a + (e - a) / 5, hi = e - (e - a) / 5;
+      const std::size_t lo = a + (e - a) / 5, hi = width >= 1.6 * expected ? e - (e - a) / 5 : lo;
       for (std::size_t k = lo; k < hi; ++k) {
         if (!filled(k)) continue;
         const int depth = std::min(notch_left_[k - a], notch_right_[k - a]) - col_bottom_[k];
@@ -115,6 +117,32 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
       }
       if (best > a) {
         cuts_.insert(cuts_.begin() + static_cast<std::ptrdiff_t>(s + 1), best);
+        added = true;
+        continue;
+      }
+      // No notch: peel off the nearest cylinder. Nothing of its colour stands
+      // in front of it, so it shows its whole width, centred on the lowest
+      // stretch of the bottom profile (its foot); the rest is what it hides
+      // of the others.
+      std::size_t deepest = a;
+      for (std::size_t k = a; k < e; ++k)
+        if (filled(k) && col_bottom_[k] > col_bottom_[deepest]) deepest = k;
+      const int near_rows = std::max(2, static_cast<int>(0.02 * b.h));
+      std::size_t n0 = deepest, n1 = deepest;
+      while (n0 > a && filled(n0 - 1) && col_bottom_[n0 - 1] >= col_bottom_[deepest] - near_rows) --n0;
+      while (n1 + 1 < e && filled(n1 + 1) && col_bottom_[n1 + 1] >= col_bottom_[deepest] - near_rows) ++n1;
+      const auto span = static_cast<std::size_t>(std::lround(expected));
+      // A foot wider than one cylinder is several side by side: take the first.
+      const std::size_t centre = (n0 + n1 + 1) / 2;
+      std::size_t from = n1 + 1 - n0 >= span ? n0 : (centre > a + span / 2 ? centre - span / 2 : a);
+      from = std::min(from, e - span);
+      const std::size_t to = from + span;
+      if (from > a + 1) {
+        cuts_.insert(cuts_.begin() + static_cast<std::ptrdiff_t>(s + 1), from);
+        added = true;
+      }
+      if (to + 1 < e) {
+        cuts_.insert(std::upper_bound(cuts_.begin(), cuts_.end(), to - 1), to);
         added = true;
       }
     }
@@ -151,16 +179,26 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
     sub.h = y1 - y0 + 1;
     sub.cx = static_cast<double>(sx) / sub.area;
     sub.cy = static_cast<double>(sy) / sub.area;
-    const std::span<const Run> sr{sub_runs_.data(), sub_runs_.size()};
-    const Shape shape = shapes_.analyse(sub, sr, options_.targets.shape);
-    Target t;
-    if (evaluate_target(sub, shape, camera_, options_.targets, t) && stands_on_floor(bgr, t)) {
-      t.blob = blob_index;
-      targets_.push_back(t);
-      any = true;
-    }
+    if (judge(bgr, sub, {sub_runs_.data(), sub_runs_.size()}, blob_index, true)) any = true;
   }
   return any;
+}
+
+bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, bool part) {
+  Shape shape;
+  if (options_.targets.filter == ShapeFilter::Cylinder) shape = shapes_.analyse(b, runs, options_.targets.shape);
+  Target t;
+  bool ok = evaluate_target(b, shape, camera_, options_.targets, t);
+  const char* verdict = t.rejected ? t.rejected : "accepted";
+  if (ok && options_.targets.filter == ShapeFilter::Cylinder && !stands_on_floor(bgr, t)) {
+    ok = false;
+    verdict = "brighter below its foot than a floor";
+  }
+  if (record_) candidates_.push_back({blob_index, b.x, b.y, b.w, b.h, part, verdict});
+  if (!ok) return false;
+  t.blob = blob_index;
+  targets_.push_back(t);
+  return true;
 }
 
 bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t) const {
@@ -181,20 +219,26 @@ bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t) const {
       }
   }
   // …and of what lies just below it: the dark floor for a cylinder, the wall
-  // for a painted patch.
-  long below = 0, below_n = 0;
+  // for a painted patch. Pixels of either target colour there are a target in
+  // front, not evidence; the white line may cross below a foot, so the test
+  // asks only that the darker quarter of what is left be floor-dark.
+  std::array<int, 256> histogram{};
+  int below_n = 0;
+  const std::uint8_t target_bits = class_bit(ColourClass::Criminal) | class_bit(ColourClass::Hostage);
   for (int y = bottom + 1; y < std::min(bottom + 4, camera_.height_px); ++y) {
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
     const std::uint8_t* c = cls.ptr<std::uint8_t>(y);
     for (int x = x0; x < x1; ++x)
-      if (c[x] != bit) {
-        below += std::max({p[3 * x], p[3 * x + 1], p[3 * x + 2]});
+      if (!(c[x] & target_bits)) {
+        ++histogram[std::max({p[3 * x], p[3 * x + 1], p[3 * x + 2]})];
         ++below_n;
       }
   }
   if (own_n == 0 || below_n == 0) return true;
-  return static_cast<double>(below) / static_cast<double>(below_n) <
-         options_.targets.floor_contrast * static_cast<double>(own) / static_cast<double>(own_n);
+  int quartile = 0;
+  for (int seen = histogram[0]; 4 * seen < below_n; seen += histogram[static_cast<std::size_t>(++quartile)]) {
+  }
+  return quartile < options_.targets.floor_contrast * static_cast<double>(own) / static_cast<double>(own_n);
 }
 
 std::span<const Target> Perception::process(const cv::Mat& bgr) {
@@ -202,6 +246,7 @@ std::span<const Target> Perception::process(const cv::Mat& bgr) {
     throw std::invalid_argument("Perception::process: expected a CV_8UC3 frame of the camera's size");
   segmenter_.process(bgr, lut_, options_.segment);
   targets_.clear();
+  candidates_.clear();
   for (auto& v : by_class_) v.clear();
   const auto blobs = segmenter_.blobs();
   for (std::size_t i = 0; i < blobs.size(); ++i) {
@@ -209,20 +254,12 @@ std::span<const Target> Perception::process(const cv::Mat& bgr) {
     by_class_[static_cast<std::size_t>(b.cls)].push_back(b);
     if (b.cls != ColourClass::Criminal && b.cls != ColourClass::Hostage) continue;
     if (b.area < options_.targets.min_area) continue;
-    Shape shape;
-    if (options_.targets.filter == ShapeFilter::Cylinder)
-      shape = shapes_.analyse(b, segmenter_.runs_of(b), options_.targets.shape);
     // Same-coloured targets side by side merge into one blob: split it where
     // the floor contact (or the top) jumps, or at the notch between two
     // bottom arcs, and try each part; the whole blob counts only when no part does.
     if (options_.targets.filter == ShapeFilter::Cylinder && b.w >= 6 && split_and_evaluate(bgr, b, static_cast<int>(i)))
       continue;
-    Target t;
-    if (evaluate_target(b, shape, camera_, options_.targets, t) &&
-        (options_.targets.filter == ShapeFilter::Any || stands_on_floor(bgr, t))) {
-      t.blob = static_cast<int>(i);
-      targets_.push_back(t);
-    }
+    judge(bgr, b, segmenter_.runs_of(b), static_cast<int>(i), false);
   }
   std::sort(targets_.begin(), targets_.end(), [](const Target& a, const Target& b) {
     return a.cx != b.cx ? a.cx < b.cx : a.cy < b.cy;

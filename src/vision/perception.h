@@ -74,9 +74,22 @@ public:
   const CameraModel& camera() const { return camera_; }
   const PerceptionOptions& options() const { return options_; }
 
+  // Every blob or blob part judged in the last frame and the verdict, for
+  // diagnostics (`vision-eval --explain`); only recorded while enabled.
+  struct Candidate {
+    int blob = -1;              // index into blobs()
+    int x = 0, y = 0, w = 0, h = 0;
+    bool part = false;          // a split part rather than the whole blob
+    const char* verdict = "";   // "accepted" or why not (static string)
+  };
+  void record_candidates(bool on) { record_ = on; }
+  std::span<const Candidate> candidates() const { return {candidates_.data(), candidates_.size()}; }
+
 private:
   bool split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index);
   bool stands_on_floor(const cv::Mat& bgr, const Target& t) const;
+  // Judges one blob (or part) as a target; appends it when accepted.
+  bool judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, bool part);
 
   ColourLut lut_;
   CameraModel camera_;
@@ -90,6 +103,8 @@ private:
   std::vector<std::size_t> cuts_;
   std::vector<int> edge_votes_;
   std::vector<int> notch_left_, notch_right_;
+  bool record_ = false;
+  std::vector<Candidate> candidates_;
 };
 
 }  // namespace robocop::vision

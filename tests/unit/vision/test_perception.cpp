@@ -140,3 +140,61 @@ TEST(Perception, LineAndDoorMasksAreExposed) {
   perception.mask(ColourClass::Line, mask);
   EXPECT_EQ(cv::countNonZero(mask), 30 * 180);
 }
+
+TEST(Perception, SplitsSameColouredCylindersThatTouchOrOverlap) {
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  Rng rng(12);
+  const cv::Scalar red(20, 22, 160);
+  // Two at the same distance, side by side and touching: one blob twice as
+  // wide as a cylinder, flat feet (no notch between them).
+  for (double near : {0.9, 1.4, 2.0}) {
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+    const auto w = static_cast<int>(std::lround(cam.width_rows_at(near)));
+    draw_cylinder(img, cam, near, 300, red);
+    draw_cylinder(img, cam, near, 300 + w, red);
+    add_noise(img, rng, 3.0);
+    const auto targets = perception.process(img);
+    ASSERT_EQ(targets.size(), 2u) << "side by side at " << near;
+    for (const auto& t : targets) EXPECT_NEAR(t.distance_m, near + 0.05, 0.06 * near);
+    EXPECT_NEAR(targets[0].cx, 300, 0.15 * w);
+    EXPECT_NEAR(targets[1].cx, 300 + w, 0.15 * w);
+  }
+  // One half hidden behind a nearer one: the nearer is whole, the farther
+  // shows its left part, and the two feet differ by a few rows only.
+  for (double near : {0.9, 1.4, 2.0}) {
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+    const double far = near * 1.15;
+    const double w_far = cam.width_rows_at(far);
+    draw_cylinder(img, cam, far, 300, red);
+    draw_cylinder(img, cam, near, 300 + static_cast<int>(std::lround(w_far)), red);
+    add_noise(img, rng, 3.0);
+    const auto targets = perception.process(img);
+    ASSERT_EQ(targets.size(), 2u) << "overlapping at " << near;
+    EXPECT_NEAR(targets[0].distance_m, far + 0.05, 0.06 * far);
+    EXPECT_NEAR(targets[1].distance_m, near + 0.05, 0.06 * near);
+  }
+}
+
+TEST(Perception, FloorTestIgnoresTheLineButNotALighterWall) {
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  const double near = 1.3;
+  // A cylinder with the white line crossing right under its foot is a target.
+  {
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+    const cv::Rect r = draw_cylinder(img, cam, near, 320, cv::Scalar(20, 22, 160));
+    cv::rectangle(img, cv::Rect(r.x - 5, r.y + r.height, r.width / 2 + 5, 6), cv::Scalar(200, 200, 200), -1);
+    const auto targets = perception.process(img);
+    ASSERT_EQ(targets.size(), 1u);
+    EXPECT_NEAR(targets[0].distance_m, near + 0.05, 0.05 * near);
+  }
+  // The same silhouette painted on a wall that is lighter than the paint
+  // just below it is not: a cylinder stands on the dark floor.
+  {
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+    const cv::Rect r = draw_cylinder(img, cam, near, 320, cv::Scalar(20, 22, 160));
+    cv::rectangle(img, cv::Rect(0, r.y + r.height, 640, 40), cv::Scalar(110, 110, 110), -1);
+    EXPECT_EQ(perception.process(img).size(), 0u);
+  }
+}
