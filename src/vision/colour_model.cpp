@@ -32,6 +32,7 @@ ColourSet default_colours(ModelKind model) {
         {ColourClass::Criminal, {20.0, 23.0, 184.0}, std::nullopt, std::nullopt},
         {ColourClass::Hostage, {31.0, 148.0, 36.0}, std::nullopt, std::nullopt},
         {ColourClass::Line, {200.0, 200.0, 200.0}, 0.05, 120.0},
+        // Door frames keep the darkest level (24) the door follower was tuned with.
         {ColourClass::Door, {184.0, 97.0, 20.0}, std::nullopt, 24.0},
     };
   } else {

@@ -16,6 +16,9 @@
 //    levels moves chromaticity by about noise/S, which the noise_margin/S term
 //    absorbs, so bounds widen exactly as fast as darkness makes colours
 //    uncertain, and pixels too dark to carry colour are left unclassified.
+//    Widened that far, a coloured sample's bounds would reach the noisy grey
+//    of a dim floor, so a coloured sample (farther than 0.10 from grey) never
+//    claims a pixel whose chromaticity is nearer to grey than to the sample.
 // Clipping: a channel at `saturation` (252 and above) has lost its true value, which
 // breaks chromaticity exactly where the headlight is brightest. With one
 // channel clipped the other two keep their exact ratio, which must match the

@@ -84,6 +84,33 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
   std::sort(cuts_.begin(), cuts_.end());
   cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
   cuts_.push_back(w);
+  // Neighbours that are one cylinder (a cut through the middle of one: the
+  // same distance by foot or top, and together no wider than a cylinder
+  // there) are joined again.
+  {
+    auto part_distance = [&](std::size_t a, std::size_t e) -> std::optional<double> {
+      int bottom = b.y - 1, top = b.y + b.h;
+      for (std::size_t k = a; k < e; ++k) {
+        if (!filled(k)) continue;
+        bottom = std::max(bottom, col_bottom_[k]);
+        top = std::min(top, col_top_[k]);
+      }
+      if (bottom + 1 < camera_.height_px) return camera_.distance_from_floor(bottom + 1);
+      if (top > 0) return camera_.distance_from_top(top);
+      return std::nullopt;
+    };
+    for (std::size_t s = 1; s + 1 < cuts_.size();) {
+      const std::size_t a = cuts_[s - 1], m = cuts_[s], e = cuts_[s + 1];
+      const auto dl = part_distance(a, m), dr = part_distance(m, e), du = part_distance(a, e);
+      bool join = false;
+      if (dl && dr && du && std::abs(std::log(*dl / *dr)) < options_.targets.same_distance_tol) {
+        const double expected = camera_.box_width_at(*du, b.x + static_cast<double>(a + e) / 2.0, b.h);
+        join = static_cast<double>(e - a) <= expected * (1.0 + options_.targets.width_tol) + 2.0;
+      }
+      if (join) cuts_.erase(cuts_.begin() + static_cast<std::ptrdiff_t>(s));
+      else ++s;
+    }
+  }
   // 2. A part much wider than one target at its floor distance: cut at the
   // deepest notch between two bottom arcs (repeat while parts stay too wide).
   for (int round = 0; round < 8; ++round) {

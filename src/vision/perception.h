@@ -16,13 +16,22 @@
 // Pipeline per frame: classify (LUT, AVX2 when available) fused with run
 // extraction and union-find labelling (blobs.h), then for each criminal or
 // hostage blob its outline (shapes.h) and the target decision (targets.h).
-// A blob that fails is split where its bottom (floor contact) or top profile
-// jumps between neighbouring columns — two same-coloured cylinders side by
-// side at different distances — and each part is tried as a target (its
-// Target::blob is the parent blob; its box covers only the part).
+// Every target-coloured blob is first cut into parts where its bottom (floor
+// contact) or uncut top profile steps between neighbouring columns by more
+// than 3 px or 3 % of its height, or where the brightness steps along most
+// of its rows (an occlusion edge between two same-coloured cylinders);
+// neighbouring parts at the same distance that together fit one cylinder
+// are joined again; a part still wider than one cylinder is cut at the
+// deepest notch between two foot arcs or, with none, the nearest cylinder
+// (the lowest stretch of foot, shown whole since nothing of its colour stands
+// in front) is peeled off at its own width. Each part is tried as a target
+// (its Target::blob is the parent blob; its box covers only the part); the
+// whole blob counts only when no part does.
 // Floor test: just below a cylinder's foot lies the dark floor, below a
-// painted wall patch the lighter wall; a target's brightest channel there must
-// stay under floor_contrast × its own just above the foot.
+// painted wall patch the lighter wall; the darker quarter of what lies there
+// (target-coloured pixels, a target in front, left out; the white line may
+// cross part of it) must stay under floor_contrast × the target's own
+// brightest channel just above the foot.
 // Guarantees: after the first frame of a given size, process() performs no heap
 // allocation (tested with a counting operator new); results depend only on the
 // frame and the construction arguments. Input must be CV_8UC3 with the size in

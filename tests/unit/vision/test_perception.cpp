@@ -198,3 +198,20 @@ TEST(Perception, FloorTestIgnoresTheLineButNotALighterWall) {
     EXPECT_EQ(perception.process(img).size(), 0u);
   }
 }
+
+TEST(Perception, AStepInOneCylindersOutlineDoesNotSplitIt) {
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  Rng rng(21);
+  for (double near : {0.9, 1.4}) {
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+    const cv::Rect r = draw_cylinder(img, cam, near, 320, cv::Scalar(20, 22, 160));
+    // A dent in the top edge across the middle third: the top profile steps
+    // down and up again, the foot runs straight on.
+    cv::rectangle(img, cv::Rect(r.x + r.width / 3, r.y, r.width / 3, 6), cv::Scalar(8, 8, 8), -1);
+    add_noise(img, rng, 3.0);
+    const auto targets = perception.process(img);
+    ASSERT_EQ(targets.size(), 1u) << "near " << near;
+    EXPECT_NEAR(targets[0].w, r.width, 2);
+  }
+}
