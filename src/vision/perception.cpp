@@ -17,7 +17,7 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
   sub_runs_.reserve(pixels);
   cuts_.reserve(2 * static_cast<std::size_t>(camera.width_px) + 4);
   edge_votes_.reserve(static_cast<std::size_t>(camera.width_px));
-  notch_left_.reserve(static_cast<std::size_t>(camera.width_px));
+  notch_left_.reserve(static_cast<std::size_t>(camera.width_px) + 1);
   notch_right_.reserve(static_cast<std::size_t>(camera.width_px));
   candidates_.reserve(targets_.capacity());
 }
@@ -123,7 +123,7 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
       if (!d) continue;
       const double expected = camera_.box_width_at(*d, b.x + static_cast<double>(a + e) / 2.0, b.h);
       const double width = static_cast<double>(e - a);
-      if (width <= expected * (1.0 + options_.targets.width_tol) + 2.0) continue;
+      if (width <= expected * (1.0 + options_.targets.split_width_tol) + 2.0) continue;
       // Deepest notch: prefix and suffix maxima of the bottom profile.
       std::size_t best = 0;
       int best_depth = 1;
@@ -148,21 +148,36 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
         continue;
       }
       // No notch: peel off the nearest cylinder. Nothing of its colour stands
-      // in front of it, so it shows its whole width, centred on the lowest
-      // stretch of the bottom profile (its foot); the rest is what it hides
-      // of the others.
-      std::size_t deepest = a;
+      // in front of it, so it shows its whole width, and in its columns the
+      // blob reaches its lowest foot and (when seen) its highest top; a
+      // cylinder behind reaches neither. Its span is the window of one
+      // cylinder's width holding most such columns (the first of equals:
+      // several side by side at one distance).
+      int lowest = b.y - 1, highest = b.y + b.h;
       for (std::size_t k = a; k < e; ++k)
-        if (filled(k) && col_bottom_[k] > col_bottom_[deepest]) deepest = k;
-      const int near_rows = std::max(2, static_cast<int>(0.02 * b.h));
-      std::size_t n0 = deepest, n1 = deepest;
-      while (n0 > a && filled(n0 - 1) && col_bottom_[n0 - 1] >= col_bottom_[deepest] - near_rows) --n0;
-      while (n1 + 1 < e && filled(n1 + 1) && col_bottom_[n1 + 1] >= col_bottom_[deepest] - near_rows) ++n1;
-      const auto span = static_cast<std::size_t>(std::lround(expected));
-      // A foot wider than one cylinder is several side by side: take the first.
-      const std::size_t centre = (n0 + n1 + 1) / 2;
-      std::size_t from = n1 + 1 - n0 >= span ? n0 : (centre > a + span / 2 ? centre - span / 2 : a);
-      from = std::min(from, e - span);
+        if (filled(k)) {
+          lowest = std::max(lowest, col_bottom_[k]);
+          highest = std::min(highest, col_top_[k]);
+        }
+      const int tol_rows = std::max(2, static_cast<int>(0.03 * b.h));
+      const bool top_seen = highest > 0;
+      const auto span = std::min(e - a, static_cast<std::size_t>(std::lround(expected)));
+      // notch_left_[i] = how many of the part's first i columns are the nearest's.
+      notch_left_.assign(e - a + 1, 0);
+      for (std::size_t k = a; k < e; ++k) {
+        const bool nearest = filled(k) && col_bottom_[k] >= lowest - tol_rows &&
+                             (!top_seen || col_top_[k] <= highest + tol_rows);
+        notch_left_[k - a + 1] = notch_left_[k - a] + (nearest ? 1 : 0);
+      }
+      std::size_t from = a;
+      int best_count = -1;
+      for (std::size_t f = a; f + span <= e; ++f) {
+        const int count = notch_left_[f - a + span] - notch_left_[f - a];
+        if (count > best_count) {
+          best_count = count;
+          from = f;
+        }
+      }
       const std::size_t to = from + span;
       if (from > a + 1) {
         cuts_.insert(cuts_.begin() + static_cast<std::ptrdiff_t>(s + 1), from);

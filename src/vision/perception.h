@@ -22,9 +22,9 @@
 // of its rows (an occlusion edge between two same-coloured cylinders);
 // neighbouring parts at the same distance that together fit one cylinder
 // are joined again; a part still wider than one cylinder is cut at the
-// deepest notch between two foot arcs or, with none, the nearest cylinder
-// (the lowest stretch of foot, shown whole since nothing of its colour stands
-// in front) is peeled off at its own width. Each part is tried as a target
+// deepest notch between two foot arcs or, with none, the nearest cylinder is
+// peeled off at its own width (shown whole since nothing of its colour stands
+// in front: the window where the blob reaches its lowest foot and highest top). Each part is tried as a target
 // (its Target::blob is the parent blob; its box covers only the part); the
 // whole blob counts only when no part does.
 // Floor test: just below a cylinder's foot lies the dark floor, below a

@@ -46,6 +46,7 @@ struct TargetOptions {
   double floor_contrast = 0.50;
   double edge_step_frac = 0.15;  // occlusion edge: step > this × brightness + 6 levels…
   double edge_rows_frac = 0.5;   // …on at least this fraction of the rows  // Perception's floor test (perception.h)
+  double split_width_tol = 0.10;    // …a part wider than a cylinder by this (+2 px) is cut at a notch or peeled…
   double same_distance_tol = 0.06;  // …and neighbouring parts within this |ln(d1/d2)| that fit one cylinder are joined
   double cut_min_height_frac = 0.25;  // side-cut: height ≥ this × expected at its floor distance
   ShapeOptions shape;
