@@ -1,15 +1,35 @@
 // Detection on a real photograph: OpenCV's smarties.png (tests/data/README.md),
 // calibrated the tutorial's way by one click on a red and one on a green
 // sweet, with positions checked by hand in the image.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "common/rng.h"
 #include "vision/calibration.h"
 #include "vision/image_io.h"
 #include "vision/perception.h"
 
 using namespace robocop::vision;
+
+namespace {
+
+// The photograph with its light scaled by `light` and sensor-like noise added
+// (Gaussian, `sigma` levels per channel, fixed seed).
+cv::Mat dimmed(const cv::Mat& img, double light, double sigma) {
+  robocop::Rng rng(7);
+  cv::Mat out(img.size(), CV_8UC3);
+  for (int y = 0; y < img.rows; ++y) {
+    const auto* s = img.ptr<std::uint8_t>(y);
+    auto* d = out.ptr<std::uint8_t>(y);
+    for (int i = 0; i < 3 * img.cols; ++i)
+      d[i] = static_cast<std::uint8_t>(std::clamp(std::lround(s[i] * light + rng.normal(0.0, sigma)), 0l, 255l));
+  }
+  return out;
+}
+
+}  // namespace
 
 TEST(RealPhotos, SmartiesRedAndGreenAfterTwoClicks) {
   const cv::Mat img = load_bgr_image(std::string(ROBOCOP_TEST_DATA) + "/smarties.png");
@@ -53,4 +73,40 @@ TEST(RealPhotos, SmartiesRedAndGreenAfterTwoClicks) {
   EXPECT_LT(box_px, chroma_px);
   RecordProperty("criminal_px_chroma", chroma_px);
   RecordProperty("criminal_px_tutorial", box_px);
+}
+
+TEST(RealPhotos, SmartiesStillFoundWhenTheLightDims) {
+  // Calibrated on the photograph as taken, then shown it at half and a
+  // quarter of the light with noise: the chroma model must find the same six
+  // sweets in the same places; the tutorial's box from the same clicks finds
+  // none of them whole.
+  const cv::Mat img = load_bgr_image(std::string(ROBOCOP_TEST_DATA) + "/smarties.png");
+  ColourSet set;
+  set.model = ModelKind::Chroma;
+  add_sample(set, ColourClass::Criminal, sample_at(img, 33, 228, 4, SampleStat::Mean), false);
+  add_sample(set, ColourClass::Hostage, sample_at(img, 268, 117, 4, SampleStat::Mean), false);
+  ColourSet box = set;
+  box.model = ModelKind::Tutorial;
+  box.tolerance = 10.0;
+  CameraModel cam;
+  cam.width_px = img.cols;
+  cam.height_px = img.rows;
+  PerceptionOptions po;
+  po.targets.filter = ShapeFilter::Any;
+  po.targets.min_area = 1000;
+  Perception perception(set, cam, po), tutorial(box, cam, po);
+  const struct { ColourClass kind; double x, y; } want[] = {
+      {ColourClass::Criminal, 32, 230}, {ColourClass::Criminal, 98, 261}, {ColourClass::Criminal, 218, 306},
+      {ColourClass::Hostage, 269, 117}, {ColourClass::Criminal, 285, 214}, {ColourClass::Hostage, 387, 170}};
+  for (double light : {0.5, 0.25}) {
+    const cv::Mat dark = dimmed(img, light, 2.0);
+    const auto found = perception.process(dark);
+    ASSERT_EQ(found.size(), std::size(want)) << "light " << light;
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      EXPECT_EQ(found[i].kind, want[i].kind) << i << " at light " << light;
+      EXPECT_NEAR(found[i].cx, want[i].x, 6.0) << i << " at light " << light;
+      EXPECT_NEAR(found[i].cy, want[i].y, 6.0) << i << " at light " << light;
+    }
+    EXPECT_EQ(tutorial.process(dark).size(), 0u) << "light " << light;
+  }
 }
