@@ -16,17 +16,10 @@
 // Pipeline per frame: classify (LUT, AVX2 when available) fused with run
 // extraction and union-find labelling (blobs.h), then for each criminal or
 // hostage blob its outline (shapes.h) and the target decision (targets.h).
-// Every target-coloured blob is first cut into parts where its bottom (floor
-// contact) or uncut top profile steps between neighbouring columns by more
-// than 3 px or 3 % of its height, or where the brightness steps along most
-// of its rows (an occlusion edge between two same-coloured cylinders);
-// neighbouring parts at the same distance that together fit one cylinder
-// are joined again; a part still wider than one cylinder is cut at the
-// deepest notch between two foot arcs or, with none, the nearest cylinder is
-// peeled off at its own width (shown whole since nothing of its colour stands
-// in front: the window where the blob reaches its lowest foot and highest top). Each part is tried as a target
-// (its Target::blob is the parent blob; its box covers only the part); the
-// whole blob counts only when no part does.
+// Every target-coloured blob is first cut where it may be several cylinders
+// (blob_split.h); each part is tried as a target (its Target::blob is the
+// parent blob; its box covers only the part), and the whole blob counts only
+// when no part does.
 // Floor test: just below a cylinder's foot lies the dark floor, below a
 // painted wall patch the lighter wall; the darker quarter of what lies there
 // (target-coloured pixels, a target in front, left out; the white line may
@@ -45,6 +38,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "vision/blob_split.h"
 #include "vision/blobs.h"
 #include "vision/camera_model.h"
 #include "vision/colour_lut.h"
@@ -107,11 +101,8 @@ private:
   ShapeAnalyser shapes_;
   std::vector<Target> targets_;
   std::array<std::vector<Blob>, kNumClasses> by_class_;
-  std::vector<int> col_top_, col_bottom_;
+  BlobSplitter splitter_;
   std::vector<Run> sub_runs_;
-  std::vector<std::size_t> cuts_;
-  std::vector<int> edge_votes_;
-  std::vector<int> notch_left_, notch_right_;
   bool record_ = false;
   std::vector<Candidate> candidates_;
 };

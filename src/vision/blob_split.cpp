@@ -1,0 +1,191 @@
+#include "vision/blob_split.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+
+namespace robocop::vision {
+
+void BlobSplitter::reserve(int width_px) {
+  const auto w = static_cast<std::size_t>(width_px);
+  col_top_.reserve(w);
+  col_bottom_.reserve(w);
+  cuts_.reserve(2 * w + 4);
+  edge_votes_.reserve(w);
+  notch_left_.reserve(w + 1);
+  notch_right_.reserve(w);
+}
+
+std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs,
+                                               const CameraModel& camera, const TargetOptions& options) {
+  // Column profiles: first and last row of the blob in each column.
+  const auto w = static_cast<std::size_t>(b.w);
+  col_top_.assign(w, b.y + b.h);
+  col_bottom_.assign(w, b.y - 1);
+  for (const Run& r : runs)
+    for (int x = r.x0; x < r.x1; ++x) {
+      const auto k = static_cast<std::size_t>(x - b.x);
+      col_top_[k] = std::min(col_top_[k], r.y);
+      col_bottom_[k] = std::max(col_bottom_[k], r.y);
+    }
+  auto filled = [&](std::size_t k) { return col_bottom_[k] >= col_top_[k]; };
+  // 1. Cuts where the bottom or the (uncut) top jumps between neighbours.
+  const int jump = std::max(3, static_cast<int>(0.03 * b.h));
+  cuts_.clear();
+  cuts_.push_back(0);
+  for (std::size_t k = 1; k < w; ++k) {
+    if (!filled(k) || !filled(k - 1)) continue;
+    const bool top_cut_here = col_top_[k] <= 0 || col_top_[k - 1] <= 0;
+    if (std::abs(col_bottom_[k] - col_bottom_[k - 1]) > jump ||
+        (!top_cut_here && std::abs(col_top_[k] - col_top_[k - 1]) > jump))
+      cuts_.push_back(k);
+  }
+  // Occlusion edges: where one cylinder stands in front of another of the
+  // same colour, the brightness steps between neighbouring columns along most
+  // of their common height (the tutorial's edge test, across columns only);
+  // the smooth shading of a single cylinder does not.
+  if (w >= 8) {
+    // Only the middle half of the rows vote (enough evidence, half the cost);
+    // integer arithmetic: step·256 > frac·256·max + 6·256.
+    edge_votes_.assign(w, 0);
+    const int band0 = b.y + b.h / 4, band1 = b.y + b.h - b.h / 4;
+    const int frac = static_cast<int>(options.edge_step_frac * 256.0);
+    for (const Run& r : runs) {
+      if (r.y < band0 || r.y >= band1) continue;
+      const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
+      int prev = std::max({p[0], p[1], p[2]});
+      int* votes = edge_votes_.data() + (r.x0 - b.x);
+      for (int x = r.x0 + 1; x < r.x1; ++x) {
+        p += 3;
+        const int v = std::max({p[0], p[1], p[2]});
+        ++votes;
+        *votes += std::abs(v - prev) * 256 > frac * std::max(v, prev) + 6 * 256;
+        prev = v;
+      }
+    }
+    for (std::size_t k = 2; k + 2 < w; ++k) {
+      const int top = std::max({col_top_[k], col_top_[k - 1], band0});
+      const int bottom = std::min({col_bottom_[k], col_bottom_[k - 1], band1 - 1});
+      const int rows = bottom - top + 1;
+      if (rows < 4) continue;
+      // A step may straddle two columns: count the better of k and its neighbour.
+      const int votes = edge_votes_[k] + std::max(edge_votes_[k - 1], edge_votes_[k + 1]) / 2;
+      if (votes >= rows * options.edge_rows_frac && edge_votes_[k] >= edge_votes_[k - 1] &&
+          edge_votes_[k] >= edge_votes_[k + 1] && k - cuts_.back() >= 3)
+        cuts_.push_back(k);
+    }
+  }
+  std::sort(cuts_.begin(), cuts_.end());
+  cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
+  cuts_.push_back(w);
+  // Neighbours that are one cylinder (a cut through the middle of one: the
+  // same distance by foot or top, and together no wider than a cylinder
+  // there) are joined again.
+  {
+    auto part_distance = [&](std::size_t a, std::size_t e) -> std::optional<double> {
+      int bottom = b.y - 1, top = b.y + b.h;
+      for (std::size_t k = a; k < e; ++k) {
+        if (!filled(k)) continue;
+        bottom = std::max(bottom, col_bottom_[k]);
+        top = std::min(top, col_top_[k]);
+      }
+      if (bottom + 1 < camera.height_px) return camera.distance_from_floor(bottom + 1);
+      if (top > 0) return camera.distance_from_top(top);
+      return std::nullopt;
+    };
+    for (std::size_t s = 1; s + 1 < cuts_.size();) {
+      const std::size_t a = cuts_[s - 1], m = cuts_[s], e = cuts_[s + 1];
+      const auto dl = part_distance(a, m), dr = part_distance(m, e), du = part_distance(a, e);
+      bool join = false;
+      if (dl && dr && du && std::abs(std::log(*dl / *dr)) < options.same_distance_tol) {
+        const double expected = camera.box_width_at(*du, b.x + static_cast<double>(a + e) / 2.0, b.h);
+        join = static_cast<double>(e - a) <= expected * (1.0 + options.width_tol) + 2.0;
+      }
+      if (join) cuts_.erase(cuts_.begin() + static_cast<std::ptrdiff_t>(s));
+      else ++s;
+    }
+  }
+  // 2. A part much wider than one target at its floor distance: cut at the
+  // deepest notch between two bottom arcs (repeat while parts stay too wide).
+  for (int round = 0; round < 8; ++round) {
+    bool added = false;
+    for (std::size_t s = 0; s + 1 < cuts_.size() && !added; ++s) {
+      const std::size_t a = cuts_[s], e = cuts_[s + 1];
+      int bottom = b.y - 1;
+      for (std::size_t k = a; k < e; ++k) bottom = std::max(bottom, col_bottom_[k]);
+      const auto d = camera.distance_from_floor(bottom + 1);
+      if (!d) continue;
+      const double expected = camera.box_width_at(*d, b.x + static_cast<double>(a + e) / 2.0, b.h);
+      const double width = static_cast<double>(e - a);
+      if (width <= expected * (1.0 + options.split_width_tol) + 2.0) continue;
+      // Deepest notch: prefix and suffix maxima of the bottom profile.
+      std::size_t best = 0;
+      int best_depth = 1;
+      notch_left_.assign(e - a, b.y - 1);
+      notch_right_.assign(e - a, b.y - 1);
+      for (std::size_t k = a + 1; k < e; ++k)
+        notch_left_[k - a] = std::max(notch_left_[k - a - 1], col_bottom_[k - 1]);
+      for (std::size_t k = e - 1; k-- > a;)
+        notch_right_[k - a] = std::max(notch_right_[k - a + 1], col_bottom_[k + 1]);
+      const std::size_t lo = a + (e - a) / 5, hi = width >= 1.6 * expected ? e - (e - a) / 5 : lo;
+      for (std::size_t k = lo; k < hi; ++k) {
+        if (!filled(k)) continue;
+        const int depth = std::min(notch_left_[k - a], notch_right_[k - a]) - col_bottom_[k];
+        if (depth > best_depth) {
+          best_depth = depth;
+          best = k;
+        }
+      }
+      if (best > a) {
+        cuts_.insert(cuts_.begin() + static_cast<std::ptrdiff_t>(s + 1), best);
+        added = true;
+        continue;
+      }
+      // No notch: peel off the nearest cylinder. Nothing of its colour stands
+      // in front of it, so it shows its whole width, and in its columns the
+      // blob reaches its lowest foot and (when seen) its highest top; a
+      // cylinder behind reaches neither. Its span is the window of one
+      // cylinder's width holding most such columns (the first of equals:
+      // several side by side at one distance).
+      int lowest = b.y - 1, highest = b.y + b.h;
+      for (std::size_t k = a; k < e; ++k)
+        if (filled(k)) {
+          lowest = std::max(lowest, col_bottom_[k]);
+          highest = std::min(highest, col_top_[k]);
+        }
+      const int tol_rows = std::max(2, static_cast<int>(0.03 * b.h));
+      const bool top_seen = highest > 0;
+      const auto span = std::min(e - a, static_cast<std::size_t>(std::lround(expected)));
+      // notch_left_[i] = how many of the part's first i columns are the nearest's.
+      notch_left_.assign(e - a + 1, 0);
+      for (std::size_t k = a; k < e; ++k) {
+        const bool nearest = filled(k) && col_bottom_[k] >= lowest - tol_rows &&
+                             (!top_seen || col_top_[k] <= highest + tol_rows);
+        notch_left_[k - a + 1] = notch_left_[k - a] + (nearest ? 1 : 0);
+      }
+      std::size_t from = a;
+      int best_count = -1;
+      for (std::size_t f = a; f + span <= e; ++f) {
+        const int count = notch_left_[f - a + span] - notch_left_[f - a];
+        if (count > best_count) {
+          best_count = count;
+          from = f;
+        }
+      }
+      const std::size_t to = from + span;
+      if (from > a + 1) {
+        cuts_.insert(cuts_.begin() + static_cast<std::ptrdiff_t>(s + 1), from);
+        added = true;
+      }
+      if (to + 1 < e) {
+        cuts_.insert(std::upper_bound(cuts_.begin(), cuts_.end(), to - 1), to);
+        added = true;
+      }
+    }
+    if (!added) break;
+  }
+  return {cuts_.data(), cuts_.size()};
+}
+
+}  // namespace robocop::vision
