@@ -263,7 +263,7 @@ void add_vision_eval_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--colours", args->colours, "Evaluate this colours file instead of the two default models");
   cmd->add_option("--dump", args->dump, "Write annotated frames with misses or false detections here (first model)");
   cmd->add_flag("--json", args->json, "Print JSON instead of a table");
-  cmd->add_flag("--explain", args->explain, "Print, for each missed target, the blob on it and why it was rejected");
+  cmd->add_flag("--explain", args->explain, "Print, for each missed target, the blob on it and the verdict on the whole blob or each part it was cut into");
   cmd->callback([args, &exit_code] {
     if (args->frames_per_arena < 1) throw InputError("vision-eval: --frames-per-arena must be >= 1");
     if (args->rooms < 1 || args->rooms > 8) throw InputError("vision-eval: --rooms must be 1..8");

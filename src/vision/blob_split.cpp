@@ -13,8 +13,9 @@ void BlobSplitter::reserve(int width_px) {
   col_bottom_.reserve(w);
   cuts_.reserve(2 * w + 4);
   edge_votes_.reserve(w);
-  notch_left_.reserve(w + 1);
+  notch_left_.reserve(w);
   notch_right_.reserve(w);
+  nearest_before_.reserve(w + 1);
 }
 
 std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs,
@@ -30,6 +31,19 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
       col_bottom_[k] = std::max(col_bottom_[k], r.y);
     }
   auto filled = [&](std::size_t k) { return col_bottom_[k] >= col_top_[k]; };
+  // Lowest bottom row and highest top row over columns [a, e).
+  struct Extremes {
+    int bottom, top;
+  };
+  auto extremes = [&](std::size_t a, std::size_t e) {
+    Extremes x{b.y - 1, b.y + b.h};
+    for (std::size_t k = a; k < e; ++k)
+      if (filled(k)) {
+        x.bottom = std::max(x.bottom, col_bottom_[k]);
+        x.top = std::min(x.top, col_top_[k]);
+      }
+    return x;
+  };
   // 1. Cuts where the bottom or the (uncut) top jumps between neighbours.
   const int jump = std::max(3, static_cast<int>(0.03 * b.h));
   cuts_.clear();
@@ -79,19 +93,14 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
   std::sort(cuts_.begin(), cuts_.end());
   cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
   cuts_.push_back(w);
-  // Neighbours that are one cylinder (a cut through the middle of one: the
-  // same distance by foot or top, and together no wider than a cylinder
-  // there) are joined again.
+  // 2. Neighbours that are one cylinder (a cut through the middle of one: the
+  // same distance by foot, or by top where the foot is cut, and together no
+  // wider than a cylinder there) are joined again.
   {
     auto part_distance = [&](std::size_t a, std::size_t e) -> std::optional<double> {
-      int bottom = b.y - 1, top = b.y + b.h;
-      for (std::size_t k = a; k < e; ++k) {
-        if (!filled(k)) continue;
-        bottom = std::max(bottom, col_bottom_[k]);
-        top = std::min(top, col_top_[k]);
-      }
-      if (bottom + 1 < camera.height_px) return camera.distance_from_floor(bottom + 1);
-      if (top > 0) return camera.distance_from_top(top);
+      const Extremes x = extremes(a, e);
+      if (x.bottom + 1 < camera.height_px) return camera.distance_from_floor(x.bottom + 1);
+      if (x.top > 0) return camera.distance_from_top(x.top);
       return std::nullopt;
     };
     for (std::size_t s = 1; s + 1 < cuts_.size();) {
@@ -106,15 +115,15 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
       else ++s;
     }
   }
-  // 2. A part much wider than one target at its floor distance: cut at the
-  // deepest notch between two bottom arcs (repeat while parts stay too wide).
+  // 3. A part wider than one target at its floor distance: cut at the deepest
+  // notch between two bottom arcs, else peel off the nearest cylinder (repeat
+  // while parts stay too wide).
   for (int round = 0; round < 8; ++round) {
     bool added = false;
     for (std::size_t s = 0; s + 1 < cuts_.size() && !added; ++s) {
       const std::size_t a = cuts_[s], e = cuts_[s + 1];
-      int bottom = b.y - 1;
-      for (std::size_t k = a; k < e; ++k) bottom = std::max(bottom, col_bottom_[k]);
-      const auto d = camera.distance_from_floor(bottom + 1);
+      const Extremes x = extremes(a, e);
+      const auto d = camera.distance_from_floor(x.bottom + 1);
       if (!d) continue;
       const double expected = camera.box_width_at(*d, b.x + static_cast<double>(a + e) / 2.0, b.h);
       const double width = static_cast<double>(e - a);
@@ -148,26 +157,21 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
       // cylinder behind reaches neither. Its span is the window of one
       // cylinder's width holding most such columns (the first of equals:
       // several side by side at one distance).
-      int lowest = b.y - 1, highest = b.y + b.h;
-      for (std::size_t k = a; k < e; ++k)
-        if (filled(k)) {
-          lowest = std::max(lowest, col_bottom_[k]);
-          highest = std::min(highest, col_top_[k]);
-        }
       const int tol_rows = std::max(2, static_cast<int>(0.03 * b.h));
-      const bool top_seen = highest > 0;
+      const bool top_seen = x.top > 0;
       const auto span = std::min(e - a, static_cast<std::size_t>(std::lround(expected)));
-      // notch_left_[i] = how many of the part's first i columns are the nearest's.
-      notch_left_.assign(e - a + 1, 0);
+      if (span < 2) continue;
+      // nearest_before_[i]: how many of the part's first i columns are the nearest's.
+      nearest_before_.assign(e - a + 1, 0);
       for (std::size_t k = a; k < e; ++k) {
-        const bool nearest = filled(k) && col_bottom_[k] >= lowest - tol_rows &&
-                             (!top_seen || col_top_[k] <= highest + tol_rows);
-        notch_left_[k - a + 1] = notch_left_[k - a] + (nearest ? 1 : 0);
+        const bool nearest = filled(k) && col_bottom_[k] >= x.bottom - tol_rows &&
+                             (!top_seen || col_top_[k] <= x.top + tol_rows);
+        nearest_before_[k - a + 1] = nearest_before_[k - a] + (nearest ? 1 : 0);
       }
       std::size_t from = a;
       int best_count = -1;
       for (std::size_t f = a; f + span <= e; ++f) {
-        const int count = notch_left_[f - a + span] - notch_left_[f - a];
+        const int count = nearest_before_[f - a + span] - nearest_before_[f - a];
         if (count > best_count) {
           best_count = count;
           from = f;

@@ -42,7 +42,8 @@ private:
   std::vector<int> col_top_, col_bottom_;
   std::vector<std::size_t> cuts_;
   std::vector<int> edge_votes_;
-  std::vector<int> notch_left_, notch_right_;
+  std::vector<int> notch_left_, notch_right_;  // running maxima of the bottom profile
+  std::vector<int> nearest_before_;            // prefix counts of the nearest cylinder's columns
 };
 
 }  // namespace robocop::vision

@@ -126,9 +126,8 @@ std::span<const Target> Perception::process(const cv::Mat& bgr) {
     by_class_[static_cast<std::size_t>(b.cls)].push_back(b);
     if (b.cls != ColourClass::Criminal && b.cls != ColourClass::Hostage) continue;
     if (b.area < options_.targets.min_area) continue;
-    // Same-coloured targets side by side merge into one blob: split it where
-    // the floor contact (or the top) jumps, or at the notch between two
-    // bottom arcs, and try each part; the whole blob counts only when no part does.
+    // Same-coloured targets side by side merge into one blob: try the parts
+    // blob_split.h cuts it into; the whole blob counts only when no part does.
     if (options_.targets.filter == ShapeFilter::Cylinder && b.w >= 6 && split_and_evaluate(bgr, b, static_cast<int>(i)))
       continue;
     judge(bgr, b, segmenter_.runs_of(b), static_cast<int>(i), false);

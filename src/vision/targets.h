@@ -43,11 +43,12 @@ struct TargetOptions {
   double min_width_frac = 0.15; // and must reach this fraction of it (rejects slivers)
   int narrow_px = 20;           // narrower blobs (and side-cut ones) skip the angle test…
   double narrow_solidity = 0.75;  // …and need only this solidity
-  double floor_contrast = 0.50;
+  double floor_contrast = 0.50;  // Perception's floor test (perception.h)
+  // Merged-blob cuts (blob_split.h):
   double edge_step_frac = 0.15;  // occlusion edge: step > this × brightness + 6 levels…
-  double edge_rows_frac = 0.5;   // …on at least this fraction of the rows  // Perception's floor test (perception.h)
-  double split_width_tol = 0.10;    // …a part wider than a cylinder by this (+2 px) is cut at a notch or peeled…
-  double same_distance_tol = 0.06;  // …and neighbouring parts within this |ln(d1/d2)| that fit one cylinder are joined
+  double edge_rows_frac = 0.5;   // …on at least this fraction of the rows
+  double same_distance_tol = 0.06;  // neighbouring parts within this |ln(d1/d2)| that fit one cylinder are joined
+  double split_width_tol = 0.10;    // a part wider than a cylinder by this (+2 px) is cut at a notch or peeled
   double cut_min_height_frac = 0.25;  // side-cut: height ≥ this × expected at its floor distance
   ShapeOptions shape;
 };
