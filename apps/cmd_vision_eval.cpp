@@ -93,9 +93,9 @@ void explain_misses(const vision::Perception& p, const cv::Mat& labels, const st
     for (const auto& c : p.candidates()) {
       if (c.blob != best) continue;
       int ov = 0;
-      for (const auto& r : p.segmenter().runs_of(b)) {
+      for (const auto& r : p.candidate_runs(c)) {
         const std::uint8_t* row = labels.ptr<std::uint8_t>(r.y);
-        for (int x = std::max(r.x0, c.x); x < std::min(r.x1, c.x + c.w); ++x) ov += row[x] == label;
+        for (int x = r.x0; x < r.x1; ++x) ov += row[x] == label;
       }
       std::printf("    %s box %d,%d %dx%d (%d on target): %s\n", c.part ? "part" : "whole", c.x, c.y, c.w, c.h, ov,
                   c.verdict);
@@ -170,7 +170,7 @@ void run(const EvalArgs& a) {
           const auto found = m.perception->process(bgr);
           std::vector<int> missed, falses;
           const vision::Score s =
-              vision::score_frame(found, m.perception->segmenter(), labels, kinds, a.min_px, &missed, &falses, &bgr,
+              vision::score_frame(found, *m.perception, labels, kinds, a.min_px, &missed, &falses, &bgr,
                                   a.min_level);
           if (a.explain && &m == &models.front())
             for (int d : falses) {

@@ -7,8 +7,8 @@
 
 namespace robocop::vision {
 
-void BlobSplitter::reserve(int width_px) {
-  const auto w = static_cast<std::size_t>(width_px);
+void BlobSplitter::reserve(int width_px, int height_px) {
+  const auto w = static_cast<std::size_t>(width_px) + 2;
   col_top_.reserve(w);
   col_bottom_.reserve(w);
   cuts_.reserve(2 * w + 4);
@@ -16,20 +16,62 @@ void BlobSplitter::reserve(int width_px) {
   notch_left_.reserve(w);
   notch_right_.reserve(w);
   nearest_before_.reserve(w + 1);
+  row_scale_.reserve(static_cast<std::size_t>(height_px));
+}
+
+double BlobSplitter::upright(double x, int row) const {
+  return cx_ + (x - cx_) * row_scale_[static_cast<std::size_t>(row - blob_y_)];
+}
+
+int BlobSplitter::column(std::size_t at, int row) const {
+  if (at == 0) return blob_x0_;
+  if (at >= cuts_.back()) return blob_x1_;
+  // First pixel whose centre lies at or right of the cut's upright column.
+  const double c = cx_ + (origin_ + static_cast<double>(at) - cx_) / row_scale_[static_cast<std::size_t>(row - blob_y_)];
+  return std::clamp(static_cast<int>(std::ceil(c - 0.5)), blob_x0_, blob_x1_);
 }
 
 std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs,
                                                const CameraModel& camera, const TargetOptions& options) {
-  // Column profiles: first and last row of the blob in each column.
-  const auto w = static_cast<std::size_t>(b.w);
+  // Upright columns (camera_model.h): the blob's pixels binned by the vertical
+  // they lie on, measured along its bottom row, so that leaning cylinder sides
+  // and the occlusion boundaries between them fall on bin boundaries.
+  blob_x0_ = b.x;
+  blob_x1_ = b.x + b.w;
+  blob_y_ = b.y;
+  cx_ = camera.cx();
+  const double ref_row = b.y + b.h - 0.5;
+  row_scale_.resize(static_cast<std::size_t>(b.h));
+  for (int y = 0; y < b.h; ++y) row_scale_[static_cast<std::size_t>(y)] = camera.lean_scale(b.y + y + 0.5, ref_row);
+  double left = b.x + b.w, right = b.x;
+  for (const Run& r : runs) {
+    left = std::min(left, upright(r.x0, r.y));
+    right = std::max(right, upright(r.x1, r.y));
+  }
+  origin_ = std::floor(left);
+  const auto w = static_cast<std::size_t>(std::max(1.0, std::ceil(right) - origin_));
+  // Bins a run covers: those whose centre its upright span holds (at least one).
+  auto bins_of = [&](const Run& r) {
+    const double u0 = upright(r.x0, r.y) - origin_, u1 = upright(r.x1, r.y) - origin_;
+    auto k0 = static_cast<std::size_t>(std::max(0.0, std::ceil(u0 - 0.5)));
+    auto k1 = static_cast<std::size_t>(std::max(0.0, std::ceil(u1 - 0.5)));
+    k1 = std::min(k1, w);
+    if (k0 >= k1) {
+      k0 = std::min(w - 1, static_cast<std::size_t>(std::max(0.0, (u0 + u1) / 2.0)));
+      k1 = k0 + 1;
+    }
+    return std::pair{k0, k1};
+  };
+  // Column profiles: first and last row of the blob in each upright column.
   col_top_.assign(w, b.y + b.h);
   col_bottom_.assign(w, b.y - 1);
-  for (const Run& r : runs)
-    for (int x = r.x0; x < r.x1; ++x) {
-      const auto k = static_cast<std::size_t>(x - b.x);
+  for (const Run& r : runs) {
+    const auto [k0, k1] = bins_of(r);
+    for (std::size_t k = k0; k < k1; ++k) {
       col_top_[k] = std::min(col_top_[k], r.y);
       col_bottom_[k] = std::max(col_bottom_[k], r.y);
     }
+  }
   auto filled = [&](std::size_t k) { return col_bottom_[k] >= col_top_[k]; };
   // Lowest bottom row and highest top row over columns [a, e).
   struct Extremes {
@@ -69,12 +111,15 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
       if (r.y < band0 || r.y >= band1) continue;
       const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
       int prev = std::max({p[0], p[1], p[2]});
-      int* votes = edge_votes_.data() + (r.x0 - b.x);
+      const double scale = row_scale_[static_cast<std::size_t>(r.y - b.y)];
       for (int x = r.x0 + 1; x < r.x1; ++x) {
         p += 3;
         const int v = std::max({p[0], p[1], p[2]});
-        ++votes;
-        *votes += std::abs(v - prev) * 256 > frac * std::max(v, prev) + 6 * 256;
+        if (std::abs(v - prev) * 256 > frac * std::max(v, prev) + 6 * 256) {
+          // The step between pixels x−1 and x: at upright column u(x).
+          const long k = std::lround(cx_ + (x - cx_) * scale - origin_);
+          ++edge_votes_[static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(w) - 1))];
+        }
         prev = v;
       }
     }
@@ -108,7 +153,7 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
       const auto dl = part_distance(a, m), dr = part_distance(m, e), du = part_distance(a, e);
       bool join = false;
       if (dl && dr && du && std::abs(std::log(*dl / *dr)) < options.same_distance_tol) {
-        const double expected = camera.box_width_at(*du, b.x + static_cast<double>(a + e) / 2.0, b.h);
+        const double expected = camera.box_width_at(*du, origin_ + static_cast<double>(a + e) / 2.0, 0.0);
         join = static_cast<double>(e - a) <= expected * (1.0 + options.width_tol) + 2.0;
       }
       if (join) cuts_.erase(cuts_.begin() + static_cast<std::ptrdiff_t>(s));
@@ -125,7 +170,7 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
       const Extremes x = extremes(a, e);
       const auto d = camera.distance_from_floor(x.bottom + 1);
       if (!d) continue;
-      const double expected = camera.box_width_at(*d, b.x + static_cast<double>(a + e) / 2.0, b.h);
+      const double expected = camera.box_width_at(*d, origin_ + static_cast<double>(a + e) / 2.0, 0.0);
       const double width = static_cast<double>(e - a);
       if (width <= expected * (1.0 + options.split_width_tol) + 2.0) continue;
       // Deepest notch: prefix and suffix maxima of the bottom profile.

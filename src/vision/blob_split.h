@@ -1,7 +1,11 @@
 // Where to cut a blob that may be several same-coloured cylinders merged in
 // view (side by side, or one partly hidden behind a nearer one).
 //
-// From the blob's column profiles (first and last row in each column):
+// Columns are upright columns (camera_model.h): a tilted camera sees verticals
+// lean, so the pixels are binned by the vertical they lie on, measured along
+// the blob's bottom row; a cylinder's sides and the occlusion boundary between
+// two cylinders then fall between bins. From the blob's column profiles (first
+// and last row in each upright column):
 //  1. cut where the bottom (floor contact) or the uncut top steps between
 //     neighbouring columns by more than 3 px or 3 % of the blob's height — of
 //     two cylinders at different distances the nearer reaches both higher and
@@ -15,9 +19,11 @@
 //     cylinder off at its own width: nothing of its colour stands in front of
 //     it, so it shows whole, in the window where the blob reaches both its
 //     lowest foot and its highest top; repeat while parts stay too wide.
-// The result is the sorted cut columns as offsets from blob.x, starting with
-// 0 and ending with blob.w (two entries: no cut). Allocation-free after
-// reserve() for blobs up to that width; the span is valid until the next cut().
+// The result is the sorted cuts in upright columns counted from the blob's
+// leftmost one, starting with 0 and ending with the blob's upright width (two
+// entries: no cut); column(cut, row) is the first pixel column at that row
+// right of a cut. Allocation-free after reserve() for frames up to that size;
+// the span is valid until the next cut().
 #pragma once
 
 #include <cstddef>
@@ -34,11 +40,19 @@ namespace robocop::vision {
 
 class BlobSplitter {
 public:
-  void reserve(int width_px);
+  void reserve(int width_px, int height_px);
   std::span<const std::size_t> cut(const cv::Mat& bgr, const Blob& blob, std::span<const Run> runs,
                                    const CameraModel& camera, const TargetOptions& options);
+  // First pixel column of row `row` (within the last cut blob) at or right of
+  // cut `at`: the blob's first column for 0, one past its last for the last cut.
+  int column(std::size_t at, int row) const;
 
 private:
+  double upright(double x, int row) const;
+
+  double cx_ = 0.0, origin_ = 0.0;  // principal column; upright column of bin 0
+  int blob_x0_ = 0, blob_x1_ = 0, blob_y_ = 0;
+  std::vector<double> row_scale_;   // lean_scale() of each blob row to its bottom row
   std::vector<int> col_top_, col_bottom_;
   std::vector<std::size_t> cuts_;
   std::vector<int> edge_votes_;

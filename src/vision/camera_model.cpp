@@ -68,4 +68,21 @@ double CameraModel::box_width_at(double near_m, double x, double height_rows) co
 
 double CameraModel::bearing(double x) const { return std::atan((cx() - x) / focal_px()); }
 
+double CameraModel::lean_scale(double y, double ref_row) const {
+  const double t = std::tan(rad(tilt_deg));
+  if (std::abs(t) < 1e-9) return 1.0;
+  const double vanishing = cy() + focal_px() / t;
+  const double from = vanishing - y, to = vanishing - ref_row;
+  if (std::abs(from) < 1e-6 || to / from <= 0.0) return 1.0;  // the vanishing point lies in between
+  return to / from;
+}
+
+double CameraModel::upright_x(double x, double y, double ref_row) const {
+  return cx() + (x - cx()) * lean_scale(y, ref_row);
+}
+
+double CameraModel::column_on_row(double upright, double y, double ref_row) const {
+  return cx() + (upright - cx()) / lean_scale(y, ref_row);
+}
+
 }  // namespace robocop::vision

@@ -55,6 +55,16 @@ struct CameraModel {
   double height_rows_at(double near_m) const;
   // Bearing of image column x [rad], + = left of the optical axis.
   double bearing(double x) const;
+  // Verticals lean: pitched down by tilt, the camera sees every vertical world
+  // line pass through one vanishing point (cx, cy + f / tan(tilt)) below the
+  // image. upright_x() is the (continuous) column where the vertical through
+  // image point (x, y) crosses row `ref_row`; column_on_row() inverts it. In
+  // upright columns a standing cylinder's sides are straight up and down.
+  // lean_scale() is the factor by which offsets from cx at row y scale to
+  // ref_row (1 with no tilt).
+  double lean_scale(double y, double ref_row) const;
+  double upright_x(double x, double y, double ref_row) const;
+  double column_on_row(double upright_x, double y, double ref_row) const;
 };
 
 }  // namespace robocop::vision

@@ -17,7 +17,7 @@ Score& Score::operator+=(const Score& o) {
   return *this;
 }
 
-Score score_frame(std::span<const Target> detections, const Segmenter& segmenter, const cv::Mat& labels,
+Score score_frame(std::span<const Target> detections, const Perception& perception, const cv::Mat& labels,
                   std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed,
                   std::vector<int>* false_detections, const cv::Mat* bgr, int min_level) {
   if (labels.type() != CV_8UC1) throw std::invalid_argument("score_frame: labels must be CV_8UC1");
@@ -33,15 +33,13 @@ Score score_frame(std::span<const Target> detections, const Segmenter& segmenter
   s.frames = 1;
   std::vector<int> hits(n + 1, 0);
   std::vector<long> overlap(n + 1, 0);
-  const auto blobs = segmenter.blobs();
   for (std::size_t d = 0; d < detections.size(); ++d) {
     const Target& t = detections[d];
     ++s.detections;
     std::fill(overlap.begin(), overlap.end(), 0);
-    for (const Run& r : segmenter.runs_of(blobs[static_cast<std::size_t>(t.blob)])) {
+    for (const Run& r : perception.runs_of(t)) {
       const std::uint8_t* p = labels.ptr<std::uint8_t>(r.y);
-      // Only the detection's own columns (a split blob's part).
-      for (int x = std::max(r.x0, t.x); x < std::min(r.x1, t.x + t.w); ++x)
+      for (int x = r.x0; x < r.x1; ++x)
         if (p[x] <= n) ++overlap[p[x]];
     }
     std::size_t best = 0;

@@ -4,7 +4,7 @@
 // Ground truth: a CV_8UC1 label image (0 = no target, 1 + i = target i) and
 // the kind (Criminal/Hostage) of each target i. A target is *visible* when at
 // least `min_visible_px` pixels carry its label. A detection *lands on* target
-// i when at least half of its blob's pixels carry label 1 + i; it is *correct*
+// i when at least half of its pixels (Perception::runs_of) carry label 1 + i; it is *correct*
 // when it lands on a target of its own kind (visible or not), a *confusion*
 // when it lands on a target of the other kind, and *false* when it lands on no
 // target. With `bgr` and `min_level` > 0, only pixels whose brightest channel
@@ -21,7 +21,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "vision/blobs.h"
+#include "vision/perception.h"
 #include "vision/targets.h"
 
 namespace robocop::vision {
@@ -43,10 +43,11 @@ struct Score {
   Score& operator+=(const Score& o);
 };
 
-// Scores one frame. `runs_of_blob` gives each detection's pixels (Segmenter).
+// Scores one frame. `perception` (the one that found `detections`) gives each
+// detection's pixels (Perception::runs_of).
 // `missed` (optional) receives the indices of visible targets not found,
 // `false_detections` the indices of detections on no target.
-Score score_frame(std::span<const Target> detections, const Segmenter& segmenter, const cv::Mat& labels,
+Score score_frame(std::span<const Target> detections, const Perception& perception, const cv::Mat& labels,
                   std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed = nullptr,
                   std::vector<int>* false_detections = nullptr, const cv::Mat* bgr = nullptr,
                   int min_level = 0);

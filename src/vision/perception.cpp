@@ -12,8 +12,8 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
   const auto pixels = static_cast<std::size_t>(camera.width_px) * static_cast<std::size_t>(camera.height_px);
   targets_.reserve(pixels / static_cast<std::size_t>(std::max(options.targets.min_area, 1)) + 1);
   for (auto& v : by_class_) v.reserve(pixels / static_cast<std::size_t>(std::max(options.segment.min_area, 1)) + 1);
-  sub_runs_.reserve(pixels);
-  splitter_.reserve(camera.width_px);
+  target_runs_.reserve(pixels);
+  splitter_.reserve(camera.width_px, camera.height_px);
   candidates_.reserve(targets_.capacity());
 }
 
@@ -23,18 +23,19 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
   if (cuts.size() <= 2) return false;  // no split point: nothing new to try
   bool any = false;
   for (std::size_t s = 0; s + 1 < cuts.size(); ++s) {
-    const int x0 = b.x + static_cast<int>(cuts[s]), x1 = b.x + static_cast<int>(cuts[s + 1]);
-    if (x1 - x0 < 2) continue;
-    // The part as a blob of its own: runs clipped to [x0, x1).
-    sub_runs_.clear();
+    if (cuts[s + 1] - cuts[s] < 2) continue;
+    // The part as a blob of its own: runs clipped, row by row, to the pixel
+    // columns between its two (upright) cuts.
+    const std::size_t first = target_runs_.size();
     Blob sub;
     sub.cls = b.cls;
     std::int64_t sx = 0, sy = 0;
-    int y0 = b.y + b.h, y1 = b.y - 1, sx0 = x1, sx1 = x0;
+    int y0 = b.y + b.h, y1 = b.y - 1, sx0 = b.x + b.w, sx1 = b.x;
     for (const Run& r : runs) {
-      const int ra = std::max(r.x0, x0), re = std::min(r.x1, x1);
+      const int ra = std::max(r.x0, splitter_.column(cuts[s], r.y));
+      const int re = std::min(r.x1, splitter_.column(cuts[s + 1], r.y));
       if (ra >= re) continue;
-      sub_runs_.push_back(Run{r.y, ra, re, r.bit});
+      target_runs_.push_back(Run{r.y, ra, re, r.bit});
       const int len = re - ra;
       sub.area += len;
       sx += static_cast<std::int64_t>(len) * (ra + re - 1) / 2;
@@ -44,19 +45,25 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
       sx0 = std::min(sx0, ra);
       sx1 = std::max(sx1, re);
     }
-    if (sub.area < options_.targets.min_area) continue;
+    if (sub.area < options_.targets.min_area) {
+      target_runs_.resize(first);
+      continue;
+    }
     sub.x = sx0;
     sub.w = sx1 - sx0;
     sub.y = y0;
     sub.h = y1 - y0 + 1;
     sub.cx = static_cast<double>(sx) / sub.area;
     sub.cy = static_cast<double>(sy) / sub.area;
-    if (judge(bgr, sub, {sub_runs_.data(), sub_runs_.size()}, blob_index, true)) any = true;
+    if (judge(bgr, sub, {target_runs_.data() + first, target_runs_.size() - first}, blob_index, static_cast<int>(first)))
+      any = true;
+    else
+      target_runs_.resize(first);
   }
   return any;
 }
 
-bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, bool part) {
+bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, int runs_first) {
   Shape shape;
   if (options_.targets.filter == ShapeFilter::Cylinder) shape = shapes_.analyse(b, runs, options_.targets.shape);
   Target t;
@@ -66,9 +73,16 @@ bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> r
     ok = false;
     verdict = "brighter below its foot than a floor";
   }
-  if (record_) candidates_.push_back({blob_index, b.x, b.y, b.w, b.h, part, verdict});
+  if (record_) {
+    candidates_.push_back({blob_index, b.x, b.y, b.w, b.h, runs_first >= 0, verdict, candidate_runs_.size(), runs.size()});
+    candidate_runs_.insert(candidate_runs_.end(), runs.begin(), runs.end());
+  }
   if (!ok) return false;
   t.blob = blob_index;
+  if (runs_first >= 0) {
+    t.runs_first = runs_first;
+    t.runs_count = static_cast<int>(runs.size());
+  }
   targets_.push_back(t);
   return true;
 }
@@ -118,7 +132,9 @@ std::span<const Target> Perception::process(const cv::Mat& bgr) {
     throw std::invalid_argument("Perception::process: expected a CV_8UC3 frame of the camera's size");
   segmenter_.process(bgr, lut_, options_.segment);
   targets_.clear();
+  target_runs_.clear();
   candidates_.clear();
+  candidate_runs_.clear();
   for (auto& v : by_class_) v.clear();
   const auto blobs = segmenter_.blobs();
   for (std::size_t i = 0; i < blobs.size(); ++i) {
@@ -130,13 +146,18 @@ std::span<const Target> Perception::process(const cv::Mat& bgr) {
     // blob_split.h cuts it into; the whole blob counts only when no part does.
     if (options_.targets.filter == ShapeFilter::Cylinder && b.w >= 6 && split_and_evaluate(bgr, b, static_cast<int>(i)))
       continue;
-    judge(bgr, b, segmenter_.runs_of(b), static_cast<int>(i), false);
+    judge(bgr, b, segmenter_.runs_of(b), static_cast<int>(i), -1);
   }
   std::sort(targets_.begin(), targets_.end(), [](const Target& a, const Target& b) {
     return a.cx != b.cx ? a.cx < b.cx : a.cy < b.cy;
   });
   for (std::size_t i = 0; i < targets_.size(); ++i) targets_[i].number = static_cast<int>(i) + 1;
   return targets();
+}
+
+std::span<const Run> Perception::runs_of(const Target& t) const {
+  if (t.runs_first < 0) return segmenter_.runs_of(segmenter_.blobs()[static_cast<std::size_t>(t.blob)]);
+  return {target_runs_.data() + t.runs_first, static_cast<std::size_t>(t.runs_count)};
 }
 
 void Perception::mask(ColourClass c, cv::Mat& out) const {

@@ -72,6 +72,10 @@ public:
   // 255 where the last frame's pixel is of class `c`, else 0 (allocates `out` once).
   void mask(ColourClass c, cv::Mat& out) const;
 
+  // The pixels of a target of the last frame: its blob's runs, or for a part
+  // of a split blob the part's own runs.
+  std::span<const Run> runs_of(const Target& t) const;
+
   const Segmenter& segmenter() const { return segmenter_; }
   const ColourLut& lut() const { return lut_; }
   const CameraModel& camera() const { return camera_; }
@@ -84,15 +88,18 @@ public:
     int x = 0, y = 0, w = 0, h = 0;
     bool part = false;          // a split part rather than the whole blob
     const char* verdict = "";   // "accepted" or why not (static string)
+    std::size_t runs_first = 0, runs_count = 0;  // its pixels: candidate_runs()
   };
   void record_candidates(bool on) { record_ = on; }
   std::span<const Candidate> candidates() const { return {candidates_.data(), candidates_.size()}; }
+  std::span<const Run> candidate_runs(const Candidate& c) const { return {candidate_runs_.data() + c.runs_first, c.runs_count}; }
 
 private:
   bool split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index);
   bool stands_on_floor(const cv::Mat& bgr, const Target& t) const;
   // Judges one blob (or part) as a target; appends it when accepted.
-  bool judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, bool part);
+  // `runs_first`: where a part's runs start in target_runs_ (-1: the whole blob).
+  bool judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, int runs_first);
 
   ColourLut lut_;
   CameraModel camera_;
@@ -102,9 +109,10 @@ private:
   std::vector<Target> targets_;
   std::array<std::vector<Blob>, kNumClasses> by_class_;
   BlobSplitter splitter_;
-  std::vector<Run> sub_runs_;
+  std::vector<Run> target_runs_;  // the runs of split parts, accepted or being judged
   bool record_ = false;
   std::vector<Candidate> candidates_;
+  std::vector<Run> candidate_runs_;
 };
 
 }  // namespace robocop::vision

@@ -64,6 +64,7 @@ struct Target {
   DistanceSource distance_source = DistanceSource::None;
   double bearing_rad = 0.0;      // of the centroid, + = left
   int blob = -1;                 // index into Segmenter::blobs()
+  int runs_first = -1, runs_count = 0;  // a split part's own runs (Perception::runs_of); -1: the whole blob
   Shape shape;
   const char* rejected = nullptr;  // why evaluate_target() said no (static string)
 };

@@ -48,7 +48,7 @@ vision::Score run(vision::ModelKind model, double ambient, int frames, std::uint
     const Vec2 p = pts[static_cast<std::size_t>(i)], q = pts[static_cast<std::size_t>(i + 1)];
     renderer.render(sim::Pose{p.x, p.y, std::atan2(q.y - p.y, q.x - p.x) + rng.uniform(-0.7, 0.7)}, targets, rng,
                     bgr, &labels);
-    total += vision::score_frame(perception.process(bgr), perception.segmenter(), labels, kinds, 200);
+    total += vision::score_frame(perception.process(bgr), perception, labels, kinds, 200);
   }
   return total;
 }
