@@ -24,8 +24,8 @@
 namespace robocop::vision {
 
 struct ShapeOptions {
-  double simplify_area = 0.08;  // fraction of hull area a removed corner may add
-  double angle_tol_deg = 38.0;
+  double simplify_area = 0.11;  // fraction of hull area a removed corner may add
+  double angle_tol_deg = 45.0;
   double min_solidity = 0.85;   // row-filled blob area / polygon area…
   double max_solidity = 1.25;   // …and at most this: a disc's 4-corner polygon is a square inside it (π/2)
 };

@@ -41,15 +41,15 @@ struct TargetOptions {
   double distance_tol = 0.30; // allowed |ln(d_height / d_floor)| is ln(1 + this)
   double width_tol = 0.25;    // width may exceed the expected one by this fraction (+2 px)
   double min_width_frac = 0.15; // and must reach this fraction of it (rejects slivers)
-  int narrow_px = 20;           // narrower blobs (and side-cut ones) skip the angle test…
+  int narrow_px = 28;           // narrower blobs (and side-cut ones) skip the angle test…
   double narrow_solidity = 0.75;  // …and need only this solidity
   double floor_contrast = 0.50;  // Perception's floor test (perception.h)
   // Merged-blob cuts (blob_split.h):
   double edge_step_frac = 0.15;  // occlusion edge: step > this × brightness + 6 levels…
   double edge_rows_frac = 0.5;   // …on at least this fraction of the rows
   double same_distance_tol = 0.06;  // neighbouring parts within this |ln(d1/d2)| that fit one cylinder are joined
-  double split_width_tol = 0.10;    // a part wider than a cylinder by this (+2 px) is cut at a notch or peeled
-  double cut_min_height_frac = 0.25;  // side-cut: height ≥ this × expected at its floor distance
+  double split_width_tol = 0.0;     // a part wider than a cylinder by this (+2 px) is cut at a notch or peeled
+  double cut_min_height_frac = 0.15;  // side-cut: height ≥ this × expected at its floor distance
   ShapeOptions shape;
 };
 
