@@ -14,6 +14,7 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
   for (auto& v : by_class_) v.reserve(pixels / static_cast<std::size_t>(std::max(options.segment.min_area, 1)) + 1);
   target_runs_.reserve(pixels);
   splitter_.reserve(camera.width_px, camera.height_px);
+  foot_row_.reserve(static_cast<std::size_t>(camera.width_px));
   candidates_.reserve(targets_.capacity());
 }
 
@@ -69,7 +70,7 @@ bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> r
   Target t;
   bool ok = evaluate_target(b, shape, camera_, options_.targets, t);
   const char* verdict = t.rejected ? t.rejected : "accepted";
-  if (ok && options_.targets.filter == ShapeFilter::Cylinder && !stands_on_floor(bgr, t)) {
+  if (ok && options_.targets.filter == ShapeFilter::Cylinder && !stands_on_floor(bgr, t, runs)) {
     ok = false;
     verdict = "brighter below its foot than a floor";
   }
@@ -87,38 +88,49 @@ bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> r
   return true;
 }
 
-bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t) const {
+bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<const Run> runs) {
   if (t.y + t.h >= camera_.height_px) return true;  // its foot is out of view: no evidence
+  // The foot: in each of the middle three fifths of the target's columns, its
+  // lowest pixel; the columns whose lowest pixel lies within a few rows of the
+  // target's bottom stand on its floor contact (the others end at an occluder
+  // or at the foot arc's raised sides).
   const int x0 = t.x + t.w / 5, x1 = std::max(x0 + 1, t.x + t.w - t.w / 5);
-  const int bottom = t.y + t.h;  // first row below the blob
+  foot_row_.assign(static_cast<std::size_t>(x1 - x0), -1);
+  for (const Run& r : runs)
+    for (int x = std::max(r.x0, x0); x < std::min(r.x1, x1); ++x) {
+      int& f = foot_row_[static_cast<std::size_t>(x - x0)];
+      f = std::max(f, r.y);
+    }
+  const int bottom = t.y + t.h;  // first row below the target
+  const int foot_band = std::max(3, t.h / 30);
   const cv::Mat& cls = classes();
   const std::uint8_t bit = class_bit(t.kind);
-  // Brightest channel of the target's own pixels just above its foot…
-  long own = 0, own_n = 0;
-  for (int y = std::max(t.y, bottom - 6); y < bottom - 1; ++y) {
-    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
-    const std::uint8_t* c = cls.ptr<std::uint8_t>(y);
-    for (int x = x0; x < x1; ++x)
-      if (c[x] == bit) {
-        own += std::max({p[3 * x], p[3 * x + 1], p[3 * x + 2]});
-        ++own_n;
-      }
-  }
-  // …and of what lies just below it: the dark floor for a cylinder, the wall
-  // for a painted patch. Pixels of either target colour there are a target in
+  const std::uint8_t target_bits = class_bit(ColourClass::Criminal) | class_bit(ColourClass::Hostage);
+  // Brightest channel of the target's own pixels just above its foot, and of
+  // what lies just below it: the dark floor for a cylinder, the wall for a
+  // painted patch. Pixels of either target colour there are a target in
   // front, not evidence; the white line may cross below a foot, so the test
   // asks only that the darker quarter of what is left be floor-dark.
+  long own = 0, own_n = 0;
   std::array<int, 256> histogram{};
   int below_n = 0;
-  const std::uint8_t target_bits = class_bit(ColourClass::Criminal) | class_bit(ColourClass::Hostage);
-  for (int y = bottom + 1; y < std::min(bottom + 4, camera_.height_px); ++y) {
-    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
-    const std::uint8_t* c = cls.ptr<std::uint8_t>(y);
-    for (int x = x0; x < x1; ++x)
-      if (!(c[x] & target_bits)) {
-        ++histogram[std::max({p[3 * x], p[3 * x + 1], p[3 * x + 2]})];
+  for (int x = x0; x < x1; ++x) {
+    const int foot = foot_row_[static_cast<std::size_t>(x - x0)];
+    if (foot < bottom - foot_band) continue;
+    for (int y = std::max(t.y, foot - 4); y <= foot; ++y) {
+      const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x;
+      if (cls.ptr<std::uint8_t>(y)[x] == bit) {
+        own += std::max({p[0], p[1], p[2]});
+        ++own_n;
+      }
+    }
+    for (int y = foot + 2; y < std::min(foot + 5, camera_.height_px); ++y) {
+      const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x;
+      if (!(cls.ptr<std::uint8_t>(y)[x] & target_bits)) {
+        ++histogram[std::max({p[0], p[1], p[2]})];
         ++below_n;
       }
+    }
   }
   if (own_n == 0 || below_n == 0) return true;
   int quartile = 0;

@@ -96,7 +96,7 @@ public:
 
 private:
   bool split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index);
-  bool stands_on_floor(const cv::Mat& bgr, const Target& t) const;
+  bool stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<const Run> runs);
   // Judges one blob (or part) as a target; appends it when accepted.
   // `runs_first`: where a part's runs start in target_runs_ (-1: the whole blob).
   bool judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, int runs_first);
@@ -109,6 +109,7 @@ private:
   std::vector<Target> targets_;
   std::array<std::vector<Blob>, kNumClasses> by_class_;
   BlobSplitter splitter_;
+  std::vector<int> foot_row_;     // stands_on_floor(): lowest row of each column
   std::vector<Run> target_runs_;  // the runs of split parts, accepted or being judged
   bool record_ = false;
   std::vector<Candidate> candidates_;

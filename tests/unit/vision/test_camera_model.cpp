@@ -35,3 +35,26 @@ TEST(CameraModel, WidthShrinksWithDistance) {
   EXPECT_NEAR(w, cam.focal_px() * 0.1 / (1.0 * std::cos(0.2617993877991494) + 0.025 * std::sin(0.2617993877991494)), 1e-9);
   EXPECT_GT(cam.width_rows_at(0.5), cam.width_rows_at(1.0));
 }
+
+TEST(CameraModel, UprightColumnsFollowLeaningVerticals) {
+  CameraModel cam;
+  const double f = cam.focal_px(), th = 15.0 * 3.14159265358979323846 / 180.0;
+  // Pinhole projection of a world point `d` ahead, `l` to the left, `z` up.
+  auto project = [&](double d, double l, double z) {
+    const double zc = d * std::cos(th) - (z - cam.height_m) * std::sin(th);
+    const double yc = -d * std::sin(th) - (z - cam.height_m) * std::cos(th);
+    return std::pair{cam.cx() - f * l / zc, cam.cy() + f * yc / zc};
+  };
+  for (double d : {0.4, 1.0, 2.5})
+    for (double l : {-0.6, -0.1, 0.3, 0.8}) {
+      const auto [u0, v0] = project(d, l, 0.0);
+      const auto [u1, v1] = project(d, l, 0.25);
+      if (std::abs(l) > 0.2) EXPECT_GT(std::abs(u1 - u0), 1.0) << "a vertical off the axis leans";
+      // The vertical's top maps onto its foot's column, and back.
+      EXPECT_NEAR(cam.upright_x(u1, v1, v0), u0, 1e-6);
+      EXPECT_NEAR(cam.column_on_row(u0, v1, v0), u1, 1e-6);
+    }
+  CameraModel level = cam;
+  level.tilt_deg = 0.0;
+  EXPECT_DOUBLE_EQ(level.upright_x(100.0, 10.0, 400.0), 100.0);
+}

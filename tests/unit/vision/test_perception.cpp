@@ -32,14 +32,23 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 namespace {
 
 // Draws what an upright 0.25 × 0.10 m cylinder whose near surface is `near_m`
-// ahead and `lateral_px` right of the centre would fill, as a rectangle.
+// ahead, centred on column `centre_x`, fills as the tilted camera sees it: a
+// cylinder's width along its foot row, its sides leaning towards the
+// verticals' vanishing point (camera_model.h). Returns the bounding box.
 cv::Rect draw_cylinder(cv::Mat& img, const CameraModel& cam, double near_m, int centre_x, cv::Scalar bgr) {
   const double top = *cam.row_of(near_m, cam.target_height_m), bottom = *cam.row_of(near_m, 0.0);
   const double w = cam.width_rows_at(near_m);
-  const cv::Rect r(static_cast<int>(std::lround(centre_x - w / 2)), static_cast<int>(std::lround(top)),
-                   static_cast<int>(std::lround(w)), static_cast<int>(std::lround(bottom - top)));
-  cv::rectangle(img, r, bgr, -1);
-  return r;
+  const double left = std::round(centre_x - w / 2), right = left + std::round(w);
+  const int y0 = static_cast<int>(std::lround(top)), y1 = static_cast<int>(std::lround(bottom));
+  cv::Rect box;
+  for (int y = y0; y < y1; ++y) {
+    const int a = static_cast<int>(std::lround(cam.column_on_row(left, y + 0.5, bottom)));
+    const int e = static_cast<int>(std::lround(cam.column_on_row(right, y + 0.5, bottom)));
+    const cv::Rect row(a, y, e - a, 1);
+    cv::rectangle(img, row, bgr, -1);
+    box = box.area() ? (box | row) : row;
+  }
+  return box;
 }
 
 void add_noise(cv::Mat& img, Rng& rng, double sigma) {
@@ -176,6 +185,39 @@ TEST(Perception, SplitsSameColouredCylindersThatTouchOrOverlap) {
   }
 }
 
+TEST(Perception, CutsAlongTheLeanFarOffCentre) {
+  // Near the image's sides verticals lean by several pixels over a cylinder's
+  // height; the strip of a cylinder half hidden behind a nearer one must come
+  // out as its own part, not shared with the nearer one's leaning side.
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  Rng rng(21);
+  const cv::Scalar red(20, 22, 160);
+  for (int side : {-1, 1}) {
+    const double near = 0.9, far = 1.05;
+    const double w_far = cam.width_rows_at(far);
+    const int far_x = side < 0 ? 70 : 570;
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+    cv::Mat labels(480, 640, CV_8UC1, cv::Scalar(0));
+    draw_cylinder(img, cam, far, far_x, red);
+    draw_cylinder(labels, cam, far, far_x, cv::Scalar(1));
+    // The nearer one hides all but the outer 35 % of the farther one.
+    const int near_x = far_x + side * static_cast<int>(std::lround(0.15 * w_far - cam.width_rows_at(near) / 2));
+    draw_cylinder(img, cam, near, near_x, red);
+    draw_cylinder(labels, cam, near, near_x, cv::Scalar(2));
+    add_noise(img, rng, 3.0);
+    const auto targets = perception.process(img);
+    ASSERT_EQ(targets.size(), 2u) << "side " << side;
+    for (const Target& t : targets) {
+      int counts[3] = {0, 0, 0};
+      for (const vision::Run& r : perception.runs_of(t))
+        for (int x = r.x0; x < r.x1; ++x) ++counts[labels.at<std::uint8_t>(r.y, x)];
+      const int own = std::max(counts[1], counts[2]);
+      EXPECT_GE(own, 0.95 * t.area) << "side " << side << ": a part mixes the two cylinders";
+    }
+  }
+}
+
 TEST(Perception, FloorTestIgnoresTheLineButNotALighterWall) {
   CameraModel cam;
   Perception perception(default_colours(), cam);
@@ -188,6 +230,27 @@ TEST(Perception, FloorTestIgnoresTheLineButNotALighterWall) {
     const auto targets = perception.process(img);
     ASSERT_EQ(targets.size(), 1u);
     EXPECT_NEAR(targets[0].distance_m, near + 0.05, 0.05 * near);
+  }
+  // A cylinder far off-centre, all but a tenth hidden behind a nearer grey post that
+  // reaches the floor: what lies below its foot is the dark floor, though its
+  // leaning strip's box also covers some of the post there.
+  for (int x : {60, 580}) {
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+    const double w = cam.width_rows_at(1.0);
+    const cv::Rect r = draw_cylinder(img, cam, 1.0, x, cv::Scalar(20, 22, 160));
+    const double foot = *cam.row_of(1.0, 0.0);
+    // The post stands on the side the cylinder leans towards (outwards), so
+    // the box of its leaning strip reaches over the post at the foot.
+    const bool left = x < 320;
+    const double edge = left ? x + w / 2 - 0.1 * w : x - w / 2 + 0.1 * w;  // the post's edge along the foot row
+    for (int y = r.y - 20; y < 480; ++y) {
+      const int e = static_cast<int>(std::lround(cam.column_on_row(edge, y + 0.5, foot)));
+      if (left) cv::rectangle(img, cv::Rect(0, y, e, 1), cv::Scalar(110, 110, 110), -1);
+      else cv::rectangle(img, cv::Rect(e, y, 640 - e, 1), cv::Scalar(110, 110, 110), -1);
+    }
+    const auto targets = perception.process(img);
+    ASSERT_EQ(targets.size(), 1u) << "behind a post at " << x;
+    EXPECT_NEAR(targets[0].distance_m, 1.05, 0.06);
   }
   // The same silhouette painted on a wall that is lighter than the paint
   // just below it is not: a cylinder stands on the dark floor.
