@@ -87,7 +87,7 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
     return x;
   };
   // 1. Cuts where the bottom or the (uncut) top jumps between neighbours.
-  const int jump = std::max(3, static_cast<int>(0.03 * b.h));
+  const int jump = std::max(2, static_cast<int>(0.02 * b.h));
   cuts_.clear();
   cuts_.push_back(0);
   for (std::size_t k = 1; k < w; ++k) {

@@ -7,7 +7,7 @@
 // two cylinders then fall between bins. From the blob's column profiles (first
 // and last row in each upright column):
 //  1. cut where the bottom (floor contact) or the uncut top steps between
-//     neighbouring columns by more than 3 px or 3 % of the blob's height — of
+//     neighbouring columns by more than 2 px or 2 % of the blob's height — of
 //     two cylinders at different distances the nearer reaches both higher and
 //     lower — or where the brightness steps along most of the rows (an
 //     occlusion edge, the tutorial's edge test across columns only);
