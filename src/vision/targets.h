@@ -40,8 +40,8 @@ struct TargetOptions {
   int min_area = 60;          // [px] (at 640×480; scale with the frame)
   double distance_tol = 0.30; // allowed |ln(d_height / d_floor)| is ln(1 + this)
   double width_tol = 0.25;    // width may exceed the expected one by this fraction (+2 px)
-  double min_width_frac = 0.04; // and must reach this fraction of it (rejects slivers)
-  int narrow_px = 28;           // narrower blobs (and side-cut ones) skip the angle test…
+  double min_width_frac = 0.15; // and must reach this fraction of it (rejects slivers)
+  int narrow_px = 20;           // narrower blobs (and side-cut ones) skip the angle test…
   double narrow_solidity = 0.75;  // …and need only this solidity
   double floor_contrast = 0.50;  // Perception's floor test (perception.h)
   // Merged-blob cuts (blob_split.h):
