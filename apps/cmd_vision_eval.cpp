@@ -147,36 +147,6 @@ void run(const EvalArgs& a) {
       vision::PerceptionOptions po;
       po.targets.filter = a.shape == "any" ? vision::ShapeFilter::Any : vision::ShapeFilter::Cylinder;
       po.targets.min_area = std::max(1, static_cast<int>(std::lround(60.0 * a.width * a.height / (640.0 * 480.0))));
-      if (const char* tune = std::getenv("ROBOCOP_TUNE")) {  // TEMP tuning hook
-        std::string t = tune;
-        std::size_t pos = 0;
-        while (pos < t.size()) {
-          auto comma = t.find(',', pos);
-          if (comma == std::string::npos) comma = t.size();
-          const std::string kv = t.substr(pos, comma - pos);
-          const auto eq = kv.find('=');
-          const std::string k = kv.substr(0, eq);
-          const double v = std::stod(kv.substr(eq + 1));
-          auto& o = po.targets;
-          if (k == "split_width_tol") o.split_width_tol = v;
-          else if (k == "same_distance_tol") o.same_distance_tol = v;
-          else if (k == "edge_step_frac") o.edge_step_frac = v;
-          else if (k == "edge_rows_frac") o.edge_rows_frac = v;
-          else if (k == "width_tol") o.width_tol = v;
-          else if (k == "min_width_frac") o.min_width_frac = v;
-          else if (k == "floor_contrast") o.floor_contrast = v;
-          else if (k == "distance_tol") o.distance_tol = v;
-          else if (k == "narrow_px") o.narrow_px = static_cast<int>(v);
-          else if (k == "narrow_solidity") o.narrow_solidity = v;
-          else if (k == "cut_min_height_frac") o.cut_min_height_frac = v;
-          else if (k == "angle_tol") o.shape.angle_tol_deg = v;
-          else if (k == "simplify_area") o.shape.simplify_area = v;
-          else if (k == "min_solidity") o.shape.min_solidity = v;
-          else if (k == "opening") po.segment.open3x3 = v != 0;
-          else throw std::runtime_error("unknown tune key " + k);
-          pos = comma + 1;
-        }
-      }
       for (auto& m : models) {
         m.perception = std::make_unique<vision::Perception>(m.colours, cm, po);
         m.perception->record_candidates(a.explain);

@@ -7,6 +7,10 @@
 
 namespace robocop::vision {
 
+namespace {
+constexpr int kClippedLevel = 250;  // a channel this bright has lost its value (colour_model.h clips at 252)
+}  // namespace
+
 void BlobSplitter::reserve(int width_px, int height_px) {
   const auto w = static_cast<std::size_t>(width_px) + 2;
   col_top_.reserve(w);
@@ -17,6 +21,7 @@ void BlobSplitter::reserve(int width_px, int height_px) {
   notch_right_.reserve(w);
   nearest_before_.reserve(w + 1);
   row_scale_.reserve(static_cast<std::size_t>(height_px));
+  top_clipped_.reserve(w);
 }
 
 double BlobSplitter::upright(double x, int row) const {
@@ -90,9 +95,22 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
   const int jump = std::max(2, static_cast<int>(0.02 * b.h));
   cuts_.clear();
   cuts_.push_back(0);
+  // A top that borders clipped pixels (the headlight's highlight washing out
+  // a near cylinder's middle) is not the silhouette's: its steps are not cuts.
+  top_clipped_.assign(w, 0);
+  for (std::size_t k = 0; k < w; ++k) {
+    if (!filled(k) || col_top_[k] <= 0) continue;
+    const int y = col_top_[k] - 1;
+    const int x = std::clamp(static_cast<int>(std::lround(
+                                 camera.column_on_row(origin_ + static_cast<double>(k) + 0.5, y + 0.5, ref_row) - 0.5)),
+                             0, bgr.cols - 1);
+    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x;
+    top_clipped_[k] = std::max({p[0], p[1], p[2]}) >= kClippedLevel;
+  }
   for (std::size_t k = 1; k < w; ++k) {
     if (!filled(k) || !filled(k - 1)) continue;
-    const bool top_cut_here = col_top_[k] <= 0 || col_top_[k - 1] <= 0;
+    const bool top_cut_here =
+        col_top_[k] <= 0 || col_top_[k - 1] <= 0 || top_clipped_[k] != 0 || top_clipped_[k - 1] != 0;
     if (std::abs(col_bottom_[k] - col_bottom_[k - 1]) > jump ||
         (!top_cut_here && std::abs(col_top_[k] - col_top_[k - 1]) > jump))
       cuts_.push_back(k);

@@ -27,6 +27,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -56,6 +57,7 @@ private:
   std::vector<int> col_top_, col_bottom_;
   std::vector<std::size_t> cuts_;
   std::vector<int> edge_votes_;
+  std::vector<std::uint8_t> top_clipped_;     // the pixel above the column's top is clipped
   std::vector<int> notch_left_, notch_right_;  // running maxima of the bottom profile
   std::vector<int> nearest_before_;            // prefix counts of the nearest cylinder's columns
 };

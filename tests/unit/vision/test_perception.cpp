@@ -6,6 +6,7 @@
 #include <new>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "common/rng.h"
@@ -101,6 +102,27 @@ TEST(Perception, RejectsFlatPatchesLightsAndSlivers) {
   cv::rectangle(img, cv::Rect(500, 200, 3, 120), cv::Scalar(30, 140, 35), -1);
   EXPECT_EQ(perception.process(img).size(), 0u);
   EXPECT_GE(plain.process(img).size(), 2u);  // the patch and the sliver as plain colour blobs
+}
+
+TEST(Perception, ANearCylindersClippedMiddleLeavesNoSlivers) {
+  // A mission frame (tests/data/README.md): a criminal right in front of the
+  // robot, its middle clipped to white by the headlight, leaves a U-shaped red
+  // blob whose inner edges step like boundaries. The one criminal is found;
+  // none of the strips the cut leaves comes back as a target (with slivers
+  // down to 4 % of a cylinder's width allowed, a dozen did, at 3-14 m, and the
+  // mission shot at them).
+  const cv::Mat img = cv::imread(std::string(ROBOCOP_TEST_DATA) + "/sim_near_criminal_320x240.png", cv::IMREAD_COLOR);
+  ASSERT_FALSE(img.empty());
+  CameraModel cam;
+  cam.width_px = img.cols;
+  cam.height_px = img.rows;
+  Perception perception(default_colours(), cam);  // as the mission builds it
+  const auto targets = perception.process(img);
+  ASSERT_GE(targets.size(), 1u);
+  for (const Target& t : targets) {
+    EXPECT_EQ(t.kind, ColourClass::Criminal);
+    EXPECT_LT(t.distance_m, 1.5) << "a strip at x " << t.x << ", " << t.w << " px wide";
+  }
 }
 
 TEST(Perception, NoHeapAllocationAfterWarmUp) {
