@@ -9,12 +9,14 @@
 //  1. cut where the bottom (floor contact) or the uncut top steps between
 //     neighbouring columns by more than 2 px or 2 % of the blob's height — of
 //     two cylinders at different distances the nearer reaches both higher and
-//     lower — or where the brightness steps along most of the rows (an
-//     occlusion edge, the tutorial's edge test across columns only);
+//     lower; a top bordering clipped pixels, a near cylinder's middle washed
+//     out by the headlight, is no silhouette and does not cut — or where the
+//     brightness steps along most of the rows (an occlusion edge, the
+//     tutorial's edge test across columns only);
 //  2. join neighbouring parts again when they stand at the same distance
 //     (TargetOptions::same_distance_tol) and together fit one cylinder there:
 //     a step in one cylinder's outline is not a boundary;
-//  3. cut a part wider than a cylinder (by split_width_tol + 2 px) at the
+//  3. cut a part wider than a cylinder (by split_width_tol, + 2 px) at the
 //     deepest notch between two foot arcs or, with none, peel the nearest
 //     cylinder off at its own width: nothing of its colour stands in front of
 //     it, so it shows whole, in the window where the blob reaches both its

@@ -18,13 +18,15 @@
 // hostage blob its outline (shapes.h) and the target decision (targets.h).
 // Every target-coloured blob is first cut where it may be several cylinders
 // (blob_split.h); each part is tried as a target (its Target::blob is the
-// parent blob; its box covers only the part), and the whole blob counts only
-// when no part does.
+// parent blob; its box and runs_of() cover only the part), and the whole blob
+// counts only when no part does.
 // Floor test: just below a cylinder's foot lies the dark floor, below a
-// painted wall patch the lighter wall; the darker quarter of what lies there
-// (target-coloured pixels, a target in front, left out; the white line may
-// cross part of it) must stay under floor_contrast × the target's own
-// brightest channel just above the foot.
+// painted wall patch the lighter wall. Straight below the target's own foot
+// (the lowest pixel of each middle column that reaches its bottom band, not
+// the middle of its box, which for a leaning strip may lie over an occluder),
+// the darker quarter of what lies there (target-coloured pixels, a target in
+// front, left out; the white line may cross part of it) must stay under
+// floor_contrast × the target's own brightest channel just above the foot.
 // Guarantees: after the first frame of a given size, process() performs no heap
 // allocation (tested with a counting operator new); results depend only on the
 // frame and the construction arguments. Input must be CV_8UC3 with the size in
