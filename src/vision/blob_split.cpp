@@ -21,6 +21,7 @@ void BlobSplitter::reserve(int width_px, int height_px) {
   notch_right_.reserve(w);
   nearest_before_.reserve(w + 1);
   row_scale_.reserve(static_cast<std::size_t>(height_px));
+  row_inverse_.reserve(static_cast<std::size_t>(height_px));
   top_clipped_.reserve(w);
 }
 
@@ -32,7 +33,7 @@ int BlobSplitter::column(std::size_t at, int row) const {
   if (at == 0) return blob_x0_;
   if (at >= cuts_.back()) return blob_x1_;
   // First pixel whose centre lies at or right of the cut's upright column.
-  const double c = cx_ + (origin_ + static_cast<double>(at) - cx_) / row_scale_[static_cast<std::size_t>(row - blob_y_)];
+  const double c = cx_ + (origin_ + static_cast<double>(at) - cx_) * row_inverse_[static_cast<std::size_t>(row - blob_y_)];
   return std::clamp(static_cast<int>(std::ceil(c - 0.5)), blob_x0_, blob_x1_);
 }
 
@@ -46,8 +47,14 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
   blob_y_ = b.y;
   cx_ = camera.cx();
   const double ref_row = b.y + b.h - 0.5;
+  const double vanishing = camera.vanishing_row();
   row_scale_.resize(static_cast<std::size_t>(b.h));
-  for (int y = 0; y < b.h; ++y) row_scale_[static_cast<std::size_t>(y)] = camera.lean_scale(b.y + y + 0.5, ref_row);
+  row_inverse_.resize(static_cast<std::size_t>(b.h));
+  for (int y = 0; y < b.h; ++y) {
+    const double scale = CameraModel::lean_scale_from(vanishing, b.y + y + 0.5, ref_row);
+    row_scale_[static_cast<std::size_t>(y)] = scale;
+    row_inverse_[static_cast<std::size_t>(y)] = 1.0 / scale;
+  }
   double left = b.x + b.w, right = b.x;
   for (const Run& r : runs) {
     left = std::min(left, upright(r.x0, r.y));
@@ -101,9 +108,10 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
   for (std::size_t k = 0; k < w; ++k) {
     if (!filled(k) || col_top_[k] <= 0) continue;
     const int y = col_top_[k] - 1;
-    const int x = std::clamp(static_cast<int>(std::lround(
-                                 camera.column_on_row(origin_ + static_cast<double>(k) + 0.5, y + 0.5, ref_row) - 0.5)),
-                             0, bgr.cols - 1);
+    const double inverse = y >= b.y ? row_inverse_[static_cast<std::size_t>(y - b.y)]
+                                     : 1.0 / CameraModel::lean_scale_from(vanishing, y + 0.5, ref_row);
+    const double column = cx_ + (origin_ + static_cast<double>(k) + 0.5 - cx_) * inverse;
+    const int x = std::clamp(static_cast<int>(std::lround(column - 0.5)), 0, bgr.cols - 1);
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x;
     top_clipped_[k] = std::max({p[0], p[1], p[2]}) >= kClippedLevel;
   }
@@ -144,8 +152,8 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
     for (std::size_t k = 2; k + 2 < w; ++k) {
       const int top = std::max({col_top_[k], col_top_[k - 1], band0});
       const int bottom = std::min({col_bottom_[k], col_bottom_[k - 1], band1 - 1});
+      if (bottom - top + 1 < 4) continue;
       const int rows = bottom - top + 1;
-      if (rows < 4) continue;
       // A step may straddle two columns: count the better of k and its neighbour.
       const int votes = edge_votes_[k] + std::max(edge_votes_[k - 1], edge_votes_[k + 1]) / 2;
       if (votes >= rows * options.edge_rows_frac && edge_votes_[k] >= edge_votes_[k - 1] &&

@@ -56,6 +56,7 @@ private:
   double cx_ = 0.0, origin_ = 0.0;  // principal column; upright column of bin 0
   int blob_x0_ = 0, blob_x1_ = 0, blob_y_ = 0;
   std::vector<double> row_scale_;   // lean_scale() of each blob row to its bottom row
+  std::vector<double> row_inverse_; // and its reciprocal
   std::vector<int> col_top_, col_bottom_;
   std::vector<std::size_t> cuts_;
   std::vector<int> edge_votes_;

@@ -1,6 +1,7 @@
 #include "vision/camera_model.h"
 
 #include <cmath>
+#include <limits>
 
 namespace robocop::vision {
 
@@ -68,13 +69,21 @@ double CameraModel::box_width_at(double near_m, double x, double height_rows) co
 
 double CameraModel::bearing(double x) const { return std::atan((cx() - x) / focal_px()); }
 
-double CameraModel::lean_scale(double y, double ref_row) const {
+double CameraModel::vanishing_row() const {
   const double t = std::tan(rad(tilt_deg));
-  if (std::abs(t) < 1e-9) return 1.0;
-  const double vanishing = cy() + focal_px() / t;
+  if (std::abs(t) < 1e-9) return std::numeric_limits<double>::infinity();
+  return cy() + focal_px() / t;
+}
+
+double CameraModel::lean_scale_from(double vanishing, double y, double ref_row) {
+  if (!std::isfinite(vanishing)) return 1.0;
   const double from = vanishing - y, to = vanishing - ref_row;
   if (std::abs(from) < 1e-6 || to / from <= 0.0) return 1.0;  // the vanishing point lies in between
   return to / from;
+}
+
+double CameraModel::lean_scale(double y, double ref_row) const {
+  return lean_scale_from(vanishing_row(), y, ref_row);
 }
 
 double CameraModel::upright_x(double x, double y, double ref_row) const {

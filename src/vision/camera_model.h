@@ -63,6 +63,10 @@ struct CameraModel {
   // lean_scale() is the factor by which offsets from cx at row y scale to
   // ref_row (1 with no tilt).
   double lean_scale(double y, double ref_row) const;
+  // The vanishing point's row (infinite with no tilt), and lean_scale() from
+  // it without the trigonometry, for loops over many rows.
+  double vanishing_row() const;
+  static double lean_scale_from(double vanishing_row, double y, double ref_row);
   double upright_x(double x, double y, double ref_row) const;
   double column_on_row(double upright_x, double y, double ref_row) const;
 };

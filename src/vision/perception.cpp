@@ -95,14 +95,16 @@ bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<
   // target's bottom stand on its floor contact (the others end at an occluder
   // or at the foot arc's raised sides).
   const int x0 = t.x + t.w / 5, x1 = std::max(x0 + 1, t.x + t.w - t.w / 5);
+  const int bottom = t.y + t.h;  // first row below the target
+  const int foot_band = std::max(3, t.h / 30);
   foot_row_.assign(static_cast<std::size_t>(x1 - x0), -1);
-  for (const Run& r : runs)
+  for (const Run& r : runs) {
+    if (r.y < bottom - foot_band) continue;  // only feet in the bottom band count
     for (int x = std::max(r.x0, x0); x < std::min(r.x1, x1); ++x) {
       int& f = foot_row_[static_cast<std::size_t>(x - x0)];
       f = std::max(f, r.y);
     }
-  const int bottom = t.y + t.h;  // first row below the target
-  const int foot_band = std::max(3, t.h / 30);
+  }
   const cv::Mat& cls = classes();
   const std::uint8_t bit = class_bit(t.kind);
   const std::uint8_t target_bits = class_bit(ColourClass::Criminal) | class_bit(ColourClass::Hostage);

@@ -49,7 +49,9 @@ TEST(CameraModel, UprightColumnsFollowLeaningVerticals) {
     for (double l : {-0.6, -0.1, 0.3, 0.8}) {
       const auto [u0, v0] = project(d, l, 0.0);
       const auto [u1, v1] = project(d, l, 0.25);
-      if (std::abs(l) > 0.2) EXPECT_GT(std::abs(u1 - u0), 1.0) << "a vertical off the axis leans";
+      if (std::abs(l) > 0.2) {
+        EXPECT_GT(std::abs(u1 - u0), 1.0) << "a vertical off the axis leans";
+      }
       // The vertical's top maps onto its foot's column, and back.
       EXPECT_NEAR(cam.upright_x(u1, v1, v0), u0, 1e-6);
       EXPECT_NEAR(cam.column_on_row(u0, v1, v0), u1, 1e-6);
