@@ -69,6 +69,7 @@ std::uint8_t classify_tutorial(const ColourSet& set, int b, int g, int r) {
 
 // A sample whose chromaticity lies farther than this from grey is coloured.
 constexpr double kNeutralChroma = 0.10;
+constexpr double kGreyMargin = 0.5;
 
 std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
   const int v[3] = {b, g, r};
@@ -121,10 +122,10 @@ std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
         pixel_to_grey = std::max(pixel_to_grey, std::abs(x[k] / sum - 1.0 / 3.0));
       }
       allow = tol + set.noise_margin / sum;
-      // A coloured sample never claims a pixel nearer to grey than to itself:
-      // the widened bounds of a dark pixel would otherwise reach the noisy
-      // grey of a dim floor or wall.
-      if (sample_to_grey > kNeutralChroma && d >= pixel_to_grey) continue;
+      // A coloured sample never claims a pixel that is not nearer to it than
+      // to grey by half the noise widening: the widened bounds of a dark pixel
+      // would otherwise reach the noisy grey of a dim floor or wall.
+      if (sample_to_grey > kNeutralChroma && d + kGreyMargin * set.noise_margin / sum >= pixel_to_grey) continue;
     }
     if (d > allow) continue;
     const double score = allow > 0.0 ? d / allow : 0.0;

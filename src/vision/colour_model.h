@@ -17,8 +17,9 @@
 //    absorbs, so bounds widen exactly as fast as darkness makes colours
 //    uncertain, and pixels too dark to carry colour are left unclassified.
 //    Widened that far, a coloured sample's bounds would reach the noisy grey
-//    of a dim floor, so a coloured sample (farther than 0.10 from grey) never
-//    claims a pixel whose chromaticity is nearer to grey than to the sample.
+//    of a dim floor, so a coloured sample (farther than 0.10 from grey) claims
+//    a pixel only when its chromaticity is nearer to the sample than to grey
+//    by at least half the widening (noise_margin/(2S)).
 // Clipping: a channel at `saturation` (252 and above) has lost its true value, which
 // breaks chromaticity exactly where the headlight is brightest. With one
 // channel clipped the other two keep their exact ratio, which must match the
@@ -57,7 +58,8 @@ struct ColourSet {
   // chromaticity (a fraction, 0..1).
   double tolerance = 0.07;
   double noise_margin = 6.0;  // Chroma: [levels]; bound widens by noise_margin/S
-  double min_value = 16.0;    // Chroma: darkest max(B,G,R) given a class [levels]
+  double min_value = 10.0;    // Chroma: darkest max(B,G,R) given a class [levels]
+                              // (10: 5σ of the simulated camera's read noise; the LUT cell 8..11 counts)
   double black_level = 0.0;   // Chroma: sensor offset subtracted first [levels]
   double saturation = 252.0;  // Chroma: a channel at or above this is clipped [levels]
                               // (252: the LUT cell 252..255 as a whole counts as clipped)

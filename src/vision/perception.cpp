@@ -28,23 +28,26 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
     // The part as a blob of its own: runs clipped, row by row, to the pixel
     // columns between its two (upright) cuts.
     const std::size_t first = target_runs_.size();
+    for (const Run& r : runs) {
+      const int ra = std::max(r.x0, splitter_.column(cuts[s], r.y));
+      const int re = std::min(r.x1, splitter_.column(cuts[s + 1], r.y));
+      if (ra < re) target_runs_.push_back(Run{r.y, ra, re, r.bit});
+    }
+    keep_main_rows(first);
     Blob sub;
     sub.cls = b.cls;
     std::int64_t sx = 0, sy = 0;
     int y0 = b.y + b.h, y1 = b.y - 1, sx0 = b.x + b.w, sx1 = b.x;
-    for (const Run& r : runs) {
-      const int ra = std::max(r.x0, splitter_.column(cuts[s], r.y));
-      const int re = std::min(r.x1, splitter_.column(cuts[s + 1], r.y));
-      if (ra >= re) continue;
-      target_runs_.push_back(Run{r.y, ra, re, r.bit});
-      const int len = re - ra;
+    for (std::size_t k = first; k < target_runs_.size(); ++k) {
+      const Run& r = target_runs_[k];
+      const int len = r.x1 - r.x0;
       sub.area += len;
-      sx += static_cast<std::int64_t>(len) * (ra + re - 1) / 2;
+      sx += static_cast<std::int64_t>(len) * (r.x0 + r.x1 - 1) / 2;
       sy += static_cast<std::int64_t>(len) * r.y;
       y0 = std::min(y0, r.y);
       y1 = std::max(y1, r.y);
-      sx0 = std::min(sx0, ra);
-      sx1 = std::max(sx1, re);
+      sx0 = std::min(sx0, r.x0);
+      sx1 = std::max(sx1, r.x1);
     }
     if (sub.area < options_.targets.min_area) {
       target_runs_.resize(first);
@@ -62,6 +65,29 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
       target_runs_.resize(first);
   }
   return any;
+}
+
+void Perception::keep_main_rows(std::size_t first) {
+  // Blocks of consecutive rows; the one with the most pixels is the part's body.
+  std::size_t best_begin = first, best_end = first, begin = first;
+  long best_area = -1, area = 0;
+  for (std::size_t k = first; k <= target_runs_.size(); ++k) {
+    const bool block_ends = k == target_runs_.size() || (k > begin && target_runs_[k].y > target_runs_[k - 1].y + 1);
+    if (block_ends) {
+      if (area > best_area) {
+        best_area = area;
+        best_begin = begin;
+        best_end = k;
+      }
+      begin = k;
+      area = 0;
+    }
+    if (k < target_runs_.size()) area += target_runs_[k].x1 - target_runs_[k].x0;
+  }
+  if (best_begin > first) std::copy(target_runs_.begin() + static_cast<std::ptrdiff_t>(best_begin),
+                                    target_runs_.begin() + static_cast<std::ptrdiff_t>(best_end),
+                                    target_runs_.begin() + static_cast<std::ptrdiff_t>(first));
+  target_runs_.resize(first + (best_end - best_begin));
 }
 
 bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, int runs_first) {

@@ -98,6 +98,10 @@ public:
 
 private:
   bool split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index);
+  // Keeps, of the part runs from target_runs_[first] on, only its body: the
+  // block of consecutive rows with the most pixels. Rows cut off from it by an
+  // empty row are stray edge pixels of a neighbouring cylinder inside the cut.
+  void keep_main_rows(std::size_t first);
   bool stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<const Run> runs);
   // Judges one blob (or part) as a target; appends it when accepted.
   // `runs_first`: where a part's runs start in target_runs_ (-1: the whole blob).

@@ -13,8 +13,12 @@ TEST(ColourModel, DimGreyNoiseIsNotClaimedByAColour) {
   // As dark, but plainly green or red: classified.
   EXPECT_EQ(classify_reference(set, 4, 17, 5), class_bit(ColourClass::Hostage));
   EXPECT_EQ(classify_reference(set, 3, 3, 17), class_bit(ColourClass::Criminal));
+  // Dark floor noise leaning red, but by less than half the noise widening
+  // more than it leans grey: nothing. A plainly red pixel as dark: red.
+  EXPECT_EQ(classify_reference(set, 4, 5, 14), 0);
+  EXPECT_EQ(classify_reference(set, 2, 2, 11), class_bit(ColourClass::Criminal));
   // Below the darkest level that carries colour: nothing.
-  EXPECT_EQ(classify_reference(set, 1, 1, 12), 0);
+  EXPECT_EQ(classify_reference(set, 1, 1, 9), 0);
 }
 
 TEST(ColourModel, TheGreyRuleDoesNotTouchBrightTargetColours) {

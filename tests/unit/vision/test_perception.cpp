@@ -240,6 +240,32 @@ TEST(Perception, CutsAlongTheLeanFarOffCentre) {
   }
 }
 
+TEST(Perception, StrayEdgePixelsOfTheNearerCylinderDoNotJoinTheHiddenOnesPart) {
+  // A nearer cylinder's shaded side is speckled with dim pixels of its colour.
+  // Those left of its edge, above the farther cylinder's top, fall inside the
+  // farther one's part when the blob is cut; the part is its body without them.
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  Rng rng(5);
+  const cv::Scalar red(20, 22, 160);
+  const double near = 1.0, far = 2.0;
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+  const cv::Rect far_box = draw_cylinder(img, cam, far, 300, red);
+  const int near_x = far_box.x + static_cast<int>(std::lround(0.6 * far_box.width + cam.width_rows_at(near) / 2));
+  const cv::Rect near_box = draw_cylinder(img, cam, near, near_x, red);
+  add_noise(img, rng, 3.0);
+  const double bottom = *cam.row_of(near, 0.0);
+  for (int y = near_box.y + 2; y < far_box.y - 3; y += 4) {
+    const int edge = static_cast<int>(std::lround(cam.column_on_row(std::round(near_x - cam.width_rows_at(near) / 2), y + 0.5, bottom)));
+    img.at<cv::Vec3b>(y, edge - 1) = cv::Vec3b(20, 22, 160);
+  }
+  const auto targets = perception.process(img);
+  ASSERT_EQ(targets.size(), 2u);
+  const Target& hidden = targets[0];
+  EXPECT_NEAR(hidden.y, far_box.y, 2);
+  EXPECT_NEAR(hidden.distance_m, far + 0.05, 0.05 * far);
+}
+
 TEST(Perception, FloorTestIgnoresTheLineButNotALighterWall) {
   CameraModel cam;
   Perception perception(default_colours(), cam);
