@@ -65,7 +65,12 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
   // not the target's; and a narrow blob's corners are a few pixels apart, so
   // its angles mean little: of both only the solidity is asked.
   const bool loose = cut_side || blob.w < options.narrow_px;
-  if (!shape.rectangle && !(loose && shape.corners >= 3 && shape.solidity >= options.narrow_solidity))
+  // A cylinder with one corner cut off (by the headlight's edge in the dark,
+  // or by an occluder) outlines a pentagon; it must fill it like a rectangle
+  // and, below, stand at the floor distance its height gives.
+  const bool cut_corner = shape.corners == 5 && !cut_top && !cut_bottom && shape.solidity >= options.shape.min_solidity &&
+                          shape.solidity <= options.shape.max_solidity;
+  if (!shape.rectangle && !cut_corner && !(loose && shape.corners >= 3 && shape.solidity >= options.narrow_solidity))
     return reject(shape.corners != 4 ? "outline is not four-sided" : "not a rectangle (angles or solidity)");
   double agreement = 1.0;
   if (cut_side && d_floor) {

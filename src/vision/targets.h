@@ -6,7 +6,9 @@
 //  * ShapeFilter::Any — every blob of at least `min_area` pixels is a target
 //    (the tutorial's plain colour blobs, `--shape any`).
 //  * ShapeFilter::Cylinder — the blob's outline must be a rectangle
-//    (shapes.h), and it must be the size a 0.25 m × 0.10 m cylinder standing
+//    (shapes.h) or, with its top and bottom in view, a pentagon as full as a
+//    rectangle (a cylinder with one corner cut off by the headlight's edge or
+//    an occluder); and it must be the size a 0.25 m × 0.10 m cylinder standing
 //    on the floor would be: the distance implied by its bottom row (the floor
 //    contact, camera_model.h) and the distance implied by its height in rows
 //    must agree within `distance_tol`, and its width must not exceed the

@@ -104,6 +104,42 @@ TEST(Perception, RejectsFlatPatchesLightsAndSlivers) {
   EXPECT_GE(plain.process(img).size(), 2u);  // the patch and the sliver as plain colour blobs
 }
 
+TEST(Perception, ACylinderWithACornerCutOffIsATargetAWallPatchIsNot) {
+  // In the dark the headlight's edge can cut a corner off a cylinder: a
+  // pentagon, still standing at the floor distance its height gives. A wall
+  // patch (0.12 x 0.10 m, above the floor) cut the same way is still rejected.
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  Rng rng(17);
+  const cv::Scalar black(8, 8, 8), red(20, 22, 160);
+  for (const bool on_floor : {true, false}) {
+    cv::Mat img(480, 640, CV_8UC3, black);
+    cv::Rect box;
+    if (on_floor) {
+      box = draw_cylinder(img, cam, 1.2, 260, red);
+    } else {
+      const double top = *cam.row_of(1.5, 0.15), bottom = *cam.row_of(1.5, 0.05);
+      box = cv::Rect(260, static_cast<int>(top), static_cast<int>(cam.focal_px() * 0.12 / 1.5),
+                     static_cast<int>(bottom - top));
+      cv::rectangle(img, box, red, -1);
+    }
+    // Half the width by half the height: no corner of the pentagon is small
+    // enough for the outline's simplification to drop it.
+    const std::vector<cv::Point> corner = {
+        {box.x - 1, box.y - 1}, {box.x + box.width / 2, box.y - 1}, {box.x - 1, box.y + box.height / 2}};
+    cv::fillConvexPoly(img, corner, black);
+    add_noise(img, rng, 3.0);
+    const auto targets = perception.process(img);
+    if (!on_floor) {
+      EXPECT_EQ(targets.size(), 0u) << "a wall patch with a corner cut off";
+      continue;
+    }
+    ASSERT_EQ(targets.size(), 1u);
+    EXPECT_EQ(targets[0].shape.corners, 5);
+    EXPECT_NEAR(targets[0].distance_m, 1.25, 0.05);
+  }
+}
+
 TEST(Perception, ANearCylindersClippedMiddleLeavesNoSlivers) {
   // A mission frame (tests/data/README.md): a criminal right in front of the
   // robot, its middle clipped to white by the headlight, leaves a U-shaped red
