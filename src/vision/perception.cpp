@@ -6,7 +6,8 @@
 namespace robocop::vision {
 
 Perception::Perception(const ColourSet& colours, const CameraModel& camera, const PerceptionOptions& options)
-    : lut_(colours), camera_(camera), options_(options) {
+    : lut_(colours), camera_(camera), options_(options), part_options_(options.targets) {
+  part_options_.narrow_solidity = options.targets.part_narrow_solidity;
   segmenter_.reserve(camera.width_px, camera.height_px);
   shapes_.reserve(camera.height_px);
   const auto pixels = static_cast<std::size_t>(camera.width_px) * static_cast<std::size_t>(camera.height_px);
@@ -94,7 +95,7 @@ bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> r
   Shape shape;
   if (options_.targets.filter == ShapeFilter::Cylinder) shape = shapes_.analyse(b, runs, options_.targets.shape);
   Target t;
-  bool ok = evaluate_target(b, shape, camera_, options_.targets, t);
+  bool ok = evaluate_target(b, shape, camera_, runs_first >= 0 ? part_options_ : options_.targets, t);
   const char* verdict = t.rejected ? t.rejected : "accepted";
   if (ok && options_.targets.filter == ShapeFilter::Cylinder && !stands_on_floor(bgr, t, runs)) {
     ok = false;

@@ -110,6 +110,7 @@ private:
   ColourLut lut_;
   CameraModel camera_;
   PerceptionOptions options_;
+  TargetOptions part_options_;  // for split parts: TargetOptions::part_narrow_solidity
   Segmenter segmenter_;
   ShapeAnalyser shapes_;
   std::vector<Target> targets_;

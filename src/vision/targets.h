@@ -44,7 +44,10 @@ struct TargetOptions {
   double width_tol = 0.25;    // width may exceed the expected one by this fraction (+2 px)
   double min_width_frac = 0.15; // and must reach this fraction of it (rejects slivers)
   int narrow_px = 20;           // narrower blobs (and side-cut ones) skip the angle test…
-  double narrow_solidity = 0.75;  // …and need only this solidity
+  double narrow_solidity = 0.65;  // …and need only this solidity;
+  double part_narrow_solidity = 0.75;  // a narrow split part (Perception) this much: its cut sides are
+                                       // the splitter's, not silhouettes, and a strip cut from a wide flat
+                                       // patch has nothing else to show it is not a cylinder
   double floor_contrast = 0.50;  // Perception's floor test (perception.h)
   // Merged-blob cuts (blob_split.h):
   double edge_step_frac = 0.15;  // occlusion edge: step > this × brightness + 6 levels…

@@ -302,6 +302,28 @@ TEST(Perception, StrayEdgePixelsOfTheNearerCylinderDoNotJoinTheHiddenOnesPart) {
   EXPECT_NEAR(hidden.distance_m, far + 0.05, 0.05 * far);
 }
 
+TEST(Perception, ANarrowLeaningStripBesideAnotherColourIsATarget) {
+  // A hostage hidden behind a nearer criminal but for a strip a few pixels
+  // wide: its blob is its own (another colour in front), bounded by silhouettes
+  // on both sides, but on the pixel grid a narrow leaning strip fills only
+  // two thirds of its outline.
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  Rng rng(8);
+  const double near = 0.9, far = 1.2;
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+  draw_cylinder(img, cam, far, 80, cv::Scalar(30, 140, 35));
+  const int near_x = static_cast<int>(std::lround(80 - cam.width_rows_at(far) / 2 + 5 + cam.width_rows_at(near) / 2));
+  draw_cylinder(img, cam, near, near_x, cv::Scalar(20, 22, 160));
+  add_noise(img, rng, 3.0);
+  const auto targets = perception.process(img);
+  ASSERT_EQ(targets.size(), 2u);
+  EXPECT_EQ(targets[0].kind, ColourClass::Hostage);
+  EXPECT_LT(targets[0].area, 3 * targets[0].h);  // under 3 px wide on average
+  EXPECT_LT(targets[0].shape.solidity, 0.75);
+  EXPECT_NEAR(targets[0].distance_m, far + 0.05, 0.06 * far);
+}
+
 TEST(Perception, FloorTestIgnoresTheLineButNotALighterWall) {
   CameraModel cam;
   Perception perception(default_colours(), cam);
