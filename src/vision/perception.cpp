@@ -185,7 +185,11 @@ std::span<const Target> Perception::process(const cv::Mat& bgr) {
     if (b.area < options_.targets.min_area) continue;
     // Same-coloured targets side by side merge into one blob: try the parts
     // blob_split.h cuts it into; the whole blob counts only when no part does.
-    if (options_.targets.filter == ShapeFilter::Cylinder && b.w >= 6 && split_and_evaluate(bgr, b, static_cast<int>(i)))
+    // A blob running off both the top and the bottom shows no feet or tops to
+    // cut at: it is judged whole.
+    const bool full_height = b.y <= 0 && b.y + b.h >= camera_.height_px;
+    if (options_.targets.filter == ShapeFilter::Cylinder && b.w >= 6 && !full_height &&
+        split_and_evaluate(bgr, b, static_cast<int>(i)))
       continue;
     judge(bgr, b, segmenter_.runs_of(b), static_cast<int>(i), -1);
   }

@@ -19,7 +19,9 @@
 // Every target-coloured blob is first cut where it may be several cylinders
 // (blob_split.h); each part is tried as a target (its Target::blob is the
 // parent blob; its box and runs_of() cover only the part), and the whole blob
-// counts only when no part does.
+// counts only when no part does. A blob running off both the top and the
+// bottom of the image (a cylinder right in front) has no feet or tops to cut
+// at and is judged whole.
 // Floor test: just below a cylinder's foot lies the dark floor, below a
 // painted wall patch the lighter wall. Straight below the target's own foot
 // (the lowest pixel of each middle column that reaches its bottom band, not

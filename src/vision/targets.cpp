@@ -54,6 +54,13 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
   } else if (d_width) {
     near = *d_width;
     out.distance_source = DistanceSource::Width;
+  } else if (cut_top && cut_bottom) {
+    // Its foot is below the image and its top above: it stands nearer than
+    // the floor seen at the bottom row, so that distance bounds it.
+    if (const auto bound = camera.distance_from_floor(camera.height_px)) {
+      near = *bound;
+      out.distance_source = DistanceSource::Bound;
+    }
   }
   out.distance_m = out.distance_source == DistanceSource::None ? 0.0 : near + camera.target_diameter_m / 2.0;
 
@@ -72,7 +79,7 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
                           shape.solidity <= options.shape.max_solidity;
   if (!shape.rectangle && !cut_corner && !(loose && shape.corners >= 3 && shape.solidity >= options.narrow_solidity))
     return reject(shape.corners != 4 ? "outline is not four-sided" : "not a rectangle (angles or solidity)");
-  double agreement = 1.0;
+  double agreement = out.distance_source == DistanceSource::Bound ? 0.5 : 1.0;
   if (cut_side && d_floor) {
     // A leaning cylinder cut by the side border loses its upper part through
     // that border: its height is a lower bound only.

@@ -17,7 +17,8 @@
 //    evidence. Flat wall patches (wrong height for their floor row), the red
 //    light (small, high) and slivers fail.
 // Distance: from the 0.25 m height when the whole height is seen, else from
-// the floor contact, else from the width; reported to the cylinder's axis,
+// the floor contact, else from the width, else (cut at top and bottom, too
+// near for either) the floor distance of the bottom row as an upper bound; reported to the cylinder's axis,
 // horizontally from the camera. Confidence in [0, 1]: how well the blob fits
 // (solidity, right angles, agreement of the two distances); 1 for Any.
 // Targets are numbered 1, 2, … from left to right, as the tutorial numbers
@@ -35,7 +36,9 @@ namespace robocop::vision {
 enum class ShapeFilter { Cylinder, Any };
 const char* shape_filter_name(ShapeFilter f);
 
-enum class DistanceSource { Height, Floor, Width, None };
+// Bound: cut at both the top and the bottom, the target is nearer than the
+// floor seen at the image's bottom row; distance_m is that upper bound.
+enum class DistanceSource { Height, Floor, Width, Bound, None };
 
 struct TargetOptions {
   ShapeFilter filter = ShapeFilter::Cylinder;

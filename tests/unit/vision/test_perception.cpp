@@ -140,6 +140,29 @@ TEST(Perception, ACylinderWithACornerCutOffIsATargetAWallPatchIsNot) {
   }
 }
 
+TEST(Perception, ACylinderFillingTheFrameHeightIsNearerThanTheBottomRowsFloor) {
+  // Right in front of the camera a cylinder runs off the top and the bottom
+  // of the image (and here off its right side): neither its height nor its
+  // foot is seen, but it stands nearer than the floor at the bottom row. Red
+  // filling the whole frame is wider than any cylinder that near.
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  Rng rng(4);
+  const double bound = *cam.distance_from_floor(cam.height_px);
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+  draw_cylinder(img, cam, 0.8 * bound, 600, cv::Scalar(20, 22, 160));
+  add_noise(img, rng, 3.0);
+  const auto targets = perception.process(img);
+  ASSERT_EQ(targets.size(), 1u);
+  EXPECT_EQ(targets[0].y, 0);
+  EXPECT_EQ(targets[0].y + targets[0].h, 480);
+  EXPECT_EQ(targets[0].distance_source, DistanceSource::Bound);
+  EXPECT_NEAR(targets[0].distance_m, bound + cam.target_diameter_m / 2, 1e-9);
+  cv::Mat red(480, 640, CV_8UC3, cv::Scalar(20, 22, 160));
+  add_noise(red, rng, 3.0);
+  EXPECT_EQ(perception.process(red).size(), 0u);
+}
+
 TEST(Perception, ANearCylindersClippedMiddleLeavesNoSlivers) {
   // A mission frame (tests/data/README.md): a criminal right in front of the
   // robot, its middle clipped to white by the headlight, leaves a U-shaped red
