@@ -8,6 +8,7 @@ namespace robocop::vision {
 Perception::Perception(const ColourSet& colours, const CameraModel& camera, const PerceptionOptions& options)
     : lut_(colours), camera_(camera), options_(options), part_options_(options.targets) {
   part_options_.narrow_solidity = options.targets.part_narrow_solidity;
+  part_options_.min_width_frac = options.targets.part_min_width_frac;
   segmenter_.reserve(camera.width_px, camera.height_px);
   shapes_.reserve(camera.height_px);
   const auto pixels = static_cast<std::size_t>(camera.width_px) * static_cast<std::size_t>(camera.height_px);

@@ -45,7 +45,8 @@ struct TargetOptions {
   int min_area = 60;          // [px] (at 640×480; scale with the frame)
   double distance_tol = 0.30; // allowed |ln(d_height / d_floor)| is ln(1 + this)
   double width_tol = 0.25;    // width may exceed the expected one by this fraction (+2 px)
-  double min_width_frac = 0.15; // and must reach this fraction of it (rejects slivers)
+  double min_width_frac = 0.06; // and must reach this fraction of it (rejects slivers)…
+  double part_min_width_frac = 0.15;  // …a split part this fraction
   int narrow_px = 20;           // narrower blobs (and side-cut ones) skip the angle test…
   double narrow_solidity = 0.65;  // …and need only this solidity;
   double part_narrow_solidity = 0.75;  // a narrow split part (Perception) this much: its cut sides are

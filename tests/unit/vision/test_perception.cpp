@@ -347,6 +347,34 @@ TEST(Perception, ANarrowLeaningStripBesideAnotherColourIsATarget) {
   EXPECT_NEAR(targets[0].distance_m, far + 0.05, 0.06 * far);
 }
 
+TEST(Perception, AThinStripOfAHiddenCylinderIsATargetAThinPartIsNot) {
+  // Straight ahead, a hostage hidden behind a nearer criminal but for a strip
+  // a tenth of its width is its own blob and a target. The same strip in the
+  // criminal's colour is cut from the criminal's blob as a part, and a part
+  // that thin may be a strip cut from anything: no target.
+  CameraModel cam;
+  Rng rng(12);
+  Perception perception(default_colours(), cam);
+  const double near = 0.9, far = 1.2;
+  for (const bool other_colour : {true, false}) {
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+    const double w_far = cam.width_rows_at(far);
+    draw_cylinder(img, cam, far, 320, other_colour ? cv::Scalar(30, 140, 35) : cv::Scalar(20, 22, 160));
+    const int near_x = static_cast<int>(std::lround(320 - w_far / 2 + 0.1 * w_far + cam.width_rows_at(near) / 2));
+    draw_cylinder(img, cam, near, near_x, cv::Scalar(20, 22, 160));
+    add_noise(img, rng, 3.0);
+    const auto targets = perception.process(img);
+    if (!other_colour) {
+      EXPECT_EQ(targets.size(), 1u) << "a thin part of the same colour";
+      continue;
+    }
+    ASSERT_EQ(targets.size(), 2u);
+    EXPECT_EQ(targets[0].kind, ColourClass::Hostage);
+    EXPECT_LT(targets[0].w, 0.15 * w_far);
+    EXPECT_NEAR(targets[0].distance_m, far + 0.05, 0.05 * far);
+  }
+}
+
 TEST(Perception, FloorTestIgnoresTheLineButNotALighterWall) {
   CameraModel cam;
   Perception perception(default_colours(), cam);
