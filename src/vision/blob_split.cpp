@@ -128,13 +128,15 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
   // of their common height (the tutorial's edge test, across columns only);
   // the smooth shading of a single cylinder does not.
   if (w >= 8) {
-    // Only the middle half of the rows vote (enough evidence, half the cost);
+    // Only the middle half of the rows vote (enough evidence, half the cost),
+    // and of a tall blob's only every stride-th, at most about 48 rows;
     // integer arithmetic: step·256 > frac·256·max + 6·256.
     edge_votes_.assign(w, 0);
     const int band0 = b.y + b.h / 4, band1 = b.y + b.h - b.h / 4;
+    const int stride = std::max(1, (band1 - band0) / 48);
     const int frac = static_cast<int>(options.edge_step_frac * 256.0);
     for (const Run& r : runs) {
-      if (r.y < band0 || r.y >= band1) continue;
+      if (r.y < band0 || r.y >= band1 || (r.y - band0) % stride != 0) continue;
       const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
       int prev = std::max({p[0], p[1], p[2]});
       const double scale = row_scale_[static_cast<std::size_t>(r.y - b.y)];
@@ -153,7 +155,8 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
       const int top = std::max({col_top_[k], col_top_[k - 1], band0});
       const int bottom = std::min({col_bottom_[k], col_bottom_[k - 1], band1 - 1});
       if (bottom - top + 1 < 4) continue;
-      const int rows = bottom - top + 1;
+      // Voting rows in [top, bottom].
+      const int rows = (bottom - band0) / stride - (top - band0 + stride - 1) / stride + 1;
       // A step may straddle two columns: count the better of k and its neighbour.
       const int votes = edge_votes_[k] + std::max(edge_votes_[k - 1], edge_votes_[k + 1]) / 2;
       if (votes >= rows * options.edge_rows_frac && edge_votes_[k] >= edge_votes_[k - 1] &&

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include <random>
+
 #include <gtest/gtest.h>
 
 #include "common/rng.h"
@@ -45,6 +47,23 @@ TEST(ColourLut, VectorRowEqualsScalarRowOnAllColours) {
     const bool any = std::any_of(b.begin(), b.begin() + n, [](std::uint8_t v) { return v != 0; });
     ASSERT_EQ(any_vec, any);
     ASSERT_EQ(any_scalar, any);
+  }
+}
+
+TEST(ColourLut, VectorRowEqualsScalarRowOnDarkRowsWithBrightSpecks) {
+  // Dark rows (the vector pass skips dark 8-pixel groups and 32-pixel blocks)
+  // with a bright or coloured pixel now and then, anywhere in a group.
+  const ColourLut lut(default_colours());
+  std::mt19937 gen(3);
+  std::uniform_int_distribution<int> dark(0, lut.dark_below() + 2), any(0, 255), pick(0, 99);
+  std::vector<std::uint8_t> row(3 * 1000 + 64), a(1000 + 32), b(1000 + 32);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int n = 1 + trial % 1000;
+    for (int i = 0; i < 3 * n; ++i) row[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(pick(gen) < 2 ? any(gen) : dark(gen));
+    const bool any_vec = lut.classify_row(row.data(), a.data(), n);
+    const bool any_scalar = lut.classify_row_scalar(row.data(), b.data(), n);
+    ASSERT_EQ(0, std::memcmp(a.data(), b.data(), static_cast<std::size_t>(n))) << "trial " << trial;
+    ASSERT_EQ(any_vec, any_scalar);
   }
 }
 
