@@ -112,7 +112,7 @@ private:
   ColourLut lut_;
   CameraModel camera_;
   PerceptionOptions options_;
-  TargetOptions part_options_;  // for split parts: TargetOptions::part_narrow_solidity
+  TargetOptions part_options_;  // for split parts: part_narrow_solidity and part_min_width_frac in force
   Segmenter segmenter_;
   ShapeAnalyser shapes_;
   std::vector<Target> targets_;

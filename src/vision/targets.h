@@ -18,8 +18,8 @@
 //    light (small, high) and slivers fail.
 // Distance: from the 0.25 m height when the whole height is seen, else from
 // the floor contact, else from the width, else (cut at top and bottom, too
-// near for either) the floor distance of the bottom row as an upper bound; reported to the cylinder's axis,
-// horizontally from the camera. Confidence in [0, 1]: how well the blob fits
+// near for either) the floor distance of the bottom row as an upper bound;
+// reported to the cylinder's axis, horizontally from the camera. Confidence in [0, 1]: how well the blob fits
 // (solidity, right angles, agreement of the two distances); 1 for Any.
 // Targets are numbered 1, 2, … from left to right, as the tutorial numbers
 // its rectangles.
@@ -46,7 +46,7 @@ struct TargetOptions {
   double distance_tol = 0.30; // allowed |ln(d_height / d_floor)| is ln(1 + this)
   double width_tol = 0.25;    // width may exceed the expected one by this fraction (+2 px)
   double min_width_frac = 0.06; // and must reach this fraction of it (rejects slivers)…
-  double part_min_width_frac = 0.15;  // …a split part this fraction
+  double part_min_width_frac = 0.15;  // …a split part (Perception) this fraction
   int narrow_px = 20;           // narrower blobs (and side-cut ones) skip the angle test…
   double narrow_solidity = 0.65;  // …and need only this solidity;
   double part_narrow_solidity = 0.75;  // a narrow split part (Perception) this much: its cut sides are
