@@ -79,9 +79,13 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
   col_bottom_.assign(w, b.y - 1);
   for (const Run& r : runs) {
     const auto [k0, k1] = bins_of(r);
-    for (std::size_t k = k0; k < k1; ++k) {
-      col_top_[k] = std::min(col_top_[k], r.y);
-      col_bottom_[k] = std::max(col_bottom_[k], r.y);
+    int* top = col_top_.data();
+    int* bottom = col_bottom_.data();
+    const int y = r.y, n = static_cast<int>(k1) - static_cast<int>(k0), from = static_cast<int>(k0);
+    for (int k = from; k < from + n; ++k) {
+      const int t = top[k], u = bottom[k];
+      top[k] = t < y ? t : y;
+      bottom[k] = u > y ? u : y;
     }
   }
   auto filled = [&](std::size_t k) { return col_bottom_[k] >= col_top_[k]; };
@@ -140,12 +144,15 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
       const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
       int prev = std::max({p[0], p[1], p[2]});
       const double scale = row_scale_[static_cast<std::size_t>(r.y - b.y)];
+      // u(x) − origin + ½ = at + x·scale; truncation rounds it where it counts
+      // (below 0 the clamp takes over).
+      const double at = cx_ - cx_ * scale - origin_ + 0.5;
       for (int x = r.x0 + 1; x < r.x1; ++x) {
         p += 3;
         const int v = std::max({p[0], p[1], p[2]});
         if (std::abs(v - prev) * 256 > frac * std::max(v, prev) + 6 * 256) {
           // The step between pixels x−1 and x: at upright column u(x).
-          const long k = std::lround(cx_ + (x - cx_) * scale - origin_);
+          const auto k = static_cast<long>(at + x * scale);
           ++edge_votes_[static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(w) - 1))];
         }
         prev = v;

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "vision/row_changes.h"
+
 namespace robocop::vision {
 
 void Segmenter::reserve(int width, int height) {
@@ -18,6 +20,7 @@ void Segmenter::reserve(int width, int height) {
   blobs_.reserve(pixels);
   cursor_.reserve(pixels);
   sorted_runs_.reserve(pixels);
+  changes_.assign(static_cast<std::size_t>(change_words_for(width)), 0);
   classes_.create(height, width, CV_8UC1);
 }
 
@@ -30,43 +33,33 @@ int Segmenter::find(int i) {
   return i;
 }
 
-void Segmenter::add_row_runs(const std::uint8_t* row, int y) {
+bool Segmenter::isolated(int x, std::uint8_t bit, const std::uint8_t* above, const std::uint8_t* below) const {
+  const int a = std::max(x - 1, 0), e = std::min(x + 1, width_ - 1);
+  for (const std::uint8_t* r : {above, below})
+    if (r != nullptr)
+      for (int k = a; k <= e; ++k)
+        if (r[k] == bit) return false;
+  return true;
+}
+
+void Segmenter::add_row_runs(const std::uint8_t* row, int y, const std::uint8_t* above, const std::uint8_t* below) {
   const int begin = static_cast<int>(runs_.size());
-  const int w = width_;
-  int x = 0;
-  while (x < w) {
-    // Skip zero bytes eight at a time; the first non-zero byte of a word is
-    // its lowest set byte (little-endian load).
-    while (x + 8 <= w) {
-      std::uint64_t word;
-      std::memcpy(&word, row + x, 8);
-      if (word != 0) {
-        x += static_cast<int>(static_cast<unsigned>(__builtin_ctzll(word)) >> 3);
-        break;
+  // Consecutive class changes bound the runs and the gaps between them.
+  std::uint64_t* changes = changes_.data();
+  class_changes(row, width_, changes);
+  const int words = change_words_for(width_);
+  int x0 = 0;
+  std::uint8_t bit = 0;
+  for (int k = 0; k < words; ++k) {
+    for (std::uint64_t m = changes[k]; m != 0; m &= m - 1) {
+      const int x = (k << 6) + __builtin_ctzll(m);
+      if (bit != 0 && !(drop_isolated_ && x == x0 + 1 && isolated(x0, bit, above, below))) {
+        parent_.push_back(static_cast<std::int32_t>(runs_.size()));
+        runs_.push_back(Run{y, x0, x, bit});
       }
-      x += 8;
+      bit = x < width_ ? row[x] : 0;
+      x0 = x;
     }
-    while (x < w && row[x] == 0) ++x;
-    if (x >= w) break;
-    const std::uint8_t bit = row[x];
-    const int x0 = x;
-    // Extend the run eight bytes at a time while the word is all `bit`.
-    const std::uint64_t pattern = 0x0101010101010101ull * bit;
-    ++x;
-    while (x + 8 <= w) {
-      std::uint64_t word;
-      std::memcpy(&word, row + x, 8);
-      const std::uint64_t diff = word ^ pattern;
-      if (diff != 0) {
-        x += static_cast<int>(static_cast<unsigned>(__builtin_ctzll(diff)) >> 3);
-        break;
-      }
-      x += 8;
-    }
-    while (x < w && row[x] == bit) ++x;
-    const auto idx = static_cast<std::int32_t>(runs_.size());
-    runs_.push_back(Run{y, x0, x, bit});
-    parent_.push_back(idx);
   }
   const int end = static_cast<int>(runs_.size());
   // Join with the previous row's runs of the same class that touch 8-connectedly.
@@ -201,10 +194,12 @@ void Segmenter::label(const SegmentOptions& options) {
   parent_.clear();
   prev_begin_ = prev_end_ = 0;
   options_open_ = options.open3x3;
-  if (options.open3x3) {
-    open_classes();
-    for (int y = 0; y < height_; ++y) add_row_runs(opened_.ptr<std::uint8_t>(y), y);
-  }
+  drop_isolated_ = options.min_area >= 2;
+  if (options.open3x3) open_classes();
+  const cv::Mat& image = options.open3x3 ? opened_ : classes_;
+  for (int y = 0; y < height_; ++y)
+    add_row_runs(image.ptr<std::uint8_t>(y), y, y > 0 ? image.ptr<std::uint8_t>(y - 1) : nullptr,
+                 y + 1 < height_ ? image.ptr<std::uint8_t>(y + 1) : nullptr);
   finish(options);
 }
 
@@ -216,19 +211,30 @@ void Segmenter::process(const cv::Mat& bgr, const ColourLut& lut, const SegmentO
     label(options);
     return;
   }
-  // Fused pass: classify a row, cut it into runs, join them with the row above.
+  // Fused pass: classify a row, then cut the row above it into runs (now that
+  // its neighbours below are known) and join them with the runs of the row
+  // above that.
   runs_.clear();
   parent_.clear();
   prev_begin_ = prev_end_ = 0;
   options_open_ = false;
+  drop_isolated_ = options.min_area >= 2;
+  bool above_any = false, pending_any = false;
+  auto cut = [&](int y, const std::uint8_t* below) {
+    const std::uint8_t* row = classes_.ptr<std::uint8_t>(y);
+    if (pending_any) add_row_runs(row, y, above_any && y > 0 ? classes_.ptr<std::uint8_t>(y - 1) : nullptr, below);
+    else prev_begin_ = prev_end_ = static_cast<int>(runs_.size());  // an empty row joins nothing
+  };
   for (int y = 0; y < height_; ++y) {
     std::uint8_t* row = classes_.ptr<std::uint8_t>(y);
-    if (lut.classify_row(bgr.ptr<std::uint8_t>(y), row, width_)) {
-      add_row_runs(row, y);
-    } else {
-      prev_begin_ = prev_end_ = static_cast<int>(runs_.size());  // an empty row joins nothing
+    const bool any = lut.classify_row(bgr.ptr<std::uint8_t>(y), row, width_);
+    if (y > 0) {
+      cut(y - 1, any ? row : nullptr);
+      above_any = pending_any;
     }
+    pending_any = any;
   }
+  if (height_ > 0) cut(height_ - 1, nullptr);
   finish(options);
 }
 
@@ -236,15 +242,6 @@ void Segmenter::process_classes(const cv::Mat& classes, const SegmentOptions& op
   if (classes.type() != CV_8UC1) throw std::invalid_argument("Segmenter::process_classes: expected CV_8UC1");
   if (classes.cols != width_ || classes.rows != height_) reserve(classes.cols, classes.rows);
   classes.copyTo(classes_);
-  if (!options.open3x3) {
-    runs_.clear();
-    parent_.clear();
-    prev_begin_ = prev_end_ = 0;
-    options_open_ = false;
-    for (int y = 0; y < height_; ++y) add_row_runs(classes_.ptr<std::uint8_t>(y), y);
-    finish(options);
-    return;
-  }
   label(options);
 }
 

@@ -2,7 +2,8 @@
 //
 // Segmenter turns a frame into blobs of every class at once. For each row it
 // classifies the pixels through a ColourLut into class bytes (colour_class.h),
-// cuts the row into runs (maximal spans of one non-zero class byte), and joins
+// cuts the row into runs (maximal spans of one non-zero class byte) at its
+// class changes (row_changes.h), and joins
 // each run with the runs of the same class in the row above that touch it
 // 8-connectedly (spans [a0,a1) and [b0,b1) touch when a0 <= b1 and b0 <= a1),
 // using union-find over run indices (the root of a set is its first run in
@@ -12,7 +13,10 @@
 //
 // Guarantees, tested against cv::connectedComponentsWithStats(…, 8) on each
 // class mask: the same set of blobs with identical areas, boxes and centroids.
-// Noise removal: blobs smaller than `min_area` pixels are dropped, and an
+// Noise removal: blobs smaller than `min_area` pixels are dropped (from 2 up,
+// single pixels with no 8-neighbour of their class are never made runs at all,
+// which is what keeps a noisy dark floor cheap; runs_found() and blobs_found()
+// then leave them out), and an
 // optional 3×3 opening (erode then dilate, pixels outside the image ignored —
 // cv::morphologyEx(MORPH_OPEN) with its default border) is applied to the class
 // image first, which then costs a second pass over the class bytes.
@@ -79,12 +83,18 @@ public:
 private:
   void label(const SegmentOptions& options);
   void open_classes();
-  void add_row_runs(const std::uint8_t* row, int y);
+  // Cuts row y into runs and joins them with the previous row's. `above` and
+  // `below` are the neighbouring rows of class bytes (nullptr: none, or all 0);
+  // with drop_isolated_, a one-pixel run with no pixel of its class among
+  // them is no run — it could only ever be a blob of area 1.
+  void add_row_runs(const std::uint8_t* row, int y, const std::uint8_t* above, const std::uint8_t* below);
+  bool isolated(int x, std::uint8_t bit, const std::uint8_t* above, const std::uint8_t* below) const;
   void finish(const SegmentOptions& options);
   int find(int i);
 
   int width_ = 0, height_ = 0;
   bool options_open_ = false;
+  bool drop_isolated_ = false;  // min_area >= 2: single pixels with no neighbour of their class are skipped
   cv::Mat classes_, opened_, eroded_;
   std::vector<Run> runs_;
   std::vector<std::int32_t> parent_;
@@ -99,6 +109,7 @@ private:
   std::vector<Blob> blobs_;
   std::vector<std::int32_t> cursor_;
   std::vector<Run> sorted_runs_;
+  std::vector<std::uint64_t> changes_;  // class changes of the row being cut (row_changes.h)
   int prev_begin_ = 0, prev_end_ = 0;  // runs of the previous row
 };
 

@@ -84,12 +84,6 @@ __attribute__((target("avx2"))) bool classify_avx2(const std::uint8_t* table, in
         std::memcpy(tmp, q, 24);
         v = _mm256_load_si256(reinterpret_cast<const __m256i*>(tmp));
       }
-      // These 8 pixels (the low 24 bytes) all dark: no gather.
-      if (all_dark_possible &&
-          (_mm256_movemask_epi8(_mm256_cmpeq_epi8(_mm256_max_epu8(v, dark), v)) & 0x00FFFFFF) == 0) {
-        _mm_storel_epi64(reinterpret_cast<__m128i*>(out + i + 8 * k), _mm_setzero_si128());
-        continue;
-      }
       v = _mm256_shuffle_epi8(_mm256_permutevar8x32_epi32(v, spread), to_dwords);
       const __m256i idx = _mm256_or_si256(
           _mm256_or_si256(_mm256_slli_epi32(_mm256_and_si256(v, mask_b), 10),

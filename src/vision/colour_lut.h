@@ -10,9 +10,10 @@
 //
 // classify_row() is the vectorised pass (AVX2 when the CPU has it: a block of
 // 32 pixels whose bytes are all below dark_below() is written as 0 without
-// lookups, and so is each such group of 8 in the other blocks; the rest go
-// through 8-wide gathers); classify_row_scalar() is the
-// plain loop it is tested against. Neither allocates.
+// lookups; the rest go through 8-wide gathers — a finer skip, per group of 8,
+// mispredicts on a noisy dim floor and costs more than the gathers it saves);
+// classify_row_scalar() is the plain loop it is tested against. Neither
+// allocates.
 #pragma once
 
 #include <cstdint>

@@ -161,6 +161,43 @@ TEST(Blobs, FusedPassOnAFrameEqualsLabellingItsClassImage) {
   EXPECT_EQ(cv::countNonZero(fused.classes() != classes), 0);
 }
 
+TEST(Blobs, FusedPassSkippingLonePixelsMatchesConnectedComponents) {
+  // Dark frames with lone coloured specks, pairs of touching specks, empty
+  // rows and a cylinder: with min_area >= 2 the fused pass skips pixels that
+  // have no neighbour of their class, and every blob of 2 pixels or more
+  // still matches OpenCV's, while the class image keeps the specks.
+  const ColourLut lut(default_colours());
+  Rng rng(17);
+  Segmenter seg;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = rng.uniform_int(2, 140), h = rng.uniform_int(2, 100);
+    cv::Mat frame(h, w, CV_8UC3, cv::Scalar(3, 3, 3));
+    const cv::Scalar colours[] = {{40, 40, 200}, {40, 200, 40}, {220, 220, 220}};
+    for (int k = rng.uniform_int(0, w * h / 8); k > 0; --k) {
+      const cv::Point at(rng.uniform_int(0, w - 1), rng.uniform_int(0, h - 1));
+      const cv::Scalar& c = colours[rng.uniform_int(0, 2)];
+      frame.at<cv::Vec3b>(at) = cv::Vec3b(static_cast<std::uint8_t>(c[0]), static_cast<std::uint8_t>(c[1]),
+                                          static_cast<std::uint8_t>(c[2]));
+      if (rng.chance(0.3)) {  // a touching neighbour, diagonal or straight
+        const cv::Point next(std::clamp(at.x + rng.uniform_int(-1, 1), 0, w - 1),
+                             std::clamp(at.y + rng.uniform_int(-1, 1), 0, h - 1));
+        frame.at<cv::Vec3b>(next) = frame.at<cv::Vec3b>(at);
+      }
+    }
+    if (rng.chance(0.5)) cv::rectangle(frame, cv::Rect(w / 4, h / 4, w / 3 + 1, h / 2 + 1), colours[0], -1);
+    if (h > 4) frame.rowRange(h / 2, h / 2 + 2).setTo(cv::Scalar(3, 3, 3));  // two empty rows
+    const int min_area = rng.uniform_int(2, 6);
+    seg.process(frame, lut, {min_area, false});
+    cv::Mat classes;
+    lut.classify_image(frame, classes);
+    ASSERT_EQ(cv::countNonZero(seg.classes() != classes), 0) << "trial " << trial;
+    for (int c = 0; c < kNumClasses; ++c) {
+      const auto bit = class_bit(static_cast<ColourClass>(c));
+      expect_same(our_blobs(seg, bit), opencv_blobs(classes, bit, min_area), trial);
+    }
+  }
+}
+
 TEST(Blobs, EmptyAndFullImages) {
   Segmenter seg;
   seg.process_classes(cv::Mat(5, 7, CV_8UC1, cv::Scalar(0)), {1, false});

@@ -51,8 +51,8 @@ TEST(ColourLut, VectorRowEqualsScalarRowOnAllColours) {
 }
 
 TEST(ColourLut, VectorRowEqualsScalarRowOnDarkRowsWithBrightSpecks) {
-  // Dark rows (the vector pass skips dark 8-pixel groups and 32-pixel blocks)
-  // with a bright or coloured pixel now and then, anywhere in a group.
+  // Dark rows (the vector pass skips dark 32-pixel blocks) with a bright or
+  // coloured pixel now and then, anywhere in a block.
   const ColourLut lut(default_colours());
   std::mt19937 gen(3);
   std::uniform_int_distribution<int> dark(0, lut.dark_below() + 2), any(0, 255), pick(0, 99);
