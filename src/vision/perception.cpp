@@ -6,7 +6,8 @@
 namespace robocop::vision {
 
 Perception::Perception(const ColourSet& colours, const CameraModel& camera, const PerceptionOptions& options)
-    : lut_(colours), camera_(camera), options_(options), part_options_(options.targets) {
+    : lut_(colours), camera_(camera), options_(options), part_options_(options.targets),
+      min_value_(colours.min_value) {
   part_options_.narrow_solidity = options.targets.part_narrow_solidity;
   part_options_.min_width_frac = options.targets.part_min_width_frac;
   segmenter_.reserve(camera.width_px, camera.height_px);
@@ -96,7 +97,9 @@ bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> r
   Shape shape;
   if (options_.targets.filter == ShapeFilter::Cylinder) shape = shapes_.analyse(b, runs, options_.targets.shape);
   Target t;
-  bool ok = evaluate_target(b, shape, camera_, runs_first >= 0 ? part_options_ : options_.targets, t);
+  BlobSurroundings around;
+  if (options_.targets.filter == ShapeFilter::Cylinder) around.top_in_dark = top_in_dark(bgr, b, runs);
+  bool ok = evaluate_target(b, shape, camera_, runs_first >= 0 ? part_options_ : options_.targets, t, around);
   const char* verdict = t.rejected ? t.rejected : "accepted";
   if (ok && options_.targets.filter == ShapeFilter::Cylinder && !stands_on_floor(bgr, t, runs)) {
     ok = false;
@@ -114,6 +117,23 @@ bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> r
   }
   targets_.push_back(t);
   return true;
+}
+
+bool Perception::top_in_dark(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs) const {
+  if (b.y < 2) return false;
+  long own = 0, own_n = 0;
+  for (const Run& r : runs) {
+    if (r.y >= b.y + 3) break;  // runs come in raster order
+    const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
+    for (int x = r.x0; x < r.x1; ++x, p += 3) own += std::max({p[0], p[1], p[2]});
+    own_n += r.x1 - r.x0;
+  }
+  if (own_n == 0 || static_cast<double>(own) >= options_.targets.dark_top_fade * min_value_ * static_cast<double>(own_n))
+    return false;  // a lit top: the silhouette's own
+  const std::uint8_t* above = bgr.ptr<std::uint8_t>(b.y - 2) + 3 * b.x;
+  int dark = 0;
+  for (int x = 0; x < b.w; ++x, above += 3) dark += std::max({above[0], above[1], above[2]}) < min_value_;
+  return 4 * dark >= 3 * b.w;
 }
 
 bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<const Run> runs) {

@@ -29,6 +29,9 @@
 // the darker quarter of what lies there (target-coloured pixels, a target in
 // front, left out; the white line may cross part of it) must stay under
 // floor_contrast × the target's own brightest channel just above the foot.
+// Dark-top test (BlobSurroundings, targets.h): a blob whose top 3 rows are
+// dim (mean brightest channel under dark_top_fade × min_value) with 3/4 of the
+// row 2 above it black (under min_value) may have its top lost in the dark.
 // Guarantees: after the first frame of a given size, process() performs no heap
 // allocation (tested with a counting operator new); results depend only on the
 // frame and the construction arguments. Input must be CV_8UC3 with the size in
@@ -105,6 +108,8 @@ private:
   // empty row are stray edge pixels of a neighbouring cylinder inside the cut.
   void keep_main_rows(std::size_t first);
   bool stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<const Run> runs);
+  // BlobSurroundings::top_in_dark (targets.h) of a blob or part.
+  bool top_in_dark(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs) const;
   // Judges one blob (or part) as a target; appends it when accepted.
   // `runs_first`: where a part's runs start in target_runs_ (-1: the whole blob).
   bool judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, int runs_first);
@@ -113,6 +118,7 @@ private:
   CameraModel camera_;
   PerceptionOptions options_;
   TargetOptions part_options_;  // for split parts: part_narrow_solidity and part_min_width_frac in force
+  double min_value_;            // the colours' darkest classified level (top_in_dark())
   Segmenter segmenter_;
   ShapeAnalyser shapes_;
   std::vector<Target> targets_;

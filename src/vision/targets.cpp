@@ -8,7 +8,7 @@ namespace robocop::vision {
 const char* shape_filter_name(ShapeFilter f) { return f == ShapeFilter::Cylinder ? "cylinder" : "any"; }
 
 bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& camera,
-                     const TargetOptions& options, Target& out) {
+                     const TargetOptions& options, Target& out, const BlobSurroundings& around) {
   out = Target{};
   auto reject = [&out](const char* why) {
     out.rejected = why;
@@ -91,8 +91,19 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
   } else if (d_height && d_floor) {
     const double err = std::abs(std::log(*d_height / *d_floor));
     const double tol = std::log(1.0 + options.distance_tol);
-    if (err > tol) return reject("height does not match the floor distance");
-    agreement = 1.0 - 0.5 * err / tol;
+    if (err <= tol) {
+      agreement = 1.0 - 0.5 * err / tol;
+    } else if (around.top_in_dark && *d_height > *d_floor &&
+               blob.h >= options.cut_min_height_frac * camera.height_rows_at(*d_floor)) {
+      // Shorter than a cylinder at its floor distance, with its top lost in
+      // the dark: the floor gives the distance, the height only a lower bound.
+      near = *d_floor;
+      out.distance_source = DistanceSource::Floor;
+      out.distance_m = near + camera.target_diameter_m / 2.0;
+      agreement = 0.5;
+    } else {
+      return reject("height does not match the floor distance");
+    }
   } else if (!cut_bottom && !d_floor) {
     return reject("bottom above the horizon: not on the floor");
   }

@@ -16,6 +16,9 @@
 //    be partly hidden). Edges cut by the image border are not used as
 //    evidence. Flat wall patches (wrong height for their floor row), the red
 //    light (small, high) and slivers fail.
+// A blob shorter than a cylinder at its floor distance whose top fades into
+// darkness (BlobSurroundings) has lost its top, not its floor contact: it
+// takes the floor distance and needs cut_min_height_frac of the height there.
 // Distance: from the 0.25 m height when the whole height is seen, else from
 // the floor contact, else from the width, else (cut at top and bottom, too
 // near for either) the floor distance of the bottom row as an upper bound;
@@ -59,6 +62,10 @@ struct TargetOptions {
   double same_distance_tol = 0.06;  // neighbouring parts within this |ln(d1/d2)| that fit one cylinder are joined
   double split_width_tol = 0.0;     // a part wider than a cylinder by this (+2 px) is cut at a notch or peeled
   double cut_min_height_frac = 0.15;  // side-cut: height ≥ this × expected at its floor distance
+  // Top in the dark (Perception): the mean brightest channel of the blob's top
+  // 3 rows below this × the colours' min_value, and above them (2 rows up) at
+  // least 3/4 of its columns below min_value.
+  double dark_top_fade = 2.5;
   ShapeOptions shape;
 };
 
@@ -78,8 +85,16 @@ struct Target {
   const char* rejected = nullptr;  // why evaluate_target() said no (static string)
 };
 
+// What the frame around a blob shows that its outline does not (Perception
+// measures it): its top fades into darkness — the blob's own top rows are dim
+// and above them lies black — so the top seen may be where the light ends
+// rather than the cylinder's.
+struct BlobSurroundings {
+  bool top_in_dark = false;
+};
+
 // Decides whether one blob is a target; fills `out` and returns true if so.
 bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& camera,
-                     const TargetOptions& options, Target& out);
+                     const TargetOptions& options, Target& out, const BlobSurroundings& around = {});
 
 }  // namespace robocop::vision

@@ -140,6 +140,36 @@ TEST(Perception, ACylinderWithACornerCutOffIsATargetAWallPatchIsNot) {
   }
 }
 
+TEST(Perception, ACylinderWhoseTopFadesIntoTheDarkTakesItsFloorDistance) {
+  // Pitch dark but for the headlight: the light reaches a cylinder's lower
+  // part only, and its upper rows render black. The blob is too short for its
+  // floor distance, but its top is dim and black lies above, so the floor
+  // gives its distance. The same short blob with a lit top, or with a lit
+  // wall above it, is a short red thing, no cylinder.
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  Rng rng(23);
+  const double near_m = 2.0;
+  enum Case { DarkTop, LitTop, LitAbove };
+  for (const Case c : {DarkTop, LitTop, LitAbove}) {
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(2, 2, 2));
+    const cv::Scalar red = c == LitTop ? cv::Scalar(20, 22, 160) : cv::Scalar(4, 5, 20);
+    const cv::Rect box = draw_cylinder(img, cam, near_m, 300, red);
+    const int lost = box.height * 45 / 100;  // the rows the light does not reach
+    const cv::Rect dark(box.x - 4, box.y, box.width + 8, lost);
+    img(dark).setTo(c == LitAbove ? cv::Scalar(40, 40, 40) : cv::Scalar(2, 2, 2));
+    add_noise(img, rng, 1.5);
+    const auto targets = perception.process(img);
+    if (c != DarkTop) {
+      EXPECT_EQ(targets.size(), 0u) << (c == LitTop ? "a lit short blob" : "a dim short blob under a lit wall");
+      continue;
+    }
+    ASSERT_EQ(targets.size(), 1u);
+    EXPECT_EQ(targets[0].distance_source, DistanceSource::Floor);
+    EXPECT_NEAR(targets[0].distance_m, near_m + cam.target_diameter_m / 2.0, 0.08);
+  }
+}
+
 TEST(Perception, ACylinderFillingTheFrameHeightIsNearerThanTheBottomRowsFloor) {
   // Right in front of the camera a cylinder runs off the top and the bottom
   // of the image (and here off its right side): neither its height nor its
