@@ -71,7 +71,12 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
   // Cut by a side of the image, the outline's lower corners are the border's,
   // not the target's; and a narrow blob's corners are a few pixels apart, so
   // its angles mean little: of both only the solidity is asked.
-  const bool loose = cut_side || blob.w < options.narrow_px;
+  // So is a strip much narrower than a whole cylinder at its distance (the
+  // rest hidden behind something): its lower corners sit on a short piece of
+  // the foot's arc, as steep as the arc is there.
+  const bool strip = out.distance_source != DistanceSource::None &&
+                     blob.w < options.strip_width_frac * camera.box_width_at(near, blob.x + blob.w / 2.0, blob.h);
+  const bool loose = cut_side || blob.w < options.narrow_px || strip;
   // A cylinder with one corner cut off (by the headlight's edge in the dark,
   // or by an occluder) outlines a pentagon; it must fill it like a rectangle
   // and, below, stand at the floor distance its height gives.

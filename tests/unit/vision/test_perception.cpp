@@ -377,6 +377,32 @@ TEST(Perception, ANarrowLeaningStripBesideAnotherColourIsATarget) {
   EXPECT_NEAR(targets[0].distance_m, far + 0.05, 0.06 * far);
 }
 
+TEST(Perception, AStripOfANearCylinderEndingOnItsFootsArcIsATarget) {
+  // Near the camera a cylinder's foot is a steep arc towards its sides; a
+  // strip of a third of its width (the rest hidden behind a wall) ends on a
+  // slanted piece of it, and its outline's angles are far from right. Narrow
+  // against a whole cylinder there, it is judged by its solidity.
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  Rng rng(29);
+  const double near_m = 0.7;
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+  const cv::Rect box = draw_cylinder(img, cam, near_m, 320, cv::Scalar(30, 140, 35));
+  const int keep = box.width / 3;
+  img(cv::Rect(box.x + keep, box.y, box.width - keep + 4, box.height)).setTo(cv::Scalar(8, 8, 8));
+  // The slanted foot, steeper than 45°: higher at the strip's left end than
+  // at its right by 1.8 times its width.
+  const int bottom = box.y + box.height, rise = keep * 9 / 5;
+  const std::vector<cv::Point> cut = {
+      {box.x - 1, bottom - rise}, {box.x + keep, bottom}, {box.x + keep, bottom + 2}, {box.x - 1, bottom + 2}};
+  cv::fillConvexPoly(img, cut, cv::Scalar(8, 8, 8));
+  add_noise(img, rng, 3.0);
+  const auto targets = perception.process(img);
+  ASSERT_EQ(targets.size(), 1u);
+  EXPECT_GT(targets[0].shape.max_angle_error_deg, ShapeOptions{}.angle_tol_deg);
+  EXPECT_NEAR(targets[0].distance_m, near_m + cam.target_diameter_m / 2.0, 0.1);
+}
+
 TEST(Perception, AThinStripOfAHiddenCylinderIsATargetAThinPartIsNot) {
   // Straight ahead, a hostage hidden behind a nearer criminal but for a strip
   // a tenth of its width is its own blob and a target. The same strip in the
