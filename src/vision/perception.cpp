@@ -155,11 +155,13 @@ bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<
   }
   const cv::Mat& cls = classes();
   const std::uint8_t bit = class_bit(t.kind);
-  const std::uint8_t target_bits = class_bit(ColourClass::Criminal) | class_bit(ColourClass::Hostage);
+  const std::uint8_t in_front_bits =
+      class_bit(ColourClass::Criminal) | class_bit(ColourClass::Hostage) | class_bit(ColourClass::Door);
   // Brightest channel of the target's own pixels just above its foot, and of
   // what lies just below it: the dark floor for a cylinder, the wall for a
-  // painted patch. Pixels of either target colour there are a target in
-  // front, not evidence; the white line may cross below a foot, so the test
+  // painted patch. Pixels of either target colour or of a door frame there
+  // are something standing in front, not evidence; the white line may cross
+  // below a foot, so the test
   // asks only that the darker quarter of what is left be floor-dark.
   long own = 0, own_n = 0;
   std::array<int, 256> histogram{};
@@ -176,7 +178,7 @@ bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<
     }
     for (int y = foot + 2; y < std::min(foot + 5, camera_.height_px); ++y) {
       const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x;
-      if (!(cls.ptr<std::uint8_t>(y)[x] & target_bits)) {
+      if (!(cls.ptr<std::uint8_t>(y)[x] & in_front_bits)) {
         ++histogram[std::max({p[0], p[1], p[2]})];
         ++below_n;
       }

@@ -26,8 +26,9 @@
 // painted wall patch the lighter wall. Straight below the target's own foot
 // (the lowest pixel of each middle column that reaches its bottom band, not
 // the middle of its box, which for a leaning strip may lie over an occluder),
-// the darker quarter of what lies there (target-coloured pixels, a target in
-// front, left out; the white line may cross part of it) must stay under
+// the darker quarter of what lies there (target- and door-coloured pixels,
+// something standing in front, left out; the white line may cross part of it)
+// must stay under
 // floor_contrast × the target's own brightest channel just above the foot.
 // Dark-top test (BlobSurroundings, targets.h): a blob whose top 3 rows are
 // dim (mean brightest channel under dark_top_fade × min_value) with 3/4 of the

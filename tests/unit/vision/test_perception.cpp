@@ -465,6 +465,20 @@ TEST(Perception, FloorTestIgnoresTheLineButNotALighterWall) {
     ASSERT_EQ(targets.size(), 1u) << "behind a post at " << x;
     EXPECT_NEAR(targets[0].distance_m, 1.05, 0.06);
   }
+  // A cylinder seen as a strip beside a nearer door post whose lit foot hides
+  // its own: below the strip lies the post (a door frame's colour, standing
+  // in front), which is no evidence against a floor.
+  {
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+    const cv::Rect r = draw_cylinder(img, cam, near, 320, cv::Scalar(20, 22, 160));
+    const cv::Scalar door(184, 97, 20);
+    const int post = r.x + r.width * 3 / 10;
+    cv::rectangle(img, cv::Rect(post, r.y - 20, 640 - post, 480 - r.y + 20), door, -1);
+    cv::rectangle(img, cv::Rect(r.x - 5, r.y + r.height - 10, post - r.x + 5, 40), door, -1);
+    const auto targets = perception.process(img);
+    ASSERT_EQ(targets.size(), 1u) << "a strip over a door post's foot";
+    EXPECT_EQ(targets[0].kind, ColourClass::Criminal);
+  }
   // The same silhouette painted on a wall that is lighter than the paint
   // just below it is not: a cylinder stands on the dark floor.
   {
