@@ -132,7 +132,7 @@ bool Perception::top_in_dark(const cv::Mat& bgr, const Blob& b, std::span<const 
     return false;  // a lit top: the silhouette's own
   const std::uint8_t* above = bgr.ptr<std::uint8_t>(b.y - 2) + 3 * b.x;
   int dark = 0;
-  for (int x = 0; x < b.w; ++x, above += 3) dark += std::max({above[0], above[1], above[2]}) < min_value_;
+  for (int x = 0; x < b.w; ++x, above += 3) dark += std::max({above[0], above[1], above[2]}) < options_.targets.dark_top_above * min_value_;
   return 4 * dark >= 3 * b.w;
 }
 

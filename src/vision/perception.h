@@ -32,7 +32,8 @@
 // floor_contrast × the target's own brightest channel just above the foot.
 // Dark-top test (BlobSurroundings, targets.h): a blob whose top 3 rows are
 // dim (mean brightest channel under dark_top_fade × min_value) with 3/4 of the
-// row 2 above it black (under min_value) may have its top lost in the dark.
+// row 2 above it as dim (under dark_top_above × min_value) may have its top
+// lost in the dark.
 // Guarantees: after the first frame of a given size, process() performs no heap
 // allocation (tested with a counting operator new); results depend only on the
 // frame and the construction arguments. Input must be CV_8UC3 with the size in

@@ -64,9 +64,11 @@ struct TargetOptions {
   double split_width_tol = 0.0;     // a part wider than a cylinder by this (+2 px) is cut at a notch or peeled
   double cut_min_height_frac = 0.15;  // side-cut: height ≥ this × expected at its floor distance
   // Top in the dark (Perception): the mean brightest channel of the blob's top
-  // 3 rows below this × the colours' min_value, and above them (2 rows up) at
-  // least 3/4 of its columns below min_value.
+  // 3 rows below dark_top_fade × the colours' min_value, and 2 rows above
+  // them, at least 3/4 of its columns below dark_top_above × min_value (as
+  // dim as the top or dimmer: no lit background for a silhouette).
   double dark_top_fade = 2.5;
+  double dark_top_above = 2.0;
   ShapeOptions shape;
 };
 
@@ -88,7 +90,7 @@ struct Target {
 
 // What the frame around a blob shows that its outline does not (Perception
 // measures it): its top fades into darkness — the blob's own top rows are dim
-// and above them lies black — so the top seen may be where the light ends
+// and what lies above them is as dim — so the top seen may be where the light ends
 // rather than the cylinder's.
 struct BlobSurroundings {
   bool top_in_dark = false;
