@@ -15,7 +15,10 @@
 //    expected width by more than `width_tol` (narrower is allowed: a target may
 //    be partly hidden). Edges cut by the image border are not used as
 //    evidence. Flat wall patches (wrong height for their floor row), the red
-//    light (small, high) and slivers fail.
+//    light (small, high) and slivers fail. Blobs cut by the side, narrower
+//    than narrow_px, or narrower than strip_width_frac of a cylinder at their
+//    distance skip the angle test (their corners mean little) and need only
+//    narrow_solidity.
 // A blob shorter than a cylinder at its floor distance whose top fades into
 // darkness (BlobSurroundings) has lost its top, not its floor contact: it
 // takes the floor distance and needs cut_min_height_frac of the height there.
