@@ -1,7 +1,6 @@
 #include "vision/blobs.h"
 
 #include <algorithm>
-#include <cstring>
 #include <stdexcept>
 
 #include "vision/row_changes.h"

@@ -3,10 +3,9 @@
 // Segmenter turns a frame into blobs of every class at once. For each row it
 // classifies the pixels through a ColourLut into class bytes (colour_class.h),
 // cuts the row into runs (maximal spans of one non-zero class byte) at its
-// class changes (row_changes.h), and joins
-// each run with the runs of the same class in the row above that touch it
-// 8-connectedly (spans [a0,a1) and [b0,b1) touch when a0 <= b1 and b0 <= a1),
-// using union-find over run indices (the root of a set is its first run in
+// class changes (row_changes.h), and joins each run with the runs of the same
+// class in the row above that touch it 8-connectedly (spans [a0,a1) and
+// [b0,b1) touch when a0 <= b1 and b0 <= a1), using union-find over run indices (the root of a set is its first run in
 // raster order, so blob ids come out in the raster order of each blob's first
 // pixel). Per blob it sums, in closed form per run, the area, bounding box and
 // the sums of x and y, giving the centroid — the tutorial's "middle mass".

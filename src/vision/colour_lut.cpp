@@ -3,20 +3,14 @@
 #include <algorithm>
 #include <cstring>
 
+#include "vision/cpu_features.h"
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define ROBOCOP_VISION_X86 1
 #endif
 
 namespace robocop::vision {
-
-bool ColourLut::cpu_has_avx2() {
-#if ROBOCOP_VISION_X86
-  return __builtin_cpu_supports("avx2");
-#else
-  return false;
-#endif
-}
 
 void ColourLut::build(const ColourSet& set) {
   table_.assign(static_cast<std::size_t>(kCells) + 4, 0);

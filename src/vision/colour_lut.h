@@ -53,7 +53,6 @@ public:
   // Every pixel whose B, G and R are all below this is class 0.
   int dark_below() const { return dark_below_; }
   bool empty() const { return table_.empty(); }
-  static bool cpu_has_avx2();
 
 private:
   std::vector<std::uint8_t> table_;  // kCells entries + 4 bytes of padding for gathers

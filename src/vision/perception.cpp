@@ -132,7 +132,8 @@ bool Perception::top_in_dark(const cv::Mat& bgr, const Blob& b, std::span<const 
     return false;  // a lit top: the silhouette's own
   const std::uint8_t* above = bgr.ptr<std::uint8_t>(b.y - 2) + 3 * b.x;
   int dark = 0;
-  for (int x = 0; x < b.w; ++x, above += 3) dark += std::max({above[0], above[1], above[2]}) < options_.targets.dark_top_above * min_value_;
+  const double dim = options_.targets.dark_top_above * min_value_;
+  for (int x = 0; x < b.w; ++x, above += 3) dark += std::max({above[0], above[1], above[2]}) < dim;
   return 4 * dark >= 3 * b.w;
 }
 
@@ -161,8 +162,8 @@ bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<
   // what lies just below it: the dark floor for a cylinder, the wall for a
   // painted patch. Pixels of either target colour or of a door frame there
   // are something standing in front, not evidence; the white line may cross
-  // below a foot, so the test
-  // asks only that the darker quarter of what is left be floor-dark.
+  // below a foot, so the test asks only that the darker quarter of what is
+  // left be floor-dark.
   long own = 0, own_n = 0;
   std::array<int, 256> histogram{};
   int below_n = 0;

@@ -28,8 +28,8 @@
 // the middle of its box, which for a leaning strip may lie over an occluder),
 // the darker quarter of what lies there (target- and door-coloured pixels,
 // something standing in front, left out; the white line may cross part of it)
-// must stay under
-// floor_contrast × the target's own brightest channel just above the foot.
+// must stay under floor_contrast × the target's own brightest channel just
+// above the foot.
 // Dark-top test (BlobSurroundings, targets.h): a blob whose top 3 rows are
 // dim (mean brightest channel under dark_top_fade × min_value) with 3/4 of the
 // row 2 above it as dim (under dark_top_above × min_value) may have its top

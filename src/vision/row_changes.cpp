@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "vision/cpu_features.h"
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define ROBOCOP_VISION_X86 1
@@ -9,10 +11,12 @@
 
 namespace robocop::vision {
 
-void class_changes_scalar(const std::uint8_t* row, int width, std::uint64_t* bits) {
-  std::memset(bits, 0, sizeof(std::uint64_t) * static_cast<std::size_t>(change_words_for(width)));
-  std::uint8_t before = 0;
-  for (int x = 0; x < width; ++x) {
+namespace {
+
+// Bits for columns [from, width), taking row[from − 1] as `before`, and the
+// end bit; the words they fall in must be zero on entry.
+void mark_changes(const std::uint8_t* row, int from, int width, std::uint8_t before, std::uint64_t* bits) {
+  for (int x = from; x < width; ++x) {
     if (row[x] != before) bits[x >> 6] |= std::uint64_t{1} << (x & 63);
     before = row[x];
   }
@@ -20,13 +24,6 @@ void class_changes_scalar(const std::uint8_t* row, int width, std::uint64_t* bit
 }
 
 #if ROBOCOP_VISION_X86
-namespace {
-
-bool have_avx2() {
-  static const bool yes = __builtin_cpu_supports("avx2");
-  return yes;
-}
-
 // Bits for columns [0, body), body a multiple of 64, of a row at least body long.
 __attribute__((target("avx2"))) void changes_avx2(const std::uint8_t* row, int body, std::uint64_t* bits) {
   for (int x = 0; x < body; x += 32) {
@@ -44,23 +41,22 @@ __attribute__((target("avx2"))) void changes_avx2(const std::uint8_t* row, int b
     else bits[x >> 6] |= changed << 32;
   }
 }
+#endif
 
 }  // namespace
-#endif
+
+void class_changes_scalar(const std::uint8_t* row, int width, std::uint64_t* bits) {
+  std::memset(bits, 0, sizeof(std::uint64_t) * static_cast<std::size_t>(change_words_for(width)));
+  mark_changes(row, 0, width, 0, bits);
+}
 
 void class_changes(const std::uint8_t* row, int width, std::uint64_t* bits) {
 #if ROBOCOP_VISION_X86
   const int body = width & ~63;
-  if (body > 0 && have_avx2()) {
+  if (body > 0 && cpu_has_avx2()) {
     changes_avx2(row, body, bits);
-    const int words = change_words_for(width);
-    for (int k = body >> 6; k < words; ++k) bits[k] = 0;
-    std::uint8_t before = row[body - 1];
-    for (int x = body; x < width; ++x) {
-      if (row[x] != before) bits[x >> 6] |= std::uint64_t{1} << (x & 63);
-      before = row[x];
-    }
-    if (before != 0) bits[width >> 6] |= std::uint64_t{1} << (width & 63);
+    for (int k = body >> 6; k < change_words_for(width); ++k) bits[k] = 0;
+    mark_changes(row, body, width, row[body - 1], bits);
     return;
   }
 #endif

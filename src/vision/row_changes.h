@@ -5,7 +5,7 @@
 // bit w when row[w-1] is not 0 — so that every run of one non-zero class byte,
 // [x0, x1), has a set bit at x0 and at x1, and consecutive set bits bound the
 // runs and the gaps between them. Bits past w are 0. `bits` must hold
-// words_for(w) words.
+// change_words_for(w) words.
 //
 // The AVX2 version compares 32 bytes at a time with the same bytes shifted by
 // one column; class_changes_scalar() is the plain loop it is tested against.

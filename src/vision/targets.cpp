@@ -85,12 +85,16 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
   if (!shape.rectangle && !cut_corner && !(loose && shape.corners >= 3 && shape.solidity >= options.narrow_solidity))
     return reject(shape.corners != 4 ? "outline is not four-sided" : "not a rectangle (angles or solidity)");
   double agreement = out.distance_source == DistanceSource::Bound ? 0.5 : 1.0;
-  if (cut_side && d_floor) {
-    // A leaning cylinder cut by the side border loses its upper part through
-    // that border: its height is a lower bound only.
+  // The height seen is only a lower bound: the floor contact gives the distance.
+  auto take_floor_distance = [&] {
     near = *d_floor;
     out.distance_source = DistanceSource::Floor;
     out.distance_m = near + camera.target_diameter_m / 2.0;
+  };
+  if (cut_side && d_floor) {
+    // A leaning cylinder cut by the side border loses its upper part through
+    // that border.
+    take_floor_distance();
     if (!cut_top && blob.h < options.cut_min_height_frac * camera.height_rows_at(near))
       return reject("cut by the side and too short for its floor distance");
   } else if (d_height && d_floor) {
@@ -101,10 +105,8 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
     } else if (around.top_in_dark && *d_height > *d_floor &&
                blob.h >= options.cut_min_height_frac * camera.height_rows_at(*d_floor)) {
       // Shorter than a cylinder at its floor distance, with its top lost in
-      // the dark: the floor gives the distance, the height only a lower bound.
-      near = *d_floor;
-      out.distance_source = DistanceSource::Floor;
-      out.distance_m = near + camera.target_diameter_m / 2.0;
+      // the dark.
+      take_floor_distance();
       agreement = 0.5;
     } else {
       return reject("height does not match the floor distance");

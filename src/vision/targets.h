@@ -25,8 +25,9 @@
 // Distance: from the 0.25 m height when the whole height is seen, else from
 // the floor contact, else from the width, else (cut at top and bottom, too
 // near for either) the floor distance of the bottom row as an upper bound;
-// reported to the cylinder's axis, horizontally from the camera. Confidence in [0, 1]: how well the blob fits
-// (solidity, right angles, agreement of the two distances); 1 for Any.
+// reported to the cylinder's axis, horizontally from the camera. Confidence in
+// [0, 1]: how well the blob fits (solidity, right angles, agreement of the two
+// distances); 1 for Any.
 // Targets are numbered 1, 2, … from left to right, as the tutorial numbers
 // its rectangles.
 #pragma once
@@ -93,8 +94,8 @@ struct Target {
 
 // What the frame around a blob shows that its outline does not (Perception
 // measures it): its top fades into darkness — the blob's own top rows are dim
-// and what lies above them is as dim — so the top seen may be where the light ends
-// rather than the cylinder's.
+// and what lies above them is as dim — so the top seen may be where the light
+// ends rather than the cylinder's.
 struct BlobSurroundings {
   bool top_in_dark = false;
 };
