@@ -16,6 +16,7 @@ void BlobSplitter::reserve(int width_px, int height_px) {
   col_top_.reserve(w);
   col_bottom_.reserve(w);
   cuts_.reserve(2 * w + 4);
+  firm_cuts_.reserve(w);
   edge_votes_.reserve(w);
   notch_left_.reserve(w);
   notch_right_.reserve(w);
@@ -127,6 +128,37 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
         (!top_cut_here && std::abs(col_top_[k] - col_top_[k - 1]) > jump))
       cuts_.push_back(k);
   }
+  // Nearer on both ends: where the top rises and the bottom drops together
+  // between two flat stretches of columns, by more than a cylinder's own rim
+  // and foot arcs curve at that distance, a nearer cylinder begins — however
+  // small the steps (a pair at nearly one distance). Such cuts are firm: step
+  // 2 does not join them again.
+  firm_cuts_.clear();
+  for (std::size_t k = 3; k + 3 < w; ++k) {
+    const std::size_t l0 = k - 3, r0 = k + 1;
+    bool flat = true;
+    for (std::size_t i = 0; i < 3 && flat; ++i) {
+      const std::size_t l = l0 + i, r = r0 + i;
+      flat = filled(l) && filled(r) && col_top_[l] == col_top_[l0] && col_bottom_[l] == col_bottom_[l0] &&
+             col_top_[r] == col_top_[r0] && col_bottom_[r] == col_bottom_[r0] && top_clipped_[l] == 0 &&
+             top_clipped_[r] == 0;
+    }
+    if (!flat || col_top_[l0] <= 0 || col_top_[r0] <= 0 || col_bottom_[l0] + 1 >= camera.height_px ||
+        col_bottom_[r0] + 1 >= camera.height_px)
+      continue;
+    const int rise = col_top_[l0] - col_top_[r0], drop = col_bottom_[r0] - col_bottom_[l0];  // > 0: right nearer
+    if (rise == 0 || drop == 0 || (rise > 0) != (drop > 0)) continue;
+    const auto near = camera.distance_from_floor(std::max(col_bottom_[l0], col_bottom_[r0]) + 1);
+    if (!near) continue;
+    const double radius = camera.target_diameter_m / 2.0;
+    const auto foot_front = camera.row_of(*near, 0.0), foot_axis = camera.row_of(*near + radius, 0.0);
+    const auto rim_front = camera.row_of(*near, camera.target_height_m),
+               rim_axis = camera.row_of(*near + radius, camera.target_height_m);
+    if (!foot_front || !foot_axis || !rim_front || !rim_axis) continue;
+    if (std::abs(drop) > std::abs(*foot_front - *foot_axis) && std::abs(rise) > std::abs(*rim_axis - *rim_front) &&
+        (firm_cuts_.empty() || k - firm_cuts_.back() >= 3))
+      firm_cuts_.push_back(k);
+  }
   // Occlusion edges: where one cylinder stands in front of another of the
   // same colour, the brightness steps between neighbouring columns along most
   // of their common height (the tutorial's edge test, across columns only);
@@ -171,6 +203,7 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
         cuts_.push_back(k);
     }
   }
+  cuts_.insert(cuts_.end(), firm_cuts_.begin(), firm_cuts_.end());
   std::sort(cuts_.begin(), cuts_.end());
   cuts_.erase(std::unique(cuts_.begin(), cuts_.end()), cuts_.end());
   cuts_.push_back(w);
@@ -188,7 +221,7 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
       const std::size_t a = cuts_[s - 1], m = cuts_[s], e = cuts_[s + 1];
       const auto dl = part_distance(a, m), dr = part_distance(m, e), du = part_distance(a, e);
       bool join = false;
-      if (dl && dr && du && std::abs(std::log(*dl / *dr)) < options.same_distance_tol) {
+      if (!std::binary_search(firm_cuts_.begin(), firm_cuts_.end(), m) && dl && dr && du && std::abs(std::log(*dl / *dr)) < options.same_distance_tol) {
         const double expected = camera.box_width_at(*du, origin_ + static_cast<double>(a + e) / 2.0, 0.0);
         join = static_cast<double>(e - a) <= expected * (1.0 + options.width_tol) + 2.0;
       }

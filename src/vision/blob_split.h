@@ -12,10 +12,14 @@
 //     lower; a top bordering clipped pixels, a near cylinder's middle washed
 //     out by the headlight, is no silhouette and does not cut — or where the
 //     brightness steps along most of the rows (an occlusion edge, the
-//     tutorial's edge test across columns only);
+//     tutorial's edge test across columns only); and, firmly, where the top
+//     rises and the bottom drops together between two flat stretches by more
+//     than a cylinder's own rim and foot arcs curve at that distance, however
+//     few rows (a pair at nearly one distance);
 //  2. join neighbouring parts again when they stand at the same distance
-//     (TargetOptions::same_distance_tol) and together fit one cylinder there:
-//     a step in one cylinder's outline is not a boundary;
+//     (TargetOptions::same_distance_tol) and together fit one cylinder there,
+//     unless the cut between them is firm: a step in one cylinder's outline is
+//     not a boundary;
 //  3. cut a part wider than a cylinder (by split_width_tol, + 2 px) at the
 //     deepest notch between two foot arcs or, with none, peel the nearest
 //     cylinder off at its own width: nothing of its colour stands in front of
@@ -59,6 +63,7 @@ private:
   std::vector<double> row_inverse_; // and its reciprocal
   std::vector<int> col_top_, col_bottom_;
   std::vector<std::size_t> cuts_;
+  std::vector<std::size_t> firm_cuts_;         // two-sided steps (sorted): never joined again
   std::vector<int> edge_votes_;
   std::vector<std::uint8_t> top_clipped_;     // the pixel above the column's top is clipped
   std::vector<int> notch_left_, notch_right_;  // running maxima of the bottom profile

@@ -64,7 +64,8 @@ double CameraModel::width_rows_at(double near_m) const {
 
 double CameraModel::box_width_at(double near_m, double x, double height_rows) const {
   const double u = (x - cx()) / focal_px();
-  return width_rows_at(near_m) * (1.0 + u * u) + height_rows * std::abs(u) * std::sin(rad(tilt_deg));
+  const double level = u * std::cos(rad(tilt_deg));  // tan of the bearing
+  return width_rows_at(near_m) * std::sqrt(1.0 + level * level) + height_rows * std::abs(u) * std::sin(rad(tilt_deg));
 }
 
 double CameraModel::bearing(double x) const { return std::atan((cx() - x) / focal_px()); }

@@ -48,9 +48,11 @@ struct CameraModel {
   // seen at the distance of its axis).
   double width_rows_at(double near_m) const;
   // Bounding-box width of that target centred on column `x` and `height_rows`
-  // tall: off-axis columns stretch by 1 + u²/f² (u = x − cx), and with the
-  // camera tilted, verticals lean by about u/f · sin(tilt), widening the box
-  // by height · |u|/f · sin(tilt).
+  // tall. Off the axis (u = (x − cx)/f) the cylinder at one forward distance
+  // is farther away, but seen where the image stretches: its silhouette grows
+  // by √(1 + tan² bearing), tan bearing = u · cos(tilt). With the camera
+  // tilted, verticals lean by about u · sin(tilt), widening the box by
+  // height · |u| · sin(tilt).
   double box_width_at(double near_m, double x, double height_rows) const;
   double height_rows_at(double near_m) const;
   // Bearing of image column x [rad], + = left of the optical axis.

@@ -118,7 +118,9 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
     const double expected_w = camera.box_width_at(near, blob.x + blob.w / 2.0, blob.h);
     if (blob.w > expected_w * (1.0 + options.width_tol) + 2.0) return reject("wider than a target at its distance");
     if (!cut_side && blob.w < expected_w * options.min_width_frac) return reject("a sliver: too narrow for its distance");
-    if (!cut_top && !cut_bottom) {
+    // Cut by the top, the height seen is only a lower bound, but that bound
+    // must still fit a cylinder standing at the floor distance.
+    if (!cut_bottom) {
       const double expected_h = camera.height_rows_at(near);
       if (blob.h > expected_h * (1.0 + options.distance_tol) + 2.0) return reject("taller than a target at its distance");
     }

@@ -14,7 +14,8 @@
 //    must agree within `distance_tol`, and its width must not exceed the
 //    expected width by more than `width_tol` (narrower is allowed: a target may
 //    be partly hidden). Edges cut by the image border are not used as
-//    evidence. Flat wall patches (wrong height for their floor row), the red
+//    evidence, but a blob cut by the top is still no taller than a cylinder
+//    at its floor distance. Flat wall patches (wrong height for their floor row), the red
 //    light (small, high) and slivers fail. Blobs cut by the side, narrower
 //    than narrow_px, or narrower than strip_width_frac of a cylinder at their
 //    distance skip the angle test (their corners mean little) and need only
@@ -56,7 +57,7 @@ struct TargetOptions {
   double part_min_width_frac = 0.15;  // …a split part (Perception) this fraction
   int narrow_px = 20;           // narrower blobs (and side-cut ones) skip the angle test…
   double strip_width_frac = 0.5;  // …and so do strips narrower than this fraction of a cylinder there…
-  double narrow_solidity = 0.65;  // …and need only this solidity;
+  double narrow_solidity = 0.55;  // …and need only this solidity;
   double part_narrow_solidity = 0.75;  // a narrow split part (Perception) this much: its cut sides are
                                        // the splitter's, not silhouettes, and a strip cut from a wide flat
                                        // patch has nothing else to show it is not a cylinder

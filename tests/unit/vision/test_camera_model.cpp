@@ -60,3 +60,29 @@ TEST(CameraModel, UprightColumnsFollowLeaningVerticals) {
   level.tilt_deg = 0.0;
   EXPECT_DOUBLE_EQ(level.upright_x(100.0, 10.0, 400.0), 100.0);
 }
+
+TEST(CameraModel, BoxWidthMatchesTheSilhouetteOffAxis) {
+  // The silhouette of an upright cylinder is bounded by the two sight lines
+  // tangent to it; at mid-height their pinhole columns are the width the
+  // model must predict, from the centre to the image's edge. (Off the axis a
+  // cylinder at one forward distance is farther away but seen on a stretched
+  // part of the image: the net growth is √(1 + tan² bearing), not 1 + u².)
+  CameraModel cam;
+  const double f = cam.focal_px(), th = 15.0 * 3.14159265358979323846 / 180.0;
+  const double r = cam.target_diameter_m / 2.0, z = cam.target_height_m / 2.0;
+  auto column = [&](double ahead, double left) {
+    const double zc = ahead * std::cos(th) - (z - cam.height_m) * std::sin(th);
+    return cam.cx() - f * left / zc;
+  };
+  for (double near : {0.5, 1.0, 2.8})
+    for (double bearing_deg : {0.0, 10.0, 20.0, 28.0}) {
+      const double axis = near + r, left = axis * std::tan(bearing_deg * 3.14159265358979323846 / 180.0);
+      const double range = std::hypot(axis, left), centre = std::atan2(left, axis), half = std::asin(r / range);
+      const double tangent = std::sqrt(range * range - r * r);
+      const double x0 = column(tangent * std::cos(centre + half), tangent * std::sin(centre + half));
+      const double x1 = column(tangent * std::cos(centre - half), tangent * std::sin(centre - half));
+      const double width = x1 - x0;
+      EXPECT_NEAR(cam.box_width_at(near, (x0 + x1) / 2.0, 0.0), width, 0.01 * width)
+          << "near " << near << " m, bearing " << bearing_deg << " deg";
+    }
+}

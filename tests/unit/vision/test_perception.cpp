@@ -100,8 +100,12 @@ TEST(Perception, RejectsFlatPatchesLightsAndSlivers) {
   // A small red light and a tall thin sliver.
   cv::circle(img, {400, 150}, 5, cv::Scalar(70, 60, 255), -1);
   cv::rectangle(img, cv::Rect(500, 200, 3, 120), cv::Scalar(30, 140, 35), -1);
+  // A tall patch running off the top of the frame whose foot lies near the
+  // horizon: a cylinder standing that far away would be a few rows tall.
+  const int horizon_foot = static_cast<int>(*cam.row_of(15.0, 0.0));
+  cv::rectangle(img, cv::Rect(590, 0, 15, horizon_foot), cv::Scalar(30, 140, 35), -1);
   EXPECT_EQ(perception.process(img).size(), 0u);
-  EXPECT_GE(plain.process(img).size(), 2u);  // the patch and the sliver as plain colour blobs
+  EXPECT_GE(plain.process(img).size(), 3u);  // the patches and the sliver as plain colour blobs
 }
 
 TEST(Perception, ACylinderWithACornerCutOffIsATargetAWallPatchIsNot) {
@@ -503,5 +507,35 @@ TEST(Perception, AStepInOneCylindersOutlineDoesNotSplitIt) {
     const auto targets = perception.process(img);
     ASSERT_EQ(targets.size(), 1u) << "near " << near;
     EXPECT_NEAR(targets[0].w, r.width, 2);
+  }
+}
+
+TEST(Perception, APairAtNearlyOneDistanceIsCutWhereBothEndsStep) {
+  // Two criminals a few centimetres apart in depth, the nearer one's right
+  // half hidden behind a hostage: their union is no wider than one cylinder,
+  // and the feet and tops differ by a row or two. Where the top rises and the
+  // foot drops together between flat stretches, a nearer cylinder begins.
+  CameraModel cam;
+  Perception perception(default_colours(), cam);
+  Rng rng(31);
+  const cv::Scalar red(20, 22, 160), green(30, 150, 25);
+  for (const auto& [far, near] : {std::pair{3.2, 3.0}, std::pair{2.6, 2.45}}) {
+    cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+    const double w_near = cam.width_rows_at(near);
+    const int shown_far = 8;
+    draw_cylinder(img, cam, far, 300, red);
+    const int near_centre = 300 - static_cast<int>(std::lround(cam.width_rows_at(far) / 2)) + shown_far +
+                            static_cast<int>(std::lround(w_near / 2));
+    draw_cylinder(img, cam, near, near_centre, red);
+    draw_cylinder(img, cam, 1.5, near_centre + static_cast<int>(std::lround(cam.width_rows_at(1.5) / 2)), green);
+    add_noise(img, rng, 3.0);
+    const auto targets = perception.process(img);
+    std::vector<Target> criminals;
+    for (const auto& t : targets)
+      if (t.kind == ColourClass::Criminal) criminals.push_back(t);
+    ASSERT_EQ(criminals.size(), 2u) << far << " and " << near << " m";
+    EXPECT_NEAR(criminals[0].w, shown_far, 2);
+    EXPECT_NEAR(criminals[0].distance_m, far + 0.05, 0.05 * far);
+    EXPECT_NEAR(criminals[1].distance_m, near + 0.05, 0.05 * near);
   }
 }
