@@ -30,6 +30,16 @@ double BlobSplitter::upright(double x, int row) const {
   return cx_ + (x - cx_) * row_scale_[static_cast<std::size_t>(row - blob_y_)];
 }
 
+BlobSplitter::Extent BlobSplitter::extent(std::size_t from, std::size_t to) const {
+  Extent x{blob_y_ + blob_h_, blob_y_ - 1};
+  for (std::size_t k = from; k < to && k < col_top_.size(); ++k)
+    if (col_bottom_[k] >= col_top_[k]) {
+      x.bottom = std::max(x.bottom, col_bottom_[k]);
+      x.top = std::min(x.top, col_top_[k]);
+    }
+  return x;
+}
+
 int BlobSplitter::column(std::size_t at, int row) const {
   if (at == 0) return blob_x0_;
   if (at >= cuts_.back()) return blob_x1_;
@@ -46,6 +56,7 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
   blob_x0_ = b.x;
   blob_x1_ = b.x + b.w;
   blob_y_ = b.y;
+  blob_h_ = b.h;
   cx_ = camera.cx();
   const double ref_row = b.y + b.h - 0.5;
   const double vanishing = camera.vanishing_row();
@@ -90,19 +101,6 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
     }
   }
   auto filled = [&](std::size_t k) { return col_bottom_[k] >= col_top_[k]; };
-  // Lowest bottom row and highest top row over columns [a, e).
-  struct Extremes {
-    int bottom, top;
-  };
-  auto extremes = [&](std::size_t a, std::size_t e) {
-    Extremes x{b.y - 1, b.y + b.h};
-    for (std::size_t k = a; k < e; ++k)
-      if (filled(k)) {
-        x.bottom = std::max(x.bottom, col_bottom_[k]);
-        x.top = std::min(x.top, col_top_[k]);
-      }
-    return x;
-  };
   // 1. Cuts where the bottom or the (uncut) top jumps between neighbours.
   const int jump = std::max(2, static_cast<int>(0.02 * b.h));
   cuts_.clear();
@@ -212,7 +210,7 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
   // wider than a cylinder there) are joined again.
   {
     auto part_distance = [&](std::size_t a, std::size_t e) -> std::optional<double> {
-      const Extremes x = extremes(a, e);
+      const Extent x = extent(a, e);
       if (x.bottom + 1 < camera.height_px) return camera.distance_from_floor(x.bottom + 1);
       if (x.top > 0) return camera.distance_from_top(x.top);
       return std::nullopt;
@@ -236,7 +234,7 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
     bool added = false;
     for (std::size_t s = 0; s + 1 < cuts_.size() && !added; ++s) {
       const std::size_t a = cuts_[s], e = cuts_[s + 1];
-      const Extremes x = extremes(a, e);
+      const Extent x = extent(a, e);
       const auto d = camera.distance_from_floor(x.bottom + 1);
       if (!d) continue;
       const double expected = camera.box_width_at(*d, origin_ + static_cast<double>(a + e) / 2.0, 0.0);

@@ -53,12 +53,18 @@ public:
   // First pixel column of row `row` (within the last cut blob) at or right of
   // cut `at`: the blob's first column for 0, one past its last for the last cut.
   int column(std::size_t at, int row) const;
+  // Highest top row and lowest bottom row of the last cut blob over upright
+  // columns [from, to) (cut positions).
+  struct Extent {
+    int top, bottom;
+  };
+  Extent extent(std::size_t from, std::size_t to) const;
 
 private:
   double upright(double x, int row) const;
 
   double cx_ = 0.0, origin_ = 0.0;  // principal column; upright column of bin 0
-  int blob_x0_ = 0, blob_x1_ = 0, blob_y_ = 0;
+  int blob_x0_ = 0, blob_x1_ = 0, blob_y_ = 0, blob_h_ = 0;
   std::vector<double> row_scale_;   // lean_scale() of each blob row to its bottom row
   std::vector<double> row_inverse_; // and its reciprocal
   std::vector<int> col_top_, col_bottom_;

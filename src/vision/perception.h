@@ -19,9 +19,10 @@
 // Every target-coloured blob is first cut where it may be several cylinders
 // (blob_split.h); each part is tried as a target (its Target::blob is the
 // parent blob; its box and runs_of() cover only the part), and the whole blob
-// counts only when no part does. A blob running off both the top and the
-// bottom of the image (a cylinder right in front) has no feet or tops to cut
-// at and is judged whole.
+// counts only when no part does. A part whose neighbouring part reaches both
+// lower and higher stands behind it (BlobSurroundings::behind_neighbour). A
+// blob running off both the top and the bottom of the image (a cylinder right
+// in front) has no feet or tops to cut at and is judged whole.
 // Floor test: just below a cylinder's foot lies the dark floor, below a
 // painted wall patch the lighter wall. Straight below the target's own foot
 // (the lowest pixel of each middle column that reaches its bottom band, not
@@ -114,7 +115,9 @@ private:
   bool top_in_dark(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs) const;
   // Judges one blob (or part) as a target; appends it when accepted.
   // `runs_first`: where a part's runs start in target_runs_ (-1: the whole blob).
-  bool judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, int runs_first);
+  // `behind_neighbour`: BlobSurroundings::behind_neighbour of a part.
+  bool judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, int runs_first,
+             bool behind_neighbour = false);
 
   ColourLut lut_;
   CameraModel camera_;

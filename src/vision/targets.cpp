@@ -85,6 +85,7 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
   if (!shape.rectangle && !cut_corner && !(loose && shape.corners >= 3 && shape.solidity >= options.narrow_solidity))
     return reject(shape.corners != 4 ? "outline is not four-sided" : "not a rectangle (angles or solidity)");
   double agreement = out.distance_source == DistanceSource::Bound ? 0.5 : 1.0;
+  bool heights_agree = false;
   // The height seen is only a lower bound: the floor contact gives the distance.
   auto take_floor_distance = [&] {
     near = *d_floor;
@@ -102,6 +103,7 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
     const double tol = std::log(1.0 + options.distance_tol);
     if (err <= tol) {
       agreement = 1.0 - 0.5 * err / tol;
+      heights_agree = true;
     } else if (around.top_in_dark && *d_height > *d_floor &&
                blob.h >= options.cut_min_height_frac * camera.height_rows_at(*d_floor)) {
       // Shorter than a cylinder at its floor distance, with its top lost in
@@ -117,7 +119,11 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
   if (out.distance_source != DistanceSource::None) {
     const double expected_w = camera.box_width_at(near, blob.x + blob.w / 2.0, blob.h);
     if (blob.w > expected_w * (1.0 + options.width_tol) + 2.0) return reject("wider than a target at its distance");
-    if (!cut_side && blob.w < expected_w * options.min_width_frac) return reject("a sliver: too narrow for its distance");
+    // A strip of a cylinder standing behind a nearer one, seen whole from foot
+    // to top at the distance both give, may be narrower than any other part.
+    const double min_width_frac =
+        around.behind_neighbour && heights_agree ? options.hidden_min_width_frac : options.min_width_frac;
+    if (!cut_side && blob.w < expected_w * min_width_frac) return reject("a sliver: too narrow for its distance");
     // Cut by the top, the height seen is only a lower bound, but that bound
     // must still fit a cylinder standing at the floor distance.
     if (!cut_bottom) {

@@ -54,7 +54,9 @@ struct TargetOptions {
   double distance_tol = 0.30; // allowed |ln(d_height / d_floor)| is ln(1 + this)
   double width_tol = 0.25;    // width may exceed the expected one by this fraction (+2 px)
   double min_width_frac = 0.06; // and must reach this fraction of it (rejects slivers)…
-  double part_min_width_frac = 0.15;  // …a split part (Perception) this fraction
+  double part_min_width_frac = 0.15;  // …a split part (Perception) this fraction…
+  double hidden_min_width_frac = 0.04;  // …and one behind its neighbour (BlobSurroundings) this
+  int behind_rows = 2;                  // a neighbour reaching this much lower and higher hides a part
   int narrow_px = 20;           // narrower blobs (and side-cut ones) skip the angle test…
   double strip_width_frac = 0.5;  // …and so do strips narrower than this fraction of a cylinder there…
   double narrow_solidity = 0.55;  // …and need only this solidity;
@@ -99,6 +101,11 @@ struct Target {
 // ends rather than the cylinder's.
 struct BlobSurroundings {
   bool top_in_dark = false;
+  // A split part whose neighbouring part reaches both lower and higher (by
+  // TargetOptions::behind_rows): a cylinder behind a nearer one, of which
+  // only a strip shows. With its height and floor distances agreeing it needs
+  // only hidden_min_width_frac of a cylinder's width.
+  bool behind_neighbour = false;
 };
 
 // Decides whether one blob is a target; fills `out` and returns true if so.

@@ -408,31 +408,40 @@ TEST(Perception, AStripOfANearCylinderEndingOnItsFootsArcIsATarget) {
 }
 
 TEST(Perception, AThinStripOfAHiddenCylinderIsATargetAThinPartIsNot) {
-  // Straight ahead, a hostage hidden behind a nearer criminal but for a strip
-  // a tenth of its width is its own blob and a target. The same strip in the
-  // criminal's colour is cut from the criminal's blob as a part, and a part
-  // that thin may be a strip cut from anything: no target.
+  // Straight ahead, a cylinder hidden behind a nearer criminal but for a
+  // strip a tenth of its width. In the hostage's colour it is a blob of its
+  // own; in the criminal's it is cut from the criminal's blob as a part whose
+  // neighbour reaches both lower and higher — it stands behind, and with its
+  // foot and top agreeing on its distance it is a target too. A part as thin
+  // that its neighbour does not hide (here: at the same distance, what the
+  // splitter peels off a blob a tenth wider than a cylinder) may be a strip
+  // cut from anything: no target.
   CameraModel cam;
   Rng rng(12);
   Perception perception(default_colours(), cam);
   const double near = 0.9, far = 1.2;
+  const double w_far = cam.width_rows_at(far);
+  const int near_x = static_cast<int>(std::lround(320 - w_far / 2 + 0.1 * w_far + cam.width_rows_at(near) / 2));
   for (const bool other_colour : {true, false}) {
     cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
-    const double w_far = cam.width_rows_at(far);
     draw_cylinder(img, cam, far, 320, other_colour ? cv::Scalar(30, 140, 35) : cv::Scalar(20, 22, 160));
-    const int near_x = static_cast<int>(std::lround(320 - w_far / 2 + 0.1 * w_far + cam.width_rows_at(near) / 2));
     draw_cylinder(img, cam, near, near_x, cv::Scalar(20, 22, 160));
     add_noise(img, rng, 3.0);
     const auto targets = perception.process(img);
-    if (!other_colour) {
-      EXPECT_EQ(targets.size(), 1u) << "a thin part of the same colour";
-      continue;
-    }
-    ASSERT_EQ(targets.size(), 2u);
-    EXPECT_EQ(targets[0].kind, ColourClass::Hostage);
+    ASSERT_EQ(targets.size(), 2u) << (other_colour ? "a strip of another colour" : "a strip of the same colour");
+    EXPECT_EQ(targets[0].kind, other_colour ? ColourClass::Hostage : ColourClass::Criminal);
     EXPECT_LT(targets[0].w, 0.15 * w_far);
     EXPECT_NEAR(targets[0].distance_m, far + 0.05, 0.05 * far);
+    EXPECT_NEAR(targets[1].distance_m, near + 0.05, 0.05 * near);
   }
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
+  const cv::Rect body = draw_cylinder(img, cam, near, near_x, cv::Scalar(20, 22, 160));
+  draw_cylinder(img, cam, near, near_x - static_cast<int>(std::lround(0.1 * cam.width_rows_at(near))),
+                cv::Scalar(20, 22, 160));
+  add_noise(img, rng, 3.0);
+  const auto targets = perception.process(img);
+  ASSERT_EQ(targets.size(), 1u) << "a thin part its neighbour does not hide";
+  EXPECT_GT(targets[0].w, 0.8 * body.width);
 }
 
 TEST(Perception, FloorTestIgnoresTheLineButNotALighterWall) {
