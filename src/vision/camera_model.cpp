@@ -7,49 +7,78 @@ namespace robocop::vision {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+// [rad] how near ±90° off the axis (or 0° of depression) counts as reached;
+// compared with the sine or cosine of the angle, which equal it to 1e-19 there.
+constexpr double kEdge = 1e-6;
 double rad(double deg) { return deg * kPi / 180.0; }
+
+// The angles below are sums of atan(a) and the tilt: with T = tan(tilt),
+// tan(atan a ± tilt) = (a ± T) / (1 ∓ a·T), and the sum's sine and cosine are
+// (a ± T) and (1 ∓ a·T) over √((1 + a²)(1 + T²)) — no trigonometric call
+// per evaluation (they were 5 % of a frame's perception, most of it in the
+// bisection of distance_from_height).
+double norm(double a, double T) { return std::sqrt((1.0 + a * a) * (1.0 + T * T)); }
+
+// Row below the principal point (in focal lengths) of a ray `a` = drop/run
+// below the horizontal, for a camera pitched down by atan(T); nullopt where
+// the ray is ±90° off the optical axis.
+std::optional<double> ray_row(double a, double T) {
+  if ((1.0 + a * T) / norm(a, T) <= kEdge) return std::nullopt;
+  return (a - T) / (1.0 + a * T);
+}
+
+// The rows an upright target whose near surface is `near` ahead spans
+// (bottom row − top row), with f and T = tan(tilt) worked out once.
+struct HeightRows {
+  double f, T, h, H;
+  double operator()(double near) const {
+    const auto bottom = ray_row(h / near, T), top = ray_row((h - H) / near, T);
+    return bottom && top ? f * (*bottom - *top) : 0.0;
+  }
+};
 }  // namespace
 
 double CameraModel::focal_px() const { return (width_px / 2.0) / std::tan(rad(hfov_deg) / 2.0); }
 
 std::optional<double> CameraModel::row_of(double dist_m, double z_m) const {
   if (!(dist_m > 0.0)) return std::nullopt;
-  const double below_axis = std::atan((height_m - z_m) / dist_m) - rad(tilt_deg);
-  if (std::abs(below_axis) >= kPi / 2 - 1e-6) return std::nullopt;
-  return cy() + focal_px() * std::tan(below_axis);
+  const auto r = ray_row((height_m - z_m) / dist_m, std::tan(rad(tilt_deg)));
+  if (!r) return std::nullopt;
+  return cy() + focal_px() * *r;
 }
 
 std::optional<double> CameraModel::distance_from_floor(double y) const {
-  const double depression = std::atan((y - cy()) / focal_px()) + rad(tilt_deg);
-  if (depression <= 1e-6) return std::nullopt;
-  return height_m / std::tan(depression);
+  // Depression below the horizontal: atan(v) + tilt, v = (y − cy)/f.
+  const double v = (y - cy()) / focal_px(), T = std::tan(rad(tilt_deg));
+  if ((v + T) / norm(v, T) <= kEdge) return std::nullopt;
+  return height_m * (1.0 - v * T) / (v + T);
 }
 
 std::optional<double> CameraModel::distance_from_top(double y) const {
   // row_of(near, H) = cy + f·tan(−atan((H − h_c)/near) − tilt)
   //   ⇒  near = (H − h_c) / tan(−tilt − atan((y − cy)/f))
   const double rise = target_height_m - height_m;
-  const double elevation = -rad(tilt_deg) - std::atan((y - cy()) / focal_px());
-  if (rise <= 0.0 || elevation <= 1e-6) return std::nullopt;
-  return rise / std::tan(elevation);
+  const double v = (y - cy()) / focal_px(), T = std::tan(rad(tilt_deg));
+  // Elevation −tilt − atan(v): sine −(v + T)/norm, tangent −(v + T)/(1 − v·T).
+  if (rise <= 0.0 || -(v + T) / norm(v, T) <= kEdge) return std::nullopt;
+  return rise * (1.0 - v * T) / -(v + T);
 }
 
 double CameraModel::height_rows_at(double near_m) const {
-  const auto top = row_of(near_m, target_height_m);
-  const auto bottom = row_of(near_m, 0.0);
-  if (!top || !bottom) return 0.0;
-  return *bottom - *top;
+  if (!(near_m > 0.0)) return 0.0;
+  return HeightRows{focal_px(), std::tan(rad(tilt_deg)), height_m, target_height_m}(near_m);
 }
 
 std::optional<double> CameraModel::distance_from_height(double height_rows) const {
   if (!(height_rows > 0.0)) return std::nullopt;
-  // height_rows_at() decreases with distance: bisect on a log scale.
+  const HeightRows rows{focal_px(), std::tan(rad(tilt_deg)), height_m, target_height_m};
+  // The height decreases with distance: bisect on a log scale.
   double lo = 0.05, hi = 100.0;
-  if (height_rows_at(hi) > height_rows) return std::nullopt;
-  if (height_rows_at(lo) < height_rows) return lo;
+  if (rows(hi) > height_rows) return std::nullopt;
+  if (rows(lo) < height_rows) return lo;
   for (int i = 0; i < 32; ++i) {  // log-scale: ratio error 2000^(2^-32)
     const double mid = std::sqrt(lo * hi);
-    (height_rows_at(mid) > height_rows ? lo : hi) = mid;
+    (rows(mid) > height_rows ? lo : hi) = mid;
   }
   return std::sqrt(lo * hi);
 }
