@@ -33,11 +33,59 @@ double BlobSplitter::upright(double x, int row) const {
 BlobSplitter::Extent BlobSplitter::extent(std::size_t from, std::size_t to) const {
   Extent x{blob_y_ + blob_h_, blob_y_ - 1};
   for (std::size_t k = from; k < to && k < col_top_.size(); ++k)
-    if (col_bottom_[k] >= col_top_[k]) {
+    if (filled(k)) {
       x.bottom = std::max(x.bottom, col_bottom_[k]);
       x.top = std::min(x.top, col_top_[k]);
     }
   return x;
+}
+
+void BlobSplitter::find_firm_cuts(const CameraModel& camera) {
+  // Nearer on both ends: where the top rises and the bottom drops together
+  // between two flat stretches of columns, by more than a cylinder's own rim
+  // and foot arcs curve at that distance, a nearer cylinder begins — however
+  // small the steps (a pair at nearly one distance). Such cuts are firm: step
+  // 2 does not join them again.
+  firm_cuts_.clear();
+  const std::size_t w = col_top_.size();
+  for (std::size_t k = 3; k + 3 < w; ++k) {
+    const std::size_t l0 = k - 3, r0 = k + 1;
+    bool flat = true;
+    for (std::size_t i = 0; i < 3 && flat; ++i) {
+      const std::size_t l = l0 + i, r = r0 + i;
+      flat = filled(l) && filled(r) && col_top_[l] == col_top_[l0] && col_bottom_[l] == col_bottom_[l0] &&
+             col_top_[r] == col_top_[r0] && col_bottom_[r] == col_bottom_[r0] && top_clipped_[l] == 0 &&
+             top_clipped_[r] == 0;
+    }
+    if (!flat || col_top_[l0] <= 0 || col_top_[r0] <= 0 || col_bottom_[l0] + 1 >= camera.height_px ||
+        col_bottom_[r0] + 1 >= camera.height_px)
+      continue;
+    const int rise = col_top_[l0] - col_top_[r0], drop = col_bottom_[r0] - col_bottom_[l0];  // > 0: right nearer
+    if (rise == 0 || drop == 0 || (rise > 0) != (drop > 0)) continue;
+    const auto near = camera.distance_from_floor(std::max(col_bottom_[l0], col_bottom_[r0]) + 1);
+    if (!near) continue;
+    const double radius = camera.target_diameter_m / 2.0;
+    const auto foot_front = camera.row_of(*near, 0.0), foot_axis = camera.row_of(*near + radius, 0.0);
+    const auto rim_front = camera.row_of(*near, camera.target_height_m),
+               rim_axis = camera.row_of(*near + radius, camera.target_height_m);
+    if (!foot_front || !foot_axis || !rim_front || !rim_axis) continue;
+    if (std::abs(drop) > std::abs(*foot_front - *foot_axis) && std::abs(rise) > std::abs(*rim_axis - *rim_front) &&
+        (firm_cuts_.empty() || k - firm_cuts_.back() >= 3))
+      firm_cuts_.push_back(k);
+  }
+}
+
+bool BlobSplitter::behind_neighbour(std::size_t part, int margin) const {
+  const Extent own = extent(cuts_[part], cuts_[part + 1]);
+  auto hides = [&](std::size_t from, std::size_t to) {
+    const Extent n = extent(from, to);
+    return n.bottom >= own.bottom + margin && n.top <= own.top - margin;
+  };
+  std::size_t left = part, right = part + 1;
+  while (left > 0 && cuts_[part] - cuts_[left] < 2) --left;
+  while (right + 1 < cuts_.size() && cuts_[right] - cuts_[part + 1] < 2) ++right;
+  return (left < part && hides(cuts_[left], cuts_[part])) ||
+         (right > part + 1 && hides(cuts_[part + 1], cuts_[right]));
 }
 
 int BlobSplitter::column(std::size_t at, int row) const {
@@ -100,7 +148,6 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
       bottom[k] = u > y ? u : y;
     }
   }
-  auto filled = [&](std::size_t k) { return col_bottom_[k] >= col_top_[k]; };
   // 1. Cuts where the bottom or the (uncut) top jumps between neighbours.
   const int jump = std::max(2, static_cast<int>(0.02 * b.h));
   cuts_.clear();
@@ -126,37 +173,7 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
         (!top_cut_here && std::abs(col_top_[k] - col_top_[k - 1]) > jump))
       cuts_.push_back(k);
   }
-  // Nearer on both ends: where the top rises and the bottom drops together
-  // between two flat stretches of columns, by more than a cylinder's own rim
-  // and foot arcs curve at that distance, a nearer cylinder begins — however
-  // small the steps (a pair at nearly one distance). Such cuts are firm: step
-  // 2 does not join them again.
-  firm_cuts_.clear();
-  for (std::size_t k = 3; k + 3 < w; ++k) {
-    const std::size_t l0 = k - 3, r0 = k + 1;
-    bool flat = true;
-    for (std::size_t i = 0; i < 3 && flat; ++i) {
-      const std::size_t l = l0 + i, r = r0 + i;
-      flat = filled(l) && filled(r) && col_top_[l] == col_top_[l0] && col_bottom_[l] == col_bottom_[l0] &&
-             col_top_[r] == col_top_[r0] && col_bottom_[r] == col_bottom_[r0] && top_clipped_[l] == 0 &&
-             top_clipped_[r] == 0;
-    }
-    if (!flat || col_top_[l0] <= 0 || col_top_[r0] <= 0 || col_bottom_[l0] + 1 >= camera.height_px ||
-        col_bottom_[r0] + 1 >= camera.height_px)
-      continue;
-    const int rise = col_top_[l0] - col_top_[r0], drop = col_bottom_[r0] - col_bottom_[l0];  // > 0: right nearer
-    if (rise == 0 || drop == 0 || (rise > 0) != (drop > 0)) continue;
-    const auto near = camera.distance_from_floor(std::max(col_bottom_[l0], col_bottom_[r0]) + 1);
-    if (!near) continue;
-    const double radius = camera.target_diameter_m / 2.0;
-    const auto foot_front = camera.row_of(*near, 0.0), foot_axis = camera.row_of(*near + radius, 0.0);
-    const auto rim_front = camera.row_of(*near, camera.target_height_m),
-               rim_axis = camera.row_of(*near + radius, camera.target_height_m);
-    if (!foot_front || !foot_axis || !rim_front || !rim_axis) continue;
-    if (std::abs(drop) > std::abs(*foot_front - *foot_axis) && std::abs(rise) > std::abs(*rim_axis - *rim_front) &&
-        (firm_cuts_.empty() || k - firm_cuts_.back() >= 3))
-      firm_cuts_.push_back(k);
-  }
+  find_firm_cuts(camera);
   // Occlusion edges: where one cylinder stands in front of another of the
   // same colour, the brightness steps between neighbouring columns along most
   // of their common height (the tutorial's edge test, across columns only);
@@ -219,7 +236,8 @@ std::span<const std::size_t> BlobSplitter::cut(const cv::Mat& bgr, const Blob& b
       const std::size_t a = cuts_[s - 1], m = cuts_[s], e = cuts_[s + 1];
       const auto dl = part_distance(a, m), dr = part_distance(m, e), du = part_distance(a, e);
       bool join = false;
-      if (!std::binary_search(firm_cuts_.begin(), firm_cuts_.end(), m) && dl && dr && du && std::abs(std::log(*dl / *dr)) < options.same_distance_tol) {
+      const bool firm = std::binary_search(firm_cuts_.begin(), firm_cuts_.end(), m);
+      if (!firm && dl && dr && du && std::abs(std::log(*dl / *dr)) < options.same_distance_tol) {
         const double expected = camera.box_width_at(*du, origin_ + static_cast<double>(a + e) / 2.0, 0.0);
         join = static_cast<double>(e - a) <= expected * (1.0 + options.width_tol) + 2.0;
       }

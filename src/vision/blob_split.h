@@ -53,14 +53,21 @@ public:
   // First pixel column of row `row` (within the last cut blob) at or right of
   // cut `at`: the blob's first column for 0, one past its last for the last cut.
   int column(std::size_t at, int row) const;
-  // Highest top row and lowest bottom row of the last cut blob over upright
-  // columns [from, to) (cut positions).
+  // Whether part `part` (between cuts part and part + 1) of the last cut blob
+  // stands behind a neighbouring part: one that reaches at least `margin`
+  // rows both lower and higher. The neighbours are the nearest two columns or
+  // more on either side (a cut may leave a one-column part between).
+  bool behind_neighbour(std::size_t part, int margin) const;
+
+private:
+  bool filled(std::size_t k) const { return col_bottom_[k] >= col_top_[k]; }  // upright column k holds pixels
+  // Highest top row and lowest bottom row over upright columns [from, to).
   struct Extent {
     int top, bottom;
   };
   Extent extent(std::size_t from, std::size_t to) const;
-
-private:
+  // Step 1's firm cuts (two-sided steps) into firm_cuts_, sorted.
+  void find_firm_cuts(const CameraModel& camera);
   double upright(double x, int row) const;
 
   double cx_ = 0.0, origin_ = 0.0;  // principal column; upright column of bin 0

@@ -62,19 +62,7 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
     sub.h = y1 - y0 + 1;
     sub.cx = static_cast<double>(sx) / sub.area;
     sub.cy = static_cast<double>(sy) / sub.area;
-    // Hidden behind a neighbouring part: the neighbour reaches lower and higher.
-    const BlobSplitter::Extent own = splitter_.extent(cuts[s], cuts[s + 1]);
-    const int margin = options_.targets.behind_rows;
-    auto hides = [&](std::size_t from, std::size_t to) {
-      const BlobSplitter::Extent n = splitter_.extent(from, to);
-      return n.bottom >= own.bottom + margin && n.top <= own.top - margin;
-    };
-    // The neighbours: the next two columns or more on either side (a cut may
-    // leave a one-column part between).
-    std::size_t left = s, right = s + 1;
-    while (left > 0 && cuts[s] - cuts[left] < 2) --left;
-    while (right + 1 < cuts.size() && cuts[right] - cuts[s + 1] < 2) ++right;
-    const bool behind = (left < s && hides(cuts[left], cuts[s])) || (right > s + 1 && hides(cuts[s + 1], cuts[right]));
+    const bool behind = splitter_.behind_neighbour(s, options_.targets.behind_rows);
     if (judge(bgr, sub, {target_runs_.data() + first, target_runs_.size() - first}, blob_index, static_cast<int>(first),
               behind))
       any = true;

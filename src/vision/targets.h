@@ -15,8 +15,8 @@
 //    expected width by more than `width_tol` (narrower is allowed: a target may
 //    be partly hidden). Edges cut by the image border are not used as
 //    evidence, but a blob cut by the top is still no taller than a cylinder
-//    at its floor distance. Flat wall patches (wrong height for their floor row), the red
-//    light (small, high) and slivers fail. Blobs cut by the side, narrower
+//    at its floor distance. Flat wall patches (wrong height for their floor
+//    row), the red light (small, high) and slivers fail. Blobs cut by the side, narrower
 //    than narrow_px, or narrower than strip_width_frac of a cylinder at their
 //    distance skip the angle test (their corners mean little) and need only
 //    narrow_solidity.
