@@ -35,10 +35,8 @@ struct EvalArgs {
   std::string darkness = "0:1";
   std::optional<int> jobs;  // default: one per core
   std::string shard;
-  std::string controller;
-  std::string line = "sensors";
-  std::string model = "chroma";
-  bool tackle = false;
+  std::string controller = "mission";
+  control::MissionSettings mission;
   int rooms = 4;
   bool json = false;
   std::string out;
@@ -49,12 +47,6 @@ struct EvalArgs {
   CLI::Option* arenas_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
 };
-
-std::string default_controller() {
-  for (const auto& c : controller_catalogue())
-    if (c.name == "mission") return "mission";
-  return "oracle";
-}
 
 eval::Progress::Mode progress_mode(const std::string& m) {
   if (m == "off") return eval::Progress::Mode::Off;
@@ -119,7 +111,7 @@ int run_eval(const EvalArgs& a) {
   sweep.seed = a.seed;
   eval::parse_darkness(a.darkness, sweep.darkness_lo, sweep.darkness_hi);
   sweep.rooms = a.rooms;
-  sweep.controller = {a.controller.empty() ? default_controller() : a.controller, a.line, a.model, a.tackle};
+  sweep.controller = {a.controller, a.mission};
   eval::validate(sweep);
   const eval::Shard shard = a.shard.empty() ? eval::Shard{} : eval::parse_shard(a.shard);
   if (a.jobs && *a.jobs < 1) throw InputError("--jobs: expected at least 1 worker, got " + std::to_string(*a.jobs));
@@ -167,14 +159,9 @@ void add_eval_command(CLI::App& root, int& exit_code) {
                        ->capture_default_str();
   auto* jobs = cmd->add_option("--jobs,-j", a->jobs, "Worker threads (default: one per core)");
   auto* shard = cmd->add_option("--shard", a->shard, "I/K: run only the runs i with i % K == I (0 <= I < K)");
-  auto* controller = cmd->add_option("--controller", a->controller, controllers_help("Who drives the robot (default: mission if this build has it, else oracle)."));
-  auto* line = cmd->add_option("--line", a->line, "Line follower of the mission: camera, tutorial, sensors or door (experimental: no line, steers for the exit door by its colour)")
-                   ->check(CLI::IsMember({"camera", "tutorial", "sensors", "door"}))
-                   ->capture_default_str();
-  auto* model = cmd->add_option("--model", a->model, "Colour model of the mission: chroma or tutorial")
-                    ->check(CLI::IsMember({"chroma", "tutorial"}))
-                    ->capture_default_str();
-  auto* tackle = cmd->add_flag("--tackle", a->tackle, "Mission knocks criminals over instead of shooting");
+  auto* controller = cmd->add_option("--controller", a->controller, controllers_help("Who drives the robot."))
+                         ->capture_default_str();
+  const MissionOptions mission = add_mission_options(*cmd, a->mission);
   auto* rooms = cmd->add_option("--rooms", a->rooms, "Rooms per generated arena, 1..8")->capture_default_str();
   cmd->add_flag("--json", a->json, "Print one JSON object (sweep, shard, aggregate, by_darkness, runs)");
   cmd->add_option("--out", a->out, "Also write the JSON object to this file (atomically); a shard's file is "
@@ -192,7 +179,7 @@ void add_eval_command(CLI::App& root, int& exit_code) {
                                 "are of the same sweep, do not overlap, and none is missing)")
                     ->check(CLI::ExistingFile);
   cmd->add_flag("--allow-missing", a->allow_missing, "With --merge: accept missing runs (warns, lists them)");
-  for (CLI::Option* o : {a->arenas_opt, a->seed_opt, darkness, jobs, shard, controller, line, model, tackle, rooms})
+  for (CLI::Option* o : {a->arenas_opt, a->seed_opt, darkness, jobs, shard, controller, mission.line, mission.model, mission.tackle, rooms})
     merge->excludes(o);
   cmd->callback([a, &exit_code] { exit_code = run_eval(*a); });
 }

@@ -30,7 +30,7 @@ struct SimArgs {
   bool json = false;
   std::string controller = "mission";
   std::string firmware;
-  ControllerSettings settings;
+  control::MissionSettings settings;
 };
 
 int run_sim(const SimArgs& a) {
@@ -136,13 +136,7 @@ void add_sim_command(CLI::App& root, int& exit_code) {
   cmd->add_flag("--video", args->video, "With --record: also write every camera frame to frames.avi (MJPG)");
   cmd->add_flag("--json", args->json, "Print the result as one JSON object");
   cmd->add_option("--controller", args->controller, controllers_help("Who drives the robot."))->capture_default_str();
-  cmd->add_option("--line", args->settings.line,
-                  "Mission's line follower: camera (line fitted on the floor, PID), tutorial (the tutorial's "
-                  "4-group algorithm), sensors (the five LED-LDRs, PID), door (experimental, no line: steers for the exit door by its colour; docs/line_following.md)")
-      ->check(CLI::IsMember({"camera", "tutorial", "sensors", "door"}))->capture_default_str();
-  cmd->add_option("--model", args->settings.model, "Mission's colour model: chroma, or tutorial (BGR +- 10 box)")
-      ->check(CLI::IsMember({"chroma", "tutorial"}))->capture_default_str();
-  cmd->add_flag("--tackle", args->settings.tackle, "Mission knocks criminals over instead of shooting");
+  add_mission_options(*cmd, args->settings);
   cmd->add_flag("--trace", args->settings.trace,
                 "Mission prints its decisions to stderr: states, scans with the criminal tracks (odometry frame), "
                 "the track it engages, interlock refusals");

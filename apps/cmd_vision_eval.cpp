@@ -44,7 +44,7 @@ struct EvalArgs {
   std::string shape = "cylinder";
 };
 
-vision::CameraModel camera_model(const sim::Arena& arena, const sim::CameraParams& cam) {
+vision::CameraModel camera_model(const sim::Arena& arena, const robot::CameraParams& cam) {
   vision::CameraModel m;
   m.width_px = cam.width_px;
   m.height_px = cam.height_px;
@@ -139,7 +139,7 @@ void run(const EvalArgs& a) {
                                        static_cast<std::uint64_t>(f0);
       sim::Arena arena = sim::generate_arena(arena_seed, go);
       sim::World world(arena);
-      sim::CameraParams cam = arena.camera;
+      robot::CameraParams cam = arena.robot.camera;
       cam.width_px = a.width;
       cam.height_px = a.height;
       sim::CameraRenderer renderer(world, cam);

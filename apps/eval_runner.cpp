@@ -6,18 +6,6 @@
 
 namespace robocop::cli {
 
-namespace {
-
-ControllerSettings settings_of(const eval::ControllerChoice& c) {
-  ControllerSettings s;
-  s.line = c.line;
-  s.model = c.model;
-  s.tackle = c.tackle;
-  return s;
-}
-
-}  // namespace
-
 sim::RunResult run_eval_arena(const eval::RunSpec& spec) {
   sim::GeneratorOptions go;
   go.rooms = spec.rooms;
@@ -28,7 +16,7 @@ sim::RunResult run_eval_arena(const eval::RunSpec& spec) {
   options.seed = spec.noise_seed;
   options.render = info.needs_camera;
   sim::Simulation simulation(sim::generate_arena(spec.arena_seed, go), options);
-  auto controller = make_controller(spec.controller.name, simulation, settings_of(spec.controller));
+  auto controller = make_controller(spec.controller.name, simulation, spec.controller.mission);
   sim::DirectActuation actuation;
   return simulation.run(*controller, actuation);
 }
@@ -40,7 +28,7 @@ void check_eval_controller(const eval::ControllerChoice& choice) {
   sim::SimOptions options;
   options.render = info.needs_camera;
   sim::Simulation simulation(sim::generate_arena(1, go), options);
-  (void)make_controller(choice.name, simulation, settings_of(choice));
+  (void)make_controller(choice.name, simulation, choice.mission);
 }
 
 }  // namespace robocop::cli

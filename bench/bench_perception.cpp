@@ -42,7 +42,7 @@ const Frames& frames(int w, int h) {
     go.ambient = 0.1;
     sim::Arena arena = sim::generate_arena(seed++, go);
     sim::World world(arena);
-    sim::CameraParams cam = arena.camera;
+    robot::CameraParams cam = arena.robot.camera;
     cam.width_px = w;
     cam.height_px = h;
     sim::CameraRenderer renderer(world, cam);

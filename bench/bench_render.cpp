@@ -15,8 +15,8 @@ using namespace robocop::sim;
 
 void BM_Render(benchmark::State& state) {
   Arena arena = default_arena();
-  arena.camera.width_px = static_cast<int>(state.range(0));
-  arena.camera.height_px = static_cast<int>(state.range(1));
+  arena.robot.camera.width_px = static_cast<int>(state.range(0));
+  arena.robot.camera.height_px = static_cast<int>(state.range(1));
   const World world(arena);
   std::vector<TargetInstance> targets;
   for (const FlatTarget& t : world.targets()) targets.push_back({t.target.position_m, t.target.kind, false});
@@ -24,7 +24,7 @@ void BM_Render(benchmark::State& state) {
   // A criminal 0.8 m straight ahead, to check the picture.
   const Vec2 ahead = Vec2{pose.x_m, pose.y_m} + unit(pose.theta_rad) * 0.8;
   targets.push_back({ahead, TargetKind::Criminal, false});
-  CameraRenderer renderer(world, world.arena().camera);
+  CameraRenderer renderer(world, world.arena().robot.camera);
   robocop::Rng rng(7);
   cv::Mat frame, labels;
   renderer.render(pose, targets, rng, frame, &labels);

@@ -22,7 +22,7 @@ std::optional<double> foot_distance_m(const vision::CameraModel& cam, const visi
 
 // How far an obstacle's centre is from the robot's square footprint (centred
 // on the axle, `half` m each way) at `pose`; negative inside.
-double footprint_distance(const sim::Pose& pose, Vec2 obstacle, double half) {
+double footprint_distance(const robot::Pose& pose, Vec2 obstacle, double half) {
   const Vec2 rel = rotate(obstacle - Vec2{pose.x_m, pose.y_m}, -pose.theta_rad);
   const double dx = std::fabs(rel.x) - half, dy = std::fabs(rel.y) - half;
   if (dx <= 0 && dy <= 0) return std::max(dx, dy);
@@ -43,7 +43,7 @@ bool DoorFollower::corridor_clear(std::span<const vision::Blob> blobs) const {
   return true;
 }
 
-void DoorFollower::keep_believed_obstacles(const sim::Pose& pose, std::span<const Vec2> obstacles,
+void DoorFollower::keep_believed_obstacles(const robot::Pose& pose, std::span<const Vec2> obstacles,
                                            std::span<const vision::Blob> blobs) {
   // Where the camera sees the floor, it overrides the map: a remembered
   // hostage there is supported only by a hostage blob at its column and not
@@ -82,12 +82,12 @@ void DoorFollower::keep_believed_obstacles(const sim::Pose& pose, std::span<cons
   doubts_.swap(next_doubts_);
 }
 
-bool DoorFollower::safe(const sim::Pose& pose, const Steer& s, std::span<const Vec2> obstacles) const {
+bool DoorFollower::safe(const robot::Pose& pose, const Steer& s, std::span<const Vec2> obstacles) const {
   const double v = s.forward * p_.cruise_mps, w = s.turn * p_.turn_rate_radps;
   const double keep = p_.obstacle_radius_m + p_.contact_margin_m;
   for (const Vec2& o : obstacles) {
     const double now = footprint_distance(pose, o, p_.robot_half_m);
-    sim::Pose q = pose;
+    robot::Pose q = pose;
     for (int k = 1; k <= 6; ++k) {
       const double dt = p_.safety_horizon_s / 6;
       q.x_m += v * std::cos(q.theta_rad) * dt;
@@ -100,7 +100,7 @@ bool DoorFollower::safe(const sim::Pose& pose, const Steer& s, std::span<const V
   return true;
 }
 
-Steer DoorFollower::govern(const sim::Pose& pose, Steer s, std::span<const Vec2> obstacles, double time_s) {
+Steer DoorFollower::govern(const robot::Pose& pose, Steer s, std::span<const Vec2> obstacles, double time_s) {
   const Vec2 robot{pose.x_m, pose.y_m};
   Steer back{};
   back.line_seen = s.line_seen;
@@ -220,7 +220,7 @@ void DoorFollower::observe(const LineInput& in) {
   map_.add_sighting(*in.pose, seen.centre, seen.normal, seen.normal_valid);
 }
 
-Steer DoorFollower::drive_to(const sim::Pose& pose, Vec2 target, double speed_cap) const {
+Steer DoorFollower::drive_to(const robot::Pose& pose, Vec2 target, double speed_cap) const {
   const Vec2 rel = target - Vec2{pose.x_m, pose.y_m};
   const double bearing = wrap_angle(std::atan2(rel.y, rel.x) - pose.theta_rad);
   Steer s;
@@ -264,7 +264,7 @@ Vec2 DoorFollower::detour(Vec2 robot, Vec2 target, std::span<const Vec2> obstacl
   return *first + side_dir * (away * (p_.clearance_m + 0.06));
 }
 
-Steer DoorFollower::through(const sim::Pose& pose, double time_s) {
+Steer DoorFollower::through(const robot::Pose& pose, double time_s) {
   station_ok_ = false;
   const Vec2 robot{pose.x_m, pose.y_m};
   // A passage that takes far longer than it should is against a jamb or a
@@ -300,8 +300,8 @@ Steer DoorFollower::through(const sim::Pose& pose, double time_s) {
 }
 
 Steer DoorFollower::update(const LineInput& in) {
-  static const sim::Pose unknown{};
-  const sim::Pose& pose = in.pose ? *in.pose : unknown;
+  static const robot::Pose unknown{};
+  const robot::Pose& pose = in.pose ? *in.pose : unknown;
   const Steer s = govern(pose, plan(in, pose), believed_, in.time_s);
   // A station turns in place: not with a hostage within reach of the corners.
   for (const Vec2& o : believed_)
@@ -309,7 +309,7 @@ Steer DoorFollower::update(const LineInput& in) {
   return s;
 }
 
-Steer DoorFollower::plan(const LineInput& in, const sim::Pose& pose) {
+Steer DoorFollower::plan(const LineInput& in, const robot::Pose& pose) {
   const Vec2 robot{pose.x_m, pose.y_m};
   if (!started_) {
     started_ = true;

@@ -118,18 +118,18 @@ public:
 private:
   std::optional<double> strip_distance(const vision::Blob& b) const;
   Steer avoid(Steer s, std::span<const vision::Blob> blobs) const;
-  Steer drive_to(const sim::Pose& pose, Vec2 target, double speed_cap) const;
+  Steer drive_to(const robot::Pose& pose, Vec2 target, double speed_cap) const;
   Vec2 detour(Vec2 robot, Vec2 target, std::span<const Vec2> obstacles) const;
-  Steer through(const sim::Pose& pose, double time_s);
-  Steer plan(const LineInput& in, const sim::Pose& pose);
+  Steer through(const robot::Pose& pose, double time_s);
+  Steer plan(const LineInput& in, const robot::Pose& pose);
   // Whether driving `s` for safety_horizon_s keeps the footprint clear of
   // every obstacle it is closing in on; govern() falls back to turning in
   // place or stopping, and after unstick_after_s held up, to creeping on if
   // the newest frame shows the corridor clear, else to backing off.
-  bool safe(const sim::Pose& pose, const Steer& s, std::span<const Vec2> obstacles) const;
-  Steer govern(const sim::Pose& pose, Steer s, std::span<const Vec2> obstacles, double time_s);
+  bool safe(const robot::Pose& pose, const Steer& s, std::span<const Vec2> obstacles) const;
+  Steer govern(const robot::Pose& pose, Steer s, std::span<const Vec2> obstacles, double time_s);
   bool corridor_clear(std::span<const vision::Blob> blobs) const;
-  void keep_believed_obstacles(const sim::Pose& pose, std::span<const Vec2> obstacles,
+  void keep_believed_obstacles(const robot::Pose& pose, std::span<const Vec2> obstacles,
                                std::span<const vision::Blob> blobs);
 
   DoorFollowParams p_;

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "common/vec2.h"
-#include "sim/arena_geometry.h"
+#include "robot/pose.h"
 
 namespace robocop::control {
 
@@ -48,7 +48,7 @@ public:
 
   // One sighting from `pose`: centre and normal in the camera frame (x
   // forward, y left); `normal_valid` when close enough to trust it.
-  void add_sighting(const sim::Pose& pose, Vec2 centre_cam, Vec2 normal_cam, bool normal_valid);
+  void add_sighting(const robot::Pose& pose, Vec2 centre_cam, Vec2 normal_cam, bool normal_valid);
   void mark_passed(Vec2 centre) { passed_.push_back(centre); }
   bool is_passed(Vec2 centre) const;
 

@@ -23,7 +23,7 @@
 
 #include "common/line_sensors.h"
 #include "common/vec2.h"
-#include "sim/arena_geometry.h"
+#include "robot/pose.h"
 #include "vision/blobs.h"
 #include "vision/targets.h"
 
@@ -39,7 +39,7 @@ struct LineInput {
   // The robot's own odometry pose (nullptr: unknown) and, in that frame, the
   // tracked targets that were ever seen as a hostage (a hostage must never be
   // touched; criminals are not listed); only the door follower uses them.
-  const sim::Pose* pose = nullptr;
+  const robot::Pose* pose = nullptr;
   std::span<const Vec2> obstacles{};
 };
 

@@ -12,13 +12,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "control/controller.h"
+#include "robot/controller.h"
 #include "control/line_following.h"
 
 namespace robocop::control {
 
-inline Command steer_to_command(const Steer& s, double cruise_duty, double turn_duty) {
-  Command c;
+inline robot::Command steer_to_command(const Steer& s, double cruise_duty, double turn_duty) {
+  robot::Command c;
   if (!std::isfinite(s.forward) || !std::isfinite(s.turn) || !std::isfinite(cruise_duty) ||
       !std::isfinite(turn_duty))
     return c;

@@ -42,7 +42,7 @@ const char* MissionController::state_name(State s) {
 }
 
 MissionController::MissionController(const vision::ColourSet& colours, const vision::CameraModel& camera,
-                                     const sim::RobotParams& robot, std::unique_ptr<LineFollower> follower,
+                                     const robot::RobotDescription& robot, std::unique_ptr<LineFollower> follower,
                                      MissionParams params, InterlockParams interlock)
     : perception_(colours, camera),
       camera_(camera),
@@ -165,7 +165,7 @@ Command MissionController::turn_towards(double heading, double tolerance, bool& 
 
 const vision::Target* MissionController::find_aimed(int track) const {
   const Track& tr = tracker_.tracks()[static_cast<size_t>(track)];
-  const sim::Pose& pose = odometry_.pose();
+  const robot::Pose& pose = odometry_.pose();
   const Vec2 cam = Vec2{pose.x_m, pose.y_m} + unit(pose.theta_rad) * 0.08;
   const Vec2 rel = tr.position_m - cam;
   const double expected_bearing = wrap_angle(std::atan2(rel.y, rel.x) - pose.theta_rad);
@@ -187,7 +187,7 @@ int MissionController::choose_track() const {
   // Of the criminals in reach, the one needing the smallest turn from the
   // present heading: a station's engagements sweep round instead of swinging
   // back and forth.
-  const sim::Pose& pose = odometry_.pose();
+  const robot::Pose& pose = odometry_.pose();
   int best = -1;
   double best_turn = 1e9;
   const auto& tracks = tracker_.tracks();
@@ -212,7 +212,7 @@ int MissionController::choose_track() const {
 }
 
 void MissionController::prune_pending() {
-  const sim::Pose& pose = odometry_.pose();
+  const robot::Pose& pose = odometry_.pose();
   const auto& tracks = tracker_.tracks();
   pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
                                 [&](int i) {
@@ -342,7 +342,7 @@ Command MissionController::step(const Observation& obs) {
     }
     case State::TurnTo: {
       const Track& t = tracker_.tracks()[static_cast<size_t>(track_)];
-      const sim::Pose& pose = odometry_.pose();
+      const robot::Pose& pose = odometry_.pose();
       const double heading = std::atan2(t.position_m.y - pose.y_m, t.position_m.x - pose.x_m);
       bool done = false;
       cmd = turn_towards(heading, 2.5 * kDeg, done);

@@ -50,7 +50,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "control/controller.h"
+#include "robot/controller.h"
 #include "control/fire_interlock.h"
 #include "control/line_following.h"
 #include "control/odometry.h"
@@ -58,6 +58,10 @@
 #include "vision/perception.h"
 
 namespace robocop::control {
+
+using robot::Command;
+using robot::Controller;
+using robot::Observation;
 
 struct MissionParams {
   double cruise_duty = 0.85;          // line following, ~0.36 m/s with the default robot
@@ -90,7 +94,7 @@ struct MissionParams {
 class MissionController final : public Controller {
 public:
   MissionController(const vision::ColourSet& colours, const vision::CameraModel& camera,
-                    const sim::RobotParams& robot, std::unique_ptr<LineFollower> follower,
+                    const robot::RobotDescription& robot, std::unique_ptr<LineFollower> follower,
                     MissionParams params = {}, InterlockParams interlock = {});
 
   Command step(const Observation& obs) override;
@@ -126,7 +130,7 @@ private:
 
   vision::Perception perception_;
   vision::CameraModel camera_;
-  sim::RobotParams robot_;
+  robot::RobotDescription robot_;
   std::unique_ptr<LineFollower> follower_;
   MissionParams p_;
   InterlockParams interlock_;

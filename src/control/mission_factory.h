@@ -1,31 +1,46 @@
-// Building the mission controller for an arena's robot: its camera model, the
-// chosen line follower and colour model. Used by `robocop sim`, `robocop eval`
-// and the tests, so they all drive the same brain.
+// Building the mission controller for a robot: its camera model, the chosen
+// line follower and colour model. Used by `robocop sim`, `robocop eval`, the
+// real robot and the tests, so they all drive the same brain.
+//
+// The followers are one registry (line_followers()): the CLI validates
+// `--line` against it, prints its help from it, and eval builds from it.
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 
 #include "control/line_following.h"
 #include "control/mission.h"
-#include "sim/arena.h"
-#include "vision/camera_model.h"
+#include "robot/description.h"
 
 namespace robocop::control {
 
+// The mission's choices, with the one set of defaults every caller uses.
 struct MissionSettings {
-  std::string line = "sensors";  // sensors (LDRs, the default), camera (fitted line), tutorial (4-group), door (no line)
-  std::string model = "chroma";  // chroma, tutorial (BGR +- 10 box)
-  bool tackle = false;
+  std::string line = "sensors";  // a name from line_followers()
+  std::string model = "chroma";  // a name from vision::colour_models()
+  bool tackle = false;           // knock criminals over instead of shooting
   bool trace = false;            // one line per decision on stderr (MissionParams::trace)
+  bool operator==(const MissionSettings&) const = default;
 };
 
-// The robot's published camera geometry (not ground truth: the robot's spec).
-vision::CameraModel camera_model_of(const sim::Arena& arena);
+struct FollowerInfo {
+  const char* name;
+  const char* help;
+  std::unique_ptr<LineFollower> (*make)(const robot::RobotDescription& robot, const MissionParams& mission);
+};
+
+std::span<const FollowerInfo> line_followers();
+// "camera, tutorial, sensors or door".
+std::string line_follower_names();
 
 // Throws std::invalid_argument naming the unknown follower or model.
-std::unique_ptr<LineFollower> make_line_follower(const std::string& line, const sim::Arena& arena);
-std::unique_ptr<MissionController> make_mission_controller(const sim::Arena& arena, const MissionSettings& settings,
-                                                           MissionParams params = {}, InterlockParams interlock = {});
+std::unique_ptr<LineFollower> make_line_follower(const std::string& line, const robot::RobotDescription& robot,
+                                                 const MissionParams& mission = {});
+std::unique_ptr<MissionController> make_mission_controller(const robot::RobotDescription& robot,
+                                                           const MissionSettings& settings,
+                                                           MissionParams params = {},
+                                                           InterlockParams interlock = {});
 
 }  // namespace robocop::control

@@ -13,12 +13,12 @@ void Odometry::advance(double time_s, double duty_left, double duty_right) {
   const double dt = time_s - time_s_;
   time_s_ = time_s;
   if (!(dt > 0)) return;
-  const sim::Pose before = pose_;
-  pose_ = sim::step_diff_drive(robot_, pose_, wheels_, duty_left, duty_right, dt, nullptr);
+  const robot::Pose before = pose_;
+  pose_ = robot::step_diff_drive(robot_, pose_, wheels_, duty_left, duty_right, dt);
   distance_m_ += std::hypot(pose_.x_m - before.x_m, pose_.y_m - before.y_m);
 }
 
-double Odometry::speed_mps() const { return sim::body_velocity(robot_, wheels_).v_mps; }
-double Odometry::turn_rate_radps() const { return sim::body_velocity(robot_, wheels_).omega_radps; }
+double Odometry::speed_mps() const { return robot::body_velocity(robot_, wheels_).v_mps; }
+double Odometry::turn_rate_radps() const { return robot::body_velocity(robot_, wheels_).omega_radps; }
 
 }  // namespace robocop::control

@@ -3,34 +3,34 @@
 // The robot has no wheel encoders in this design, so the controller predicts
 // its motion from what it commanded: each wheel's duty passes through the same
 // first-order motor lag and differential-drive kinematics the robot is built
-// with (its published RobotParams: wheel radius, separation, max speed, time
+// with (its published robot::RobotDescription: wheel radius, separation, max speed, time
 // constant). Exact when wheels do not slip and nothing blocks the robot;
 // otherwise the estimate drifts, which is why aiming closes the loop on the
 // camera image, not on this pose. The frame is the robot's start pose: origin
 // (0, 0), heading 0.
 #pragma once
 
-#include "sim/arena.h"
-#include "sim/diff_drive.h"
+#include "robot/description.h"
+#include "robot/diff_drive.h"
 
 namespace robocop::control {
 
 class Odometry {
 public:
-  explicit Odometry(const sim::RobotParams& robot) : robot_(robot) {}
+  explicit Odometry(const robot::RobotDescription& robot) : robot_(robot) {}
 
   // Advances to `time_s` with the duties that were commanded since the last call.
   void advance(double time_s, double duty_left, double duty_right);
 
-  const sim::Pose& pose() const { return pose_; }
+  const robot::Pose& pose() const { return pose_; }
   double distance_m() const { return distance_m_; }   // path length travelled (|ds| summed)
   double speed_mps() const;
   double turn_rate_radps() const;
 
 private:
-  sim::RobotParams robot_;
-  sim::Pose pose_;
-  sim::WheelState wheels_;
+  robot::RobotDescription robot_;
+  robot::Pose pose_;
+  robot::WheelState wheels_;
   double time_s_ = 0.0;
   double distance_m_ = 0.0;
   bool started_ = false;

@@ -6,12 +6,12 @@
 
 namespace robocop::control {
 
-Vec2 TargetTracker::world_point(const sim::Pose& pose, double bearing_rad, double distance_m) const {
+Vec2 TargetTracker::world_point(const robot::Pose& pose, double bearing_rad, double distance_m) const {
   const Vec2 cam = Vec2{pose.x_m, pose.y_m} + unit(pose.theta_rad) * params_.camera_forward_m;
   return cam + unit(pose.theta_rad + bearing_rad) * distance_m;
 }
 
-void TargetTracker::observe(const sim::Pose& pose, std::span<const vision::Target> targets, double time_s) {
+void TargetTracker::observe(const robot::Pose& pose, std::span<const vision::Target> targets, double time_s) {
   for (const vision::Target& t : targets) {
     if (t.distance_m <= 0.0 || t.distance_m > params_.max_distance_m) continue;
     const Vec2 p = world_point(pose, t.bearing_rad, t.distance_m);

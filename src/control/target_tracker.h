@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "common/vec2.h"
-#include "sim/arena_geometry.h"
+#include "robot/pose.h"
 #include "vision/targets.h"
 
 namespace robocop::control {
@@ -45,7 +45,7 @@ public:
   explicit TargetTracker(TrackerParams params = {}) : params_(params) {}
 
   // Adds one frame's detections seen from `pose` (odometry) at `time_s`.
-  void observe(const sim::Pose& pose, std::span<const vision::Target> targets, double time_s);
+  void observe(const robot::Pose& pose, std::span<const vision::Target> targets, double time_s);
 
   // Confirmed criminal: seen as one at least min_views times and at least
   // `criminal_ratio` times as often as a hostage. (Safety does not rest on
@@ -56,7 +56,7 @@ public:
   }
   std::vector<Track>& tracks() { return tracks_; }
   const std::vector<Track>& tracks() const { return tracks_; }
-  Vec2 world_point(const sim::Pose& pose, double bearing_rad, double distance_m) const;
+  Vec2 world_point(const robot::Pose& pose, double bearing_rad, double distance_m) const;
 
 private:
   TrackerParams params_;

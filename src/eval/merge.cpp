@@ -26,9 +26,10 @@ std::string sweep_difference(const SweepSpec& a, const SweepSpec& b) {
   if (a.distractors != b.distractors) return "distractors differ";
   const ControllerChoice &x = a.controller, &y = b.controller;
   if (x.name != y.name) return "controller " + x.name + " vs " + y.name;
-  if (x.line != y.line) return "line " + x.line + " vs " + y.line;
-  if (x.model != y.model) return "model " + x.model + " vs " + y.model;
-  if (x.tackle != y.tackle) return std::string("tackle ") + (x.tackle ? "on" : "off") + " vs " + (y.tackle ? "on" : "off");
+  const control::MissionSettings &mx = x.mission, &my = y.mission;
+  if (mx.line != my.line) return "line " + mx.line + " vs " + my.line;
+  if (mx.model != my.model) return "model " + mx.model + " vs " + my.model;
+  if (mx.tackle != my.tackle) return std::string("tackle ") + (mx.tackle ? "on" : "off") + " vs " + (my.tackle ? "on" : "off");
   return {};
 }
 

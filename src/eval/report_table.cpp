@@ -32,8 +32,8 @@ std::string format_table(const SweepReport& r, int bins) {
   out += fmt("sweep: %d arenas from seed %llu, darkness %g..%g, %d rooms, distractors %s\n", s.arenas,
              static_cast<unsigned long long>(s.seed), s.darkness_lo, s.darkness_hi, s.rooms,
              s.distractors ? "on" : "off");
-  out += "controller: " + s.controller.name + " (line " + s.controller.line + ", model " + s.controller.model + ", " +
-         (s.controller.tackle ? "tackle" : "shoot") + ")\n";
+  out += "controller: " + s.controller.name + " (line " + s.controller.mission.line + ", model " + s.controller.mission.model + ", " +
+         (s.controller.mission.tackle ? "tackle" : "shoot") + ")\n";
   if (r.shard.count > 1)
     out += fmt("shard %d/%d: %zu of the sweep's runs\n", r.shard.index, r.shard.count, r.runs.size());
   if (!r.missing.empty())

@@ -18,15 +18,15 @@
 #include <string>
 #include <vector>
 
+#include "control/mission_factory.h"
+
 namespace robocop::eval {
 
 // Which brain drives every run, and its settings (passed through to the
 // controller factory; the oracle ignores the settings).
 struct ControllerChoice {
-  std::string name = "oracle";
-  std::string line = "camera";
-  std::string model = "chroma";
-  bool tackle = false;
+  std::string name = "mission";
+  control::MissionSettings mission;  // the mission's settings (trace is never on in a sweep)
   bool operator==(const ControllerChoice&) const = default;
 };
 

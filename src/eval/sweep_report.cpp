@@ -110,9 +110,9 @@ nlohmann::ordered_json report_to_json(const SweepReport& r, int bins) {
                 {"distractors", s.distractors},
                 {"controller",
                  {{"name", s.controller.name},
-                  {"line", s.controller.line},
-                  {"model", s.controller.model},
-                  {"tackle", s.controller.tackle}}}};
+                  {"line", s.controller.mission.line},
+                  {"model", s.controller.mission.model},
+                  {"tackle", s.controller.mission.tackle}}}};
   j["shard"] = {{"index", r.shard.index}, {"count", r.shard.count}};
   j["aggregate"] = aggregate_fields(aggregate(r.runs));
   j["by_darkness"] = ojson::array();
@@ -147,9 +147,9 @@ SweepReport report_from_json(const nlohmann::json& j, const std::string& source)
   r.sweep.distractors = rd.boolean(s, "sweep", "distractors");
   const json& c = rd.field(s, "sweep", "controller");
   r.sweep.controller.name = rd.str(c, "sweep.controller", "name");
-  r.sweep.controller.line = rd.str(c, "sweep.controller", "line");
-  r.sweep.controller.model = rd.str(c, "sweep.controller", "model");
-  r.sweep.controller.tackle = rd.boolean(c, "sweep.controller", "tackle");
+  r.sweep.controller.mission.line = rd.str(c, "sweep.controller", "line");
+  r.sweep.controller.mission.model = rd.str(c, "sweep.controller", "model");
+  r.sweep.controller.mission.tackle = rd.boolean(c, "sweep.controller", "tackle");
   try {
     validate(r.sweep);
   } catch (const InputError& e) {

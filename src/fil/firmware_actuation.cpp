@@ -28,7 +28,7 @@ FirmwareActuation::FirmwareActuation(const std::string& elf_path, io::LinkConfig
   });
 }
 
-void FirmwareActuation::command(const control::Command& cmd, double t_s) {
+void FirmwareActuation::command(const robot::Command& cmd, double t_s) {
   avr_.run_until_s(t_s);
   if (severed_) return;
   robot_.set_wheels(std::clamp(cmd.left, -1.0, 1.0), std::clamp(cmd.right, -1.0, 1.0));

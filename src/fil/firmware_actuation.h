@@ -31,7 +31,7 @@ class FirmwareActuation final : public sim::Actuation {
 public:
   explicit FirmwareActuation(const std::string& elf_path, io::LinkConfig link = {});
 
-  void command(const control::Command& cmd, double t_s) override;
+  void command(const robot::Command& cmd, double t_s) override;
   sim::ActuatorOutputs advance(double t_s, const LineSensorReadings& analog) override;
   LineSensorReadings reported_sensors() const override { return sensors_; }
   std::string name() const override { return name_; }

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "common/line_sensors.h"
-#include "control/controller.h"
+#include "robot/controller.h"
 
 namespace robocop::sim {
 
@@ -26,7 +26,7 @@ class Actuation {
 public:
   virtual ~Actuation() = default;
   // The controller's decision, issued at simulated time t_s.
-  virtual void command(const control::Command& cmd, double t_s) = 0;
+  virtual void command(const robot::Command& cmd, double t_s) = 0;
   // Runs the electronics up to t_s with the LDRs producing `analog` now.
   virtual ActuatorOutputs advance(double t_s, const LineSensorReadings& analog) = 0;
   // Line-sensor readings as the controller receives them.
@@ -36,7 +36,7 @@ public:
 
 class DirectActuation final : public Actuation {
 public:
-  void command(const control::Command& cmd, double) override {
+  void command(const robot::Command& cmd, double) override {
     out_.left = std::clamp(cmd.left, -1.0, 1.0);
     out_.right = std::clamp(cmd.right, -1.0, 1.0);
     if (cmd.fire) pending_fire_ = true;

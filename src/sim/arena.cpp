@@ -2,6 +2,14 @@
 
 namespace robocop::sim {
 
+robot::RobotDescription robot_as_run(const Arena& arena) {
+  robot::RobotDescription r = arena.robot;
+  r.course.target_diameter_m = arena.target_diameter_m;
+  r.course.target_height_m = arena.target_height_m;
+  r.course.wall_height_m = arena.wall_height_m;
+  return r;
+}
+
 const char* to_string(WallSide side) {
   switch (side) {
     case WallSide::West: return "west";

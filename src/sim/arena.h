@@ -1,7 +1,7 @@
 // The arena model: a chain of rooms joined by doors, a white line on a dark
 // floor from each room's entrance door to its exit door, red (criminal) and
-// green (hostage) cylinders, optional distractors on the walls, and every
-// parameter of the lighting, camera, robot and scoring rules.
+// green (hostage) cylinders, optional distractors on the walls, the lighting
+// and the scoring rules, and the robot that runs in it (robot/description.h).
 //
 // This is plain data. Every field has a documented default (docs/arena.md,
 // docs/rules.md); arena_yaml.h reads and writes it, arena_validate.h checks it,
@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/vec2.h"
+#include "robot/description.h"
 
 namespace robocop::sim {
 
@@ -72,50 +73,6 @@ struct Lighting {
   double vignetting = 0.0;             // relative fall-off at the image corner, 0..1
 };
 
-struct CameraParams {
-  int width_px = 320;
-  int height_px = 240;
-  double hfov_deg = 60.0;
-  double height_m = 0.15;              // optical centre above the floor
-  double tilt_deg = 15.0;              // pitched down from horizontal
-  double forward_m = 0.08;             // ahead of the robot's axle centre
-  double rate_hz = 30.0;
-  bool stereo = false;
-  double baseline_m = 0.06;
-};
-
-struct LineSensorParams {
-  int count = 5;                       // fixed at 5 by the firmware
-  double spacing_m = 0.015;
-  double forward_m = 0.09;             // ahead of the axle centre
-  double spot_radius_m = 0.006;
-  double noise = 12.0;                 // sigma [ADC counts]
-  double white_reading = 900.0;        // reading over the white line
-  double dark_reading = 120.0;         // reading over the dark floor
-};
-
-struct ShooterParams {
-  int magazine = 20;
-  double range_m = 2.5;
-  double dispersion_deg = 0.4;         // sigma of the aim error, truncated at 3 sigma
-  double cooldown_s = 0.5;
-  double muzzle_forward_m = 0.10;
-  double muzzle_height_m = 0.12;
-};
-
-struct RobotParams {
-  double wheel_radius_m = 0.035;
-  double wheel_separation_m = 0.16;
-  double max_wheel_speed_radps = 12.0;
-  double motor_time_constant_s = 0.08; // first-order lag of wheel speed
-  double slip_noise = 0.0;             // relative sigma of wheel-speed slip per tick
-  double length_m = 0.20;
-  double width_m = 0.20;
-  double tackle_speed_mps = 0.15;      // knock a cylinder over above this speed
-  LineSensorParams line_sensors;
-  ShooterParams shooter;
-};
-
 struct Rules {
   int criminal_down = 100;
   int hostage_safe = 50;
@@ -136,10 +93,21 @@ struct Arena {
   double door_frame_m = 0.08;          // painted door-colour frame beside each opening
   std::vector<Room> rooms;
   Lighting lighting;
-  CameraParams camera;
-  RobotParams robot;
+  // The robot this arena is run with: the built-in robot, or the robot file
+  // the arena names (`robot_file`), with the arena's `robot` and `camera`
+  // sections laid over it; `robot_base` is that robot before the overrides
+  // (the writer writes only what differs from it). The simulator tells the
+  // robot the course's sizes from `geometry` (robot_as_run below).
+  robot::RobotDescription robot;
+  std::string robot_file;              // as written in the file ("" = the built-in robot)
+  robot::RobotDescription robot_base;
   Rules rules;
 };
+
+// The robot as the simulator runs it in `arena`: arena.robot, told the
+// course's sizes (cylinders, walls) from the arena's geometry, as a team is
+// told them by the competition's rules.
+robot::RobotDescription robot_as_run(const Arena& arena);
 
 const char* to_string(WallSide side);
 const char* to_string(TargetKind kind);

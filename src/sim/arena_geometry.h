@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "robot/pose.h"
 #include "sim/arena.h"
 
 namespace robocop::sim {
@@ -62,11 +63,7 @@ double max_corner_turn_deg(const std::vector<Vec2>& polyline);
 // Shortest distance from p to the dense line (brute force; for checks, not per tick).
 double distance_to_line(const DenseLine& line, Vec2 p);
 
-struct Pose {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double theta_rad = 0.0;
-};
+using robot::Pose;
 
 // Where the robot starts: on the line, just inside room 0's entrance, facing along it.
 Pose start_pose(const Arena& arena, const DenseLine& line);

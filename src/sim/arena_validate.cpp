@@ -122,7 +122,7 @@ Issue check_lighting(const Lighting& l) {
   return std::nullopt;
 }
 
-Issue check_camera(const CameraParams& c) {
+Issue check_camera(const robot::CameraParams& c) {
   ROBOCOP_CHECK(int_in("camera.width_px", c.width_px, 1, kMaxImageSide_px));
   ROBOCOP_CHECK(int_in("camera.height_px", c.height_px, 1, kMaxImageSide_px));
   ROBOCOP_CHECK(in_open("camera.hfov_deg", c.hfov_deg, 0.0, 180.0, " [deg]"));
@@ -134,7 +134,7 @@ Issue check_camera(const CameraParams& c) {
   return std::nullopt;
 }
 
-Issue check_robot(const RobotParams& r) {
+Issue check_robot(const robot::RobotDescription& r) {
   ROBOCOP_CHECK(positive_up_to("robot.wheel_radius_m", r.wheel_radius_m, 1.0, " [m]"));
   ROBOCOP_CHECK(positive_up_to("robot.wheel_separation_m", r.wheel_separation_m, 2.0, " [m]"));
   ROBOCOP_CHECK(positive_up_to("robot.max_wheel_speed_radps", r.max_wheel_speed_radps, 1000.0, " [rad/s]"));
@@ -143,7 +143,7 @@ Issue check_robot(const RobotParams& r) {
   ROBOCOP_CHECK(positive_up_to("robot.length_m", r.length_m, 2.0, " [m]"));
   ROBOCOP_CHECK(positive_up_to("robot.width_m", r.width_m, 2.0, " [m]"));
   ROBOCOP_CHECK(positive("robot.tackle_speed_mps", r.tackle_speed_mps, " [m/s]"));
-  const LineSensorParams& s = r.line_sensors;
+  const robot::LineSensorParams& s = r.line_sensors;
   if (s.count != 5)
     return issue("robot.line_sensors.count",
                  "got " + std::to_string(s.count) + ", expected 5 (the firmware reads five sensors)");
@@ -156,7 +156,7 @@ Issue check_robot(const RobotParams& r) {
   if (!(s.white_reading > s.dark_reading))
     return issue("robot.line_sensors.white_reading",
                  "got " + num(s.white_reading) + ", expected more than dark_reading (" + num(s.dark_reading) + ")");
-  const ShooterParams& g = r.shooter;
+  const robot::ShooterParams& g = r.shooter;
   ROBOCOP_CHECK(int_in("robot.shooter.magazine", g.magazine, 0, 1000));
   ROBOCOP_CHECK(positive_up_to("robot.shooter.range_m", g.range_m, 100.0, " [m]"));
   ROBOCOP_CHECK(in_closed("robot.shooter.dispersion_deg", g.dispersion_deg, 0.0, 30.0, " [deg]"));
@@ -385,7 +385,7 @@ Issue check_patches(const Arena& a, size_t i) {
 std::optional<ArenaIssue> find_arena_issue(const Arena& a) {
   ROBOCOP_CHECK(check_geometry(a));
   ROBOCOP_CHECK(check_lighting(a.lighting));
-  ROBOCOP_CHECK(check_camera(a.camera));
+  ROBOCOP_CHECK(check_camera(a.robot.camera));
   ROBOCOP_CHECK(check_robot(a.robot));
   ROBOCOP_CHECK(check_rules(a.rules));
   if (a.rooms.empty() || a.rooms.size() > static_cast<size_t>(kMaxRooms))

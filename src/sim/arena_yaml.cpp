@@ -242,7 +242,7 @@ void read_lighting(Ctx& c, const YAML::Node& n, Lighting& l) {
   m.opt("vignetting", l.vignetting);
 }
 
-void read_camera(Ctx& c, const YAML::Node& n, CameraParams& cam) {
+void read_camera(Ctx& c, const YAML::Node& n, robot::CameraParams& cam) {
   const MapView m(c, n, "camera", {"width_px", "height_px", "hfov_deg", "height_m", "tilt_deg",
                                    "forward_m", "rate_hz", "stereo", "baseline_m"});
   m.opt("width_px", cam.width_px);
@@ -256,7 +256,7 @@ void read_camera(Ctx& c, const YAML::Node& n, CameraParams& cam) {
   m.opt("baseline_m", cam.baseline_m);
 }
 
-void read_robot(Ctx& c, const YAML::Node& n, RobotParams& r) {
+void read_robot(Ctx& c, const YAML::Node& n, robot::RobotDescription& r) {
   const MapView m(c, n, "robot",
                   {"wheel_radius_m", "wheel_separation_m", "max_wheel_speed_radps",
                    "motor_time_constant_s", "slip_noise", "length_m", "width_m", "tackle_speed_mps",
@@ -398,7 +398,7 @@ Arena read_arena(Ctx& c, const YAML::Node& root) {
   if (const YAML::Node* n = m.find("seed")) a.seed = read_u64(c, *n, "seed");
   if (const YAML::Node* n = m.find("geometry")) read_geometry(c, *n, a);
   if (const YAML::Node* n = m.find("lighting")) read_lighting(c, *n, a.lighting);
-  if (const YAML::Node* n = m.find("camera")) read_camera(c, *n, a.camera);
+  if (const YAML::Node* n = m.find("camera")) read_camera(c, *n, a.robot.camera);
   if (const YAML::Node* n = m.find("robot")) read_robot(c, *n, a.robot);
   if (const YAML::Node* n = m.find("rules")) read_rules(c, *n, a.rules);
   const YAML::Node& rooms = require_list(c, m.require("rooms", "a list of 1 to 8 rooms"), "rooms",
@@ -560,7 +560,7 @@ std::string arena_to_yaml(const Arena& a) {
     << "  colour_cast: [" << num(l.colour_cast[0]) << ", " << num(l.colour_cast[1]) << ", "
     << num(l.colour_cast[2]) << "]  # B, G, R gains\n"
     << "  vignetting: " << num(l.vignetting) << "\n";
-  const CameraParams& cam = a.camera;
+  const robot::CameraParams& cam = a.robot.camera;
   o << "camera:\n"
     << "  width_px: " << cam.width_px << "\n"
     << "  height_px: " << cam.height_px << "\n"
@@ -571,7 +571,7 @@ std::string arena_to_yaml(const Arena& a) {
     << "  rate_hz: " << num(cam.rate_hz) << "\n"
     << "  stereo: " << (cam.stereo ? "true" : "false") << "\n"
     << "  baseline_m: " << num(cam.baseline_m) << "\n";
-  const RobotParams& r = a.robot;
+  const robot::RobotDescription& r = a.robot;
   o << "robot:\n"
     << "  wheel_radius_m: " << num(r.wheel_radius_m) << "\n"
     << "  wheel_separation_m: " << num(r.wheel_separation_m) << "\n"

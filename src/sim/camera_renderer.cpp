@@ -36,7 +36,7 @@ const Albedo& albedo_of(const Materials& m, TargetKind k) {
 
 }  // namespace
 
-CameraRenderer::CameraRenderer(const World& world, const CameraParams& camera, double eye_offset_m)
+CameraRenderer::CameraRenderer(const World& world, const robot::CameraParams& camera, double eye_offset_m)
     : world_(world),
       camera_(camera),
       light_(world.arena().lighting),

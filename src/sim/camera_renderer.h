@@ -41,7 +41,7 @@ struct TargetInstance {
 class CameraRenderer {
 public:
   // `eye_offset_m`: sideways shift of this camera (+ = left), for stereo pairs.
-  CameraRenderer(const World& world, const CameraParams& camera, double eye_offset_m = 0.0);
+  CameraRenderer(const World& world, const robot::CameraParams& camera, double eye_offset_m = 0.0);
 
   // Renders into `bgr` (CV_8UC3, reallocated only if its size differs). If
   // `labels` is given, it gets CV_8UC1 ground truth: 0 = no target, 1 + i for
@@ -87,7 +87,7 @@ private:
   Vec2 eye_position(const Pose& pose) const;
 
   const World& world_;
-  CameraParams camera_;
+  robot::CameraParams camera_;
   Lighting light_;
   double eye_offset_m_;
   int width_, height_;

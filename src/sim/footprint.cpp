@@ -14,7 +14,7 @@ Vec2 to_local(const Footprint& fp, Vec2 p) {
 }
 }  // namespace
 
-Footprint footprint_at(const RobotParams& robot, const Pose& pose) {
+Footprint footprint_at(const robot::RobotDescription& robot, const Pose& pose) {
   return {{pose.x_m, pose.y_m}, pose.theta_rad, robot.length_m / 2, robot.width_m / 2};
 }
 

@@ -21,7 +21,7 @@ struct Footprint {
   double half_width_m = 0.10;
 };
 
-Footprint footprint_at(const RobotParams& robot, const Pose& pose);
+Footprint footprint_at(const robot::RobotDescription& robot, const Pose& pose);
 
 // True if the segment [a, b] intersects the footprint (boundary included).
 bool touches_segment(const Footprint& fp, Vec2 a, Vec2 b);

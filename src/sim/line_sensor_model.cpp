@@ -5,13 +5,13 @@
 
 namespace robocop::sim {
 
-Vec2 line_sensor_position(const LineSensorParams& p, const Pose& pose, int index) {
+Vec2 line_sensor_position(const robot::LineSensorParams& p, const Pose& pose, int index) {
   const Vec2 f = unit(pose.theta_rad), l{-f.y, f.x};
   return Vec2{pose.x_m, pose.y_m} + f * p.forward_m + l * ((2 - index) * p.spacing_m);
 }
 
 LineSensorReadings read_line_sensors(const World& world, const Pose& pose, Rng& rng) {
-  const LineSensorParams& p = world.arena().robot.line_sensors;
+  const robot::LineSensorParams& p = world.arena().robot.line_sensors;
   const Materials& m = world.materials();
   const double span = m.line - m.floor;
   LineSensorReadings out{};

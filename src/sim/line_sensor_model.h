@@ -14,7 +14,7 @@
 
 namespace robocop::sim {
 
-Vec2 line_sensor_position(const LineSensorParams& p, const Pose& pose, int index);
+Vec2 line_sensor_position(const robot::LineSensorParams& p, const Pose& pose, int index);
 
 LineSensorReadings read_line_sensors(const World& world, const Pose& pose, Rng& rng);
 

@@ -22,13 +22,13 @@ OracleController::OracleController(const Simulation& sim)
   choose_next_stop();
 }
 
-control::Command OracleController::drive(double v, double omega) const {
-  const RobotParams& robot = sim_.world().arena().robot;
+robot::Command OracleController::drive(double v, double omega) const {
+  const robot::RobotDescription& robot = sim_.world().arena().robot;
   const WheelState w = wheels_for(robot, v, omega);
   double l = w.left_radps / robot.max_wheel_speed_radps, r = w.right_radps / robot.max_wheel_speed_radps;
   const double m = std::max(std::fabs(l), std::fabs(r));
   if (m > 1.0) { l /= m; r /= m; }
-  control::Command c;
+  robot::Command c;
   c.left = l;
   c.right = r;
   return c;
@@ -74,7 +74,7 @@ void OracleController::choose_next_stop() {
   }
 }
 
-control::Command OracleController::follow(double speed_cap) {
+robot::Command OracleController::follow(double speed_cap) {
   const auto& line = sim_.world().line();
   const Pose& pose = sim_.pose();
   const size_t i = advance_progress();
@@ -95,7 +95,7 @@ control::Command OracleController::follow(double speed_cap) {
   return drive(v, v * curvature);
 }
 
-control::Command OracleController::step(const control::Observation& obs) {
+robot::Command OracleController::step(const robot::Observation& obs) {
   now_s_ = obs.time_s;
   const auto set_phase = [&](Phase p) { phase_ = p; phase_since_s_ = now_s_; };
   const Pose& pose = sim_.pose();
@@ -134,7 +134,7 @@ control::Command OracleController::step(const control::Observation& obs) {
         }
         ++shots_at_[static_cast<size_t>(*stop_target_)];
         set_phase(Phase::AwaitHit);
-        control::Command shoot = drive(0, 0);
+        robot::Command shoot = drive(0, 0);
         shoot.fire = true;
         return shoot;
       }

@@ -12,17 +12,17 @@
 #include <optional>
 #include <vector>
 
-#include "control/controller.h"
+#include "robot/controller.h"
 #include "sim/shot_planning.h"
 #include "sim/simulation.h"
 
 namespace robocop::sim {
 
-class OracleController final : public control::Controller {
+class OracleController final : public robot::Controller {
 public:
   explicit OracleController(const Simulation& sim);
 
-  control::Command step(const control::Observation& obs) override;
+  robot::Command step(const robot::Observation& obs) override;
   std::string name() const override { return "oracle"; }
 
   static constexpr int kMaxShotsPerTarget = 3;
@@ -30,8 +30,8 @@ public:
 private:
   enum class Phase { Follow, Settle, Aim, AwaitHit, Realign, Exit };
 
-  control::Command drive(double v_mps, double omega_radps) const;
-  control::Command follow(double speed_cap_mps);
+  robot::Command drive(double v_mps, double omega_radps) const;
+  robot::Command follow(double speed_cap_mps);
   size_t advance_progress();
   void choose_next_stop();
   double line_heading(size_t index) const;

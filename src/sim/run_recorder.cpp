@@ -72,7 +72,7 @@ void RunRecorder::on_tick(const TickInfo& tick, const Simulation& sim) {
     if (!video_) {
       video_tmp_ = (fs::path(options_.dir) / "frames.tmp.avi").string();
       video_ = std::make_unique<cv::VideoWriter>(video_tmp_, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
-                                                 sim.world().arena().camera.rate_hz, frame.size());
+                                                 sim.world().arena().robot.camera.rate_hz, frame.size());
       if (!video_->isOpened()) throw std::runtime_error("cannot open video writer for " + video_tmp_);
     }
     video_->write(frame);

@@ -4,7 +4,7 @@
 
 namespace robocop::sim {
 
-double draw_aim_error_rad(const ShooterParams& gun, Rng& rng) {
+double draw_aim_error_rad(const robot::ShooterParams& gun, Rng& rng) {
   constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
   double z = rng.normal();
   while (std::fabs(z) > 3.0) z = rng.normal();
@@ -13,7 +13,7 @@ double draw_aim_error_rad(const ShooterParams& gun, Rng& rng) {
 
 ShotRecord fly_projectile(const World& world, const std::vector<TargetInstance>& targets,
                           const Pose& pose, double aim_error_rad, double time_s) {
-  const ShooterParams& gun = world.arena().robot.shooter;
+  const robot::ShooterParams& gun = world.arena().robot.shooter;
   const Vec2 f = unit(pose.theta_rad);
   const Vec2 from = Vec2{pose.x_m, pose.y_m} + f * gun.muzzle_forward_m;
   const Vec2 d = unit(pose.theta_rad + aim_error_rad);

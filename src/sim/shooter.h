@@ -18,7 +18,7 @@
 
 namespace robocop::sim {
 
-double draw_aim_error_rad(const ShooterParams& gun, Rng& rng);
+double draw_aim_error_rad(const robot::ShooterParams& gun, Rng& rng);
 
 // Flies a projectile from `pose` with the given aim error; marks nothing.
 ShotRecord fly_projectile(const World& world, const std::vector<TargetInstance>& targets,

@@ -22,7 +22,7 @@ double clearance_to_walls(const Room& room, Vec2 p) {
 bool line_of_fire_clear(const Arena& arena, const std::vector<FlatTarget>& targets, int target_index,
                         const std::vector<bool>& standing, Vec2 axle_m, double* distance_m) {
   const FlatTarget& aim = targets[static_cast<size_t>(target_index)];
-  const ShooterParams& gun = arena.robot.shooter;
+  const robot::ShooterParams& gun = arena.robot.shooter;
   const double r = arena.target_diameter_m / 2;
   const double spread = std::tan(3.0 * gun.dispersion_deg * kPi / 180.0);
   const Vec2 to = aim.target.position_m - axle_m;

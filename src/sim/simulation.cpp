@@ -35,9 +35,9 @@ Simulation::Simulation(Arena arena, SimOptions options)
       aim_rng_(stream_seed(options.seed, 4)) {
   const Arena& a = world_.arena();
   if (options_.render) {
-    const double eye = a.camera.stereo ? a.camera.baseline_m / 2 : 0.0;
-    left_eye_ = std::make_unique<CameraRenderer>(world_, a.camera, eye);
-    if (a.camera.stereo) right_eye_ = std::make_unique<CameraRenderer>(world_, a.camera, -eye);
+    const double eye = a.robot.camera.stereo ? a.robot.camera.baseline_m / 2 : 0.0;
+    left_eye_ = std::make_unique<CameraRenderer>(world_, a.robot.camera, eye);
+    if (a.robot.camera.stereo) right_eye_ = std::make_unique<CameraRenderer>(world_, a.robot.camera, -eye);
   }
   pose_ = start_pose(a, world_.line());
   for (const FlatTarget& t : world_.targets())
@@ -47,7 +47,7 @@ Simulation::Simulation(Arena arena, SimOptions options)
 }
 
 int Simulation::fire_now() {
-  const ShooterParams& gun = world_.arena().robot.shooter;
+  const robot::ShooterParams& gun = world_.arena().robot.shooter;
   const double t = time_s();
   if (rounds_left_ <= 0 || t - last_shot_s_ < gun.cooldown_s) return -1;
   --rounds_left_;
@@ -63,7 +63,7 @@ int Simulation::fire_now() {
 }
 
 void Simulation::move_body(const ActuatorOutputs& out, TickInfo& info) {
-  const RobotParams& robot = world_.arena().robot;
+  const robot::RobotDescription& robot = world_.arena().robot;
   WheelState wheels = wheels_;
   const Pose next = step_diff_drive(robot, pose_, wheels, out.left, out.right, dt_s_,
                                     robot.slip_noise > 0 ? &slip_rng_ : nullptr);
@@ -139,14 +139,14 @@ void Simulation::check_doors(const Pose& before, TickInfo& info) {
   }
 }
 
-bool Simulation::tick(control::Controller& controller, Actuation& actuation, TickInfo& info) {
+bool Simulation::tick(robot::Controller& controller, Actuation& actuation, TickInfo& info) {
   if (ended_) return false;
   info = TickInfo{};
   info.tick = tick_;
   const double t = time_s();
   info.time_s = t;
 
-  control::Observation obs;
+  robot::Observation obs;
   obs.time_s = t;
   const bool stopped = options_.camera_stops_at_s >= 0 && t >= options_.camera_stops_at_s;
   const bool frozen = options_.camera_freezes_at_s >= 0 && t >= options_.camera_freezes_at_s && !frame_.empty();
@@ -172,7 +172,7 @@ bool Simulation::tick(control::Controller& controller, Actuation& actuation, Tic
   info.line_sensors = obs.line_sensors;
   info.actuators = out;
 
-  const control::Command cmd = controller.step(obs);
+  const robot::Command cmd = controller.step(obs);
   actuation.command(cmd, t);
   last_command_ = cmd;
   info.command = cmd;
@@ -196,7 +196,7 @@ bool Simulation::tick(control::Controller& controller, Actuation& actuation, Tic
   return true;
 }
 
-RunResult Simulation::run(control::Controller& controller, Actuation& actuation, const TickCallback& on_tick) {
+RunResult Simulation::run(robot::Controller& controller, Actuation& actuation, const TickCallback& on_tick) {
   const auto start = std::chrono::steady_clock::now();
   TickInfo info;
   while (tick(controller, actuation, info))

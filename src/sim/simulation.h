@@ -29,7 +29,7 @@
 #include <opencv2/core.hpp>
 
 #include "common/rng.h"
-#include "control/controller.h"
+#include "robot/controller.h"
 #include "sim/actuation.h"
 #include "sim/camera_renderer.h"
 #include "sim/diff_drive.h"
@@ -55,7 +55,7 @@ struct TickInfo {
   double time_s = 0.0;
   Pose pose;
   WheelState wheels;
-  control::Command command;
+  robot::Command command;
   ActuatorOutputs actuators;
   LineSensorReadings line_sensors{};
   bool new_frame = false;
@@ -103,11 +103,11 @@ public:
   using TickCallback = std::function<void(const TickInfo&, const Simulation&)>;
 
   // Runs to the end. `on_tick` (optional) sees every tick after it happened.
-  RunResult run(control::Controller& controller, Actuation& actuation,
+  RunResult run(robot::Controller& controller, Actuation& actuation,
                 const TickCallback& on_tick = {});
 
   // One tick; returns false once the run has ended. run() is a loop over it.
-  bool tick(control::Controller& controller, Actuation& actuation, TickInfo& info);
+  bool tick(robot::Controller& controller, Actuation& actuation, TickInfo& info);
 
   RunResult result() const;
 
@@ -129,7 +129,7 @@ private:
   WheelState wheels_;
   std::vector<TargetInstance> targets_;
   RunRecord record_;
-  control::Command last_command_;
+  robot::Command last_command_;
   std::int64_t tick_ = 0, frames_ = 0;
   double frame_time_s_ = 0.0;
   double last_shot_s_ = -1e9;

@@ -38,6 +38,18 @@ struct HeightRows {
 };
 }  // namespace
 
+CameraModel camera_model_of(const robot::RobotDescription& robot) {
+  CameraModel cam;
+  cam.width_px = robot.camera.width_px;
+  cam.height_px = robot.camera.height_px;
+  cam.hfov_deg = robot.camera.hfov_deg;
+  cam.height_m = robot.camera.height_m;
+  cam.tilt_deg = robot.camera.tilt_deg;
+  cam.target_height_m = robot.course.target_height_m;
+  cam.target_diameter_m = robot.course.target_diameter_m;
+  return cam;
+}
+
 double CameraModel::focal_px() const { return (width_px / 2.0) / std::tan(rad(hfov_deg) / 2.0); }
 
 std::optional<double> CameraModel::row_of(double dist_m, double z_m) const {

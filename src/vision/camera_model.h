@@ -18,6 +18,8 @@
 
 #include <optional>
 
+#include "robot/description.h"
+
 namespace robocop::vision {
 
 struct CameraModel {
@@ -72,5 +74,9 @@ struct CameraModel {
   double upright_x(double x, double y, double ref_row) const;
   double column_on_row(double upright_x, double y, double ref_row) const;
 };
+
+// The model of a robot's camera from its description: image size, field of
+// view, mount height and tilt, and the cylinder size the course's rules give.
+CameraModel camera_model_of(const robot::RobotDescription& robot);
 
 }  // namespace robocop::vision

@@ -7,11 +7,24 @@
 
 namespace robocop::vision {
 
-const char* model_name(ModelKind m) { return m == ModelKind::Chroma ? "chroma" : "tutorial"; }
+namespace {
+constexpr ModelInfo kModels[] = {
+    {ModelKind::Chroma, "chroma", "chromaticity bounds around calibrated samples, noise-aware (default)"},
+    {ModelKind::Tutorial, "tutorial", "the tutorial's BGR box of +- 10 levels around each sample"},
+};
+}  // namespace
+
+std::span<const ModelInfo> colour_models() { return kModels; }
+
+const char* model_name(ModelKind m) {
+  for (const ModelInfo& i : kModels)
+    if (i.kind == m) return i.name;
+  return "?";
+}
 
 std::optional<ModelKind> parse_model(const std::string& name) {
-  if (name == "chroma") return ModelKind::Chroma;
-  if (name == "tutorial") return ModelKind::Tutorial;
+  for (const ModelInfo& i : kModels)
+    if (name == i.name) return i.kind;
   return std::nullopt;
 }
 

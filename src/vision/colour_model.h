@@ -33,6 +33,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,15 @@
 namespace robocop::vision {
 
 enum class ModelKind { Chroma, Tutorial };
+
+// The colour models, one registry: {kind, name, help}; the CLI's --model
+// choices and help come from it.
+struct ModelInfo {
+  ModelKind kind;
+  const char* name;
+  const char* help;
+};
+std::span<const ModelInfo> colour_models();
 
 const char* model_name(ModelKind m);
 std::optional<ModelKind> parse_model(const std::string& name);

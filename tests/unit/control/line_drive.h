@@ -17,7 +17,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "control/controller.h"
+#include "robot/controller.h"
 #include "control/line_following.h"
 #include "control/line_steer.h"
 #include "control/mission_factory.h"
@@ -27,15 +27,15 @@
 
 namespace robocop::linetest {
 
-class LineDriveController final : public control::Controller {
+class LineDriveController final : public robot::Controller {
 public:
   LineDriveController(control::LineFollower& follower, const sim::Arena& arena, bool use_camera,
                       double coast_s = 2.0)
       : follower_(follower), use_camera_(use_camera), coast_s_(coast_s) {
-    if (use_camera) perception_ = std::make_unique<vision::Perception>(vision::default_colours(), control::camera_model_of(arena));
+    if (use_camera) perception_ = std::make_unique<vision::Perception>(vision::default_colours(), vision::camera_model_of(sim::robot_as_run(arena)));
   }
 
-  control::Command step(const control::Observation& obs) override {
+  robot::Command step(const robot::Observation& obs) override {
     control::LineInput in;
     in.time_s = obs.time_s;
     in.sensors = obs.line_sensors;
@@ -78,7 +78,7 @@ private:
 class LineErrorMeter {
 public:
   explicit LineErrorMeter(const sim::DenseLine& line) : line_(line) {}
-  void add(const sim::Pose& pose) {
+  void add(const robot::Pose& pose) {
     const Vec2 p{pose.x_m, pose.y_m};
     const std::size_t n = line_.points.size();
     if (n == 0) return;

@@ -9,12 +9,12 @@
 #include "control/door_follow.h"
 #include "control/door_map.h"
 #include "control/mission_factory.h"
-#include "sim/arena_generator.h"
+#include "robot/description.h"
 
 namespace robocop::control {
 namespace {
 
-vision::CameraModel camera() { return camera_model_of(sim::default_arena()); }
+vision::CameraModel camera() { return vision::camera_model_of(robot::RobotDescription{}); }
 
 // A door-frame strip 0.08 m wide whose foot is at forward distance `dist_m`,
 // its inner edge at lateral offset `inner_y_m` (+ = left), on the side `side`
@@ -40,7 +40,7 @@ std::vector<vision::Blob> door(const vision::CameraModel& cam, double dist_m, do
 }
 
 // The robot's motion under a Steer, as the mission drives it.
-void integrate(sim::Pose& pose, const Steer& s, const DoorFollowParams& p, double dt) {
+void integrate(robot::Pose& pose, const Steer& s, const DoorFollowParams& p, double dt) {
   pose.x_m += s.forward * p.cruise_mps * std::cos(pose.theta_rad) * dt;
   pose.y_m += s.forward * p.cruise_mps * std::sin(pose.theta_rad) * dt;
   pose.theta_rad = wrap_angle(pose.theta_rad + s.turn * p.turn_rate_radps * dt);
@@ -54,7 +54,7 @@ void integrate(sim::Pose& pose, const Steer& s, const DoorFollowParams& p, doubl
 struct DoorRun {
   bool crossed = false;
   bool gave_up = false;
-  sim::Pose at{};
+  robot::Pose at{};
   int passages = 0;  // times it began the second leg
 };
 // With `stuck_in_passage`, the robot stops moving once on the second leg (as
@@ -63,7 +63,7 @@ template <typename Each>
 DoorRun run_to_door(DoorFollower& f, const DoorFollowParams& p, Vec2 centre, std::span<const Vec2> hostages,
                     double seconds, Each each, bool stuck_in_passage = false) {
   const cv::Mat frame(240, 320, CV_8UC1, cv::Scalar(0));
-  sim::Pose pose{};
+  robot::Pose pose{};
   DoorRun out;
   for (int i = 0; i < static_cast<int>(30 * seconds); ++i) {
     const Vec2 cam_pos = Vec2{pose.x_m, pose.y_m} + unit(pose.theta_rad) * p.map.camera_forward_m;
@@ -138,7 +138,7 @@ TEST(DoorFollow, SteersTowardsADoorOnTheLeft) {
   DoorFollower f(params());
   const cv::Mat frame(240, 320, CV_8UC1, cv::Scalar(0));
   const auto blobs = door(camera(), 1.5, 0.4);
-  const sim::Pose pose{};
+  const robot::Pose pose{};
   LineInput in;
   in.line_mask = &frame;
   in.blobs = blobs;
@@ -165,7 +165,7 @@ TEST(DoorFollow, AHostageInThePathOverridesTheDoor) {
   hostage.y = foot - hostage.h;
   hostage.area = hostage.w * hostage.h;
   blobs.push_back(hostage);
-  const sim::Pose pose{};
+  const robot::Pose pose{};
   LineInput in;
   in.line_mask = &frame;
   in.blobs = blobs;
@@ -182,7 +182,7 @@ TEST(DoorFollow, DrivesThroughAnObliqueDoorNearItsCentre) {
   const DoorFollowParams p = params();
   DoorFollower f(p);
   const Vec2 centre{1.4, 0.5};
-  const DoorRun r = run_to_door(f, p, centre, {}, 30.0, [](const sim::Pose&) {});
+  const DoorRun r = run_to_door(f, p, centre, {}, 30.0, [](const robot::Pose&) {});
   ASSERT_FALSE(r.gave_up);
   ASSERT_TRUE(r.crossed);
   // The 0.45 m opening leaves the 0.2 m robot 0.125 m either side.
@@ -194,12 +194,12 @@ TEST(DoorFollow, TheEntranceBehindTheStartIsNotTheGoal) {
   DoorMap map;
   map.mark_passed({-0.15, 0.0});
   // The entrance, seen over the shoulder (camera frame), twice.
-  map.add_sighting(sim::Pose{0, 0, 3.14159}, {0.07, 0.0}, {-1, 0}, true);
-  map.add_sighting(sim::Pose{0, 0, 3.14159}, {0.07, 0.0}, {-1, 0}, true);
+  map.add_sighting(robot::Pose{0, 0, 3.14159}, {0.07, 0.0}, {-1, 0}, true);
+  map.add_sighting(robot::Pose{0, 0, 3.14159}, {0.07, 0.0}, {-1, 0}, true);
   EXPECT_FALSE(map.goal({0, 0}));
   // The exit, 1.8 m ahead, seen from two places: one door, snapped square.
-  map.add_sighting(sim::Pose{0, 0, 0}, {1.72, 0.05}, {-0.97, 0.24}, true);
-  map.add_sighting(sim::Pose{0.5, 0, 0}, {1.24, 0.02}, {-0.99, -0.1}, true);
+  map.add_sighting(robot::Pose{0, 0, 0}, {1.72, 0.05}, {-0.97, 0.24}, true);
+  map.add_sighting(robot::Pose{0.5, 0, 0}, {1.24, 0.02}, {-0.99, -0.1}, true);
   const auto g = map.goal({0.5, 0});
   ASSERT_TRUE(g);
   EXPECT_NEAR(g->centre.x, 1.82, 0.03);
@@ -216,7 +216,7 @@ TEST(DoorFollow, GoesRoundAHostageItRemembers) {
   DoorFollower f(p);
   const std::vector<Vec2> hostage{{0.45, 0.03}};
   double closest = 1e9;
-  const DoorRun r = run_to_door(f, p, {1.6, 0.0}, hostage, 40.0, [&](const sim::Pose& pose) {
+  const DoorRun r = run_to_door(f, p, {1.6, 0.0}, hostage, 40.0, [&](const robot::Pose& pose) {
     // Distance from the hostage's centre to the 0.2 m square footprint.
     const Vec2 q = rotate(hostage[0] - Vec2{pose.x_m, pose.y_m}, -pose.theta_rad);
     const double dx = std::fabs(q.x) - 0.1, dy = std::fabs(q.y) - 0.1;
@@ -230,7 +230,7 @@ TEST(DoorFollow, NoStationBesideARememberedHostage) {
   const DoorFollowParams p = params();
   DoorFollower f(p);
   const cv::Mat frame(240, 320, CV_8UC1, cv::Scalar(0));
-  const sim::Pose pose{};
+  const robot::Pose pose{};
   const std::vector<Vec2> far{{0.0, 0.6}}, near{{0.0, 0.2}};  // beside it, out of view
   LineInput in;
   in.line_mask = &frame;
@@ -248,7 +248,7 @@ TEST(DoorFollow, NoStationBesideARememberedHostage) {
 TEST(DoorFollow, APassageThatNeverEndsIsRetriedThenGivenUp) {
   const DoorFollowParams p = params();
   DoorFollower f(p);
-  const DoorRun r = run_to_door(f, p, {1.2, 0.0}, {}, 120.0, [](const sim::Pose&) {}, true);
+  const DoorRun r = run_to_door(f, p, {1.2, 0.0}, {}, 120.0, [](const robot::Pose&) {}, true);
   EXPECT_TRUE(r.gave_up);
   EXPECT_EQ(r.passages, 1 + p.through_retries);
 }
@@ -257,7 +257,7 @@ TEST(DoorFollow, LooksFromThreePlacesThenGivesUp) {
   const DoorFollowParams p = params();
   DoorFollower f(p);
   const cv::Mat frame(240, 320, CV_8UC1, cv::Scalar(0));
-  sim::Pose pose{};
+  robot::Pose pose{};
   LineInput in;
   in.line_mask = &frame;
   in.pose = &pose;

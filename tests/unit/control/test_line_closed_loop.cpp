@@ -46,8 +46,8 @@ std::unique_ptr<control::LineFollower> make_follower(const std::string& kind, co
   if (kind == "tutorial") return std::make_unique<control::TutorialLineFollower>();
   if (kind == "fit") {
     control::FitLineParams p;
-    p.camera = control::camera_model_of(arena);
-    p.camera_forward_m = arena.camera.forward_m;
+    p.camera = vision::camera_model_of(sim::robot_as_run(arena));
+    p.camera_forward_m = arena.robot.camera.forward_m;
     return std::make_unique<control::FitLineFollower>(p);
   }
   control::SensorLineParams p;

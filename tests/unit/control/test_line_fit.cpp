@@ -168,11 +168,11 @@ TEST(LineFit, RenderedStartFrameSeesTheLineAhead) {
     sim::Arena arena = std::getenv("LINE_DEBUG_SEED") ? sim::generate_arena(std::strtoull(std::getenv("LINE_DEBUG_SEED"), nullptr, 10)) : sim::default_arena();
     arena.lighting.ambient = ambient;
     sim::Simulation sim(arena);
-    sim::CameraRenderer eye(sim.world(), arena.camera);
+    sim::CameraRenderer eye(sim.world(), arena.robot.camera);
     Rng rng(3);
     cv::Mat frame;
     eye.render(sim.pose(), sim.targets(), rng, frame);
-    vision::Perception perception(vision::default_colours(), control::camera_model_of(arena));
+    vision::Perception perception(vision::default_colours(), vision::camera_model_of(sim::robot_as_run(arena)));
     perception.process(frame);
     cv::Mat mask;
     perception.mask(vision::ColourClass::Line, mask);
@@ -181,14 +181,14 @@ TEST(LineFit, RenderedStartFrameSeesTheLineAhead) {
       cv::imwrite("/tmp/line_mask_" + std::to_string(ambient) + ".png", mask);
     }
     FitLineParams p = params_320();
-    p.camera = control::camera_model_of(arena);
+    p.camera = vision::camera_model_of(sim::robot_as_run(arena));
     std::vector<FloorPoint> pts;
     const auto f = control::fit_floor_line(mask, p, std::nullopt, pts);
     ASSERT_TRUE(f.has_value()) << "ambient " << ambient << ": " << cv::countNonZero(mask) << " line pixels, "
                                << pts.size() << " tracked";
     const double x0 = f->near_m + 0.02;
     const double predicted = f->a_m + f->b * x0;
-    const sim::Pose& pose = sim.pose();
+    const robot::Pose& pose = sim.pose();
     double best = 1e9;
     for (const Vec2& q : sim.world().line().points) {
       const Vec2 r = rotate(q - Vec2{pose.x_m, pose.y_m}, -pose.theta_rad);  // robot frame

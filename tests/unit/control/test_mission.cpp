@@ -24,11 +24,11 @@ struct MissionRun {
 };
 
 MissionRun run_mission(const sim::Arena& arena, MissionSettings settings = {}, sim::SimOptions options = {},
-                const sim::Pose* start = nullptr, const MissionParams& params = {},
+                const robot::Pose* start = nullptr, const MissionParams& params = {},
                 const InterlockParams& interlock = {}) {
   sim::Simulation sim(arena, options);
   if (start) sim.set_pose(*start);
-  auto mission = make_mission_controller(arena, settings, params, interlock);
+  auto mission = make_mission_controller(sim::robot_as_run(arena), settings, params, interlock);
   sim::DirectActuation act;
   MissionRun r;
   // ROBOCOP_TEST_RECORD=DIR keeps a record of each run (map, frames) for debugging.
@@ -165,7 +165,7 @@ TEST(MissionFaults, NoLineAtTheStartStopsWithoutFiring) {
   sim::Arena arena = tempting(-1);
   const Vec2 c = arena.rooms[0].origin_m + arena.rooms[0].size_m * 0.5;
   // Somewhere in the room facing a wall, the line out of sight and out of the sensors' reach.
-  sim::Pose p{c.x, c.y, 0.0};
+  robot::Pose p{c.x, c.y, 0.0};
   const sim::World w(arena);
   double best = 0;
   for (double dy : {-0.5, -0.4, 0.4, 0.5})

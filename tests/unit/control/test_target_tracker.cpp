@@ -22,7 +22,7 @@ vision::Target detection(vision::ColourClass kind, double bearing_rad, double di
 // the criminal stays a confirmed criminal.
 TEST(TargetTracker, CriminalBesideAHostageKeepsItsOwnTrack) {
   TargetTracker tracker;
-  const sim::Pose pose{0.0, 0.0, 0.0};
+  const robot::Pose pose{0.0, 0.0, 0.0};
   for (int frame = 0; frame < 10; ++frame) {
     const std::vector<vision::Target> seen{detection(vision::ColourClass::Criminal, 0.00, 1.00),
                                            detection(vision::ColourClass::Hostage, 0.12, 1.00)};
@@ -50,7 +50,7 @@ TEST(TargetTracker, CriminalBesideAHostageKeepsItsOwnTrack) {
 // and enough of them take away the criminal's confirmation.
 TEST(TargetTracker, MisclassificationOnTheSameSpotVotesAgainst) {
   TargetTracker tracker;
-  const sim::Pose pose{0.0, 0.0, 0.0};
+  const robot::Pose pose{0.0, 0.0, 0.0};
   for (int frame = 0; frame < 7; ++frame) {
     const std::vector<vision::Target> seen{detection(vision::ColourClass::Criminal, 0.0, 1.0)};
     tracker.observe(pose, seen, frame / 30.0);

@@ -113,7 +113,7 @@ TEST(Merge, RefusesDifferentSweeps) {
   });
   EXPECT_NE(msg.find("b.json is from a different sweep than a.json (seed 77 vs 78)"), std::string::npos) << msg;
   other = sweep();
-  other.controller.tackle = true;
+  other.controller.mission.tackle = true;
   EXPECT_NE(message_of([&] {
               merge_reports({{"a", make_report(sweep(), {0, 2})}, {"b", make_report(other, {1, 2})}}, false, w);
             }).find("tackle"),

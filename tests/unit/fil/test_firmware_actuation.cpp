@@ -14,7 +14,7 @@
 namespace {
 
 using robocop::LineSensorReadings;
-using robocop::control::Command;
+using robocop::robot::Command;
 using robocop::fil::FirmwareActuation;
 
 Command cmd(double l, double r, bool fire = false) {

@@ -28,24 +28,24 @@ inline Vec2 room_centre(const Arena& a) { return a.rooms[0].origin_m + a.rooms[0
 
 #include <functional>
 
-#include "control/controller.h"
+#include "robot/controller.h"
 
 namespace robocop::sim::testing {
 
 // A controller whose answer is a function of the observation.
-class ScriptedController final : public control::Controller {
+class ScriptedController final : public robot::Controller {
 public:
-  explicit ScriptedController(std::function<control::Command(const control::Observation&)> f)
+  explicit ScriptedController(std::function<robot::Command(const robot::Observation&)> f)
       : f_(std::move(f)) {}
-  control::Command step(const control::Observation& obs) override { return f_(obs); }
+  robot::Command step(const robot::Observation& obs) override { return f_(obs); }
   std::string name() const override { return "scripted"; }
 
 private:
-  std::function<control::Command(const control::Observation&)> f_;
+  std::function<robot::Command(const robot::Observation&)> f_;
 };
 
-inline control::Command wheels(double l, double r, bool fire = false) {
-  control::Command c;
+inline robot::Command wheels(double l, double r, bool fire = false) {
+  robot::Command c;
   c.left = l;
   c.right = r;
   c.fire = fire;

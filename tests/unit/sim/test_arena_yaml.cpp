@@ -37,8 +37,8 @@ TEST(ArenaYaml, RoundTripOverGeneratedArenas) {
     a.name = "round \"trip\" \\ " + std::to_string(seed);
     a.lighting.ambient = 0.1 + 0.001 * static_cast<double>(seed);
     a.lighting.colour_cast = {0.9, 1.0 / 3.0, 1.1};
-    a.camera.stereo = seed % 2 == 1;
-    a.camera.hfov_deg = 61.7;
+    a.robot.camera.stereo = seed % 2 == 1;
+    a.robot.camera.hfov_deg = 61.7;
     a.robot.shooter.magazine = 7;
     a.rules.hostage_harmed = -333;
     a.rules.time_limit_s = 123.456;

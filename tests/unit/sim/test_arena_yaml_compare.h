@@ -55,7 +55,7 @@ inline std::string first_difference(const Arena& a, const Arena& b) {
   for (size_t i = 0; i < 3; ++i)
     d.field("lighting.colour_cast[" + std::to_string(i) + "]", la.colour_cast[i], lb.colour_cast[i]);
   d.field("lighting.vignetting", la.vignetting, lb.vignetting);
-  const CameraParams &ca = a.camera, &cb = b.camera;
+  const robot::CameraParams &ca = a.robot.camera, &cb = b.robot.camera;
   d.field("camera.width_px", ca.width_px, cb.width_px);
   d.field("camera.height_px", ca.height_px, cb.height_px);
   d.field("camera.hfov_deg", ca.hfov_deg, cb.hfov_deg);
@@ -65,7 +65,7 @@ inline std::string first_difference(const Arena& a, const Arena& b) {
   d.field("camera.rate_hz", ca.rate_hz, cb.rate_hz);
   d.field("camera.stereo", ca.stereo, cb.stereo);
   d.field("camera.baseline_m", ca.baseline_m, cb.baseline_m);
-  const RobotParams &ra = a.robot, &rb = b.robot;
+  const robot::RobotDescription &ra = a.robot, &rb = b.robot;
   d.field("robot.wheel_radius_m", ra.wheel_radius_m, rb.wheel_radius_m);
   d.field("robot.wheel_separation_m", ra.wheel_separation_m, rb.wheel_separation_m);
   d.field("robot.max_wheel_speed_radps", ra.max_wheel_speed_radps, rb.max_wheel_speed_radps);
@@ -74,7 +74,7 @@ inline std::string first_difference(const Arena& a, const Arena& b) {
   d.field("robot.length_m", ra.length_m, rb.length_m);
   d.field("robot.width_m", ra.width_m, rb.width_m);
   d.field("robot.tackle_speed_mps", ra.tackle_speed_mps, rb.tackle_speed_mps);
-  const LineSensorParams &sa = ra.line_sensors, &sb = rb.line_sensors;
+  const robot::LineSensorParams &sa = ra.line_sensors, &sb = rb.line_sensors;
   d.field("robot.line_sensors.count", sa.count, sb.count);
   d.field("robot.line_sensors.spacing_m", sa.spacing_m, sb.spacing_m);
   d.field("robot.line_sensors.forward_m", sa.forward_m, sb.forward_m);
@@ -82,7 +82,7 @@ inline std::string first_difference(const Arena& a, const Arena& b) {
   d.field("robot.line_sensors.noise", sa.noise, sb.noise);
   d.field("robot.line_sensors.white_reading", sa.white_reading, sb.white_reading);
   d.field("robot.line_sensors.dark_reading", sa.dark_reading, sb.dark_reading);
-  const ShooterParams &ga = ra.shooter, &gb = rb.shooter;
+  const robot::ShooterParams &ga = ra.shooter, &gb = rb.shooter;
   d.field("robot.shooter.magazine", ga.magazine, gb.magazine);
   d.field("robot.shooter.range_m", ga.range_m, gb.range_m);
   d.field("robot.shooter.dispersion_deg", ga.dispersion_deg, gb.dispersion_deg);

@@ -10,8 +10,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-RobotParams ideal_robot() {
-  RobotParams r;           // wheel radius 0.035 m, separation 0.16 m, max 12 rad/s
+robot::RobotDescription ideal_robot() {
+  robot::RobotDescription r;           // wheel radius 0.035 m, separation 0.16 m, max 12 rad/s
   r.motor_time_constant_s = 0.0;  // no lag: wheels reach the command at once
   r.slip_noise = 0.0;
   return r;
@@ -20,7 +20,7 @@ RobotParams ideal_robot() {
 TEST(Kinematics, StraightLineAtFullSpeed) {
   // Both wheels at 12 rad/s: v = 0.035 * 12 = 0.42 m/s; in 1 s (120 steps)
   // the robot moves 0.42 m along its heading (30 degrees) and keeps it.
-  const RobotParams r = ideal_robot();
+  const robot::RobotDescription r = ideal_robot();
   Pose p{1.0, 2.0, kPi / 6};
   WheelState w;
   for (int i = 0; i < 120; ++i) p = step_diff_drive(r, p, w, 1.0, 1.0, 1.0 / 120, nullptr);
@@ -32,7 +32,7 @@ TEST(Kinematics, StraightLineAtFullSpeed) {
 TEST(Kinematics, SpinInPlace) {
   // Left -6 rad/s, right +6 rad/s: v = 0, omega = 0.035 * 12 / 0.16 = 2.625 rad/s.
   // After 0.5 s the heading has turned 1.3125 rad and the axle has not moved.
-  const RobotParams r = ideal_robot();
+  const robot::RobotDescription r = ideal_robot();
   Pose p{0.5, 0.5, 0.0};
   WheelState w;
   for (int i = 0; i < 60; ++i) p = step_diff_drive(r, p, w, -0.5, 0.5, 1.0 / 120, nullptr);
@@ -48,7 +48,7 @@ TEST(Kinematics, ExactArc) {
   // after t the pose is (R sin(wt), R (1 - cos(wt)), wt). A quarter turn takes
   // (pi/2) / 0.875 s, ending at (0.24, 0.24) facing +y. The integration is
   // exact for constant wheel speeds, so any step size gives the same point.
-  const RobotParams r = ideal_robot();
+  const robot::RobotDescription r = ideal_robot();
   const double t_quarter = (kPi / 2) / 0.875;
   for (int steps : {1, 7, 240}) {
     Pose p{0, 0, 0};
@@ -64,7 +64,7 @@ TEST(Kinematics, ExactArc) {
 TEST(Kinematics, FirstOrderMotorLag) {
   // tau = 0.08 s: after one time constant of full command from rest the wheel
   // speed is 12 (1 - e^-1) = 7.5854 rad/s, whatever the step size.
-  RobotParams r = ideal_robot();
+  robot::RobotDescription r = ideal_robot();
   r.motor_time_constant_s = 0.08;
   for (int steps : {1, 8, 80}) {
     Pose p;
@@ -76,7 +76,7 @@ TEST(Kinematics, FirstOrderMotorLag) {
 }
 
 TEST(Kinematics, CommandsAreClampedAndNonFiniteIsZero) {
-  const RobotParams r = ideal_robot();
+  const robot::RobotDescription r = ideal_robot();
   Pose p;
   WheelState w;
   step_diff_drive(r, p, w, 5.0, -5.0, 0.01, nullptr);
@@ -88,7 +88,7 @@ TEST(Kinematics, CommandsAreClampedAndNonFiniteIsZero) {
 }
 
 TEST(Kinematics, InverseKinematicsRoundTrips) {
-  const RobotParams r = ideal_robot();
+  const robot::RobotDescription r = ideal_robot();
   const WheelState w = wheels_for(r, 0.3, -1.2);
   const BodyVelocity v = body_velocity(r, w);
   EXPECT_NEAR(v.v_mps, 0.3, 1e-12);
@@ -96,7 +96,7 @@ TEST(Kinematics, InverseKinematicsRoundTrips) {
 }
 
 TEST(Kinematics, SlipNoiseIsSeededAndBounded) {
-  RobotParams r = ideal_robot();
+  robot::RobotDescription r = ideal_robot();
   r.slip_noise = 0.05;
   Rng a(3), b(3);
   Pose pa, pb;

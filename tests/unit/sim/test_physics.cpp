@@ -21,7 +21,7 @@ RunResult drive(Arena arena, Pose start, double duty_l, double duty_r, double se
   static std::unique_ptr<Simulation> keep;
   keep = std::make_unique<Simulation>(arena, SimOptions{120, 4, false, 1});
   keep->set_pose(start);
-  ScriptedController c([&](const control::Observation&) { return wheels(duty_l, duty_r); });
+  ScriptedController c([&](const robot::Observation&) { return wheels(duty_l, duty_r); });
   DirectActuation act;
   RunResult r = keep->run(c, act);
   if (out) *out = keep.get();
@@ -60,7 +60,7 @@ TEST(Physics, BackingOffAndHittingAgainIsASecondCollision) {
   const Vec2 c = room_centre(a);
   Simulation sim(a, SimOptions{120, 4, false, 1});
   sim.set_pose({c.x, c.y - 0.3, 0.0});
-  ScriptedController ctl([](const control::Observation& o) {
+  ScriptedController ctl([](const robot::Observation& o) {
     const double phase = std::fmod(o.time_s, 4.0);
     return phase < 3.0 ? wheels(1, 1) : wheels(-1, -1);  // 3 s forward, 1 s back
   });

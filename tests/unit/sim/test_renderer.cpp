@@ -39,16 +39,16 @@ class RendererGeometry : public ::testing::TestWithParam<std::tuple<int, int, do
 TEST_P(RendererGeometry, CylinderAppearsWherePinholeMathsPutsIt) {
   const auto [w, h, dist, side] = GetParam();
   Arena a = empty_room();
-  a.camera.width_px = w;
-  a.camera.height_px = h;
+  a.robot.camera.width_px = w;
+  a.robot.camera.height_px = h;
   const World world(a);
   const Vec2 c = room_centre(a);
   const Pose pose{c.x - 0.7, c.y, 0.1};
   const Vec2 f = unit(pose.theta_rad), l{-f.y, f.x};
-  const Vec2 eye = Vec2{pose.x_m, pose.y_m} + f * a.camera.forward_m;
+  const Vec2 eye = Vec2{pose.x_m, pose.y_m} + f * a.robot.camera.forward_m;
   const Vec2 centre = eye + f * dist + l * side;
   std::vector<TargetInstance> targets{{centre, TargetKind::Criminal, false}};
-  CameraRenderer cam(world, a.camera);
+  CameraRenderer cam(world, a.robot.camera);
   Rng rng(1);
   cv::Mat bgr, labels;
   cam.render(pose, targets, rng, bgr, &labels);
@@ -105,7 +105,7 @@ double mean_level(Arena a, double ambient) {
   const World world(a);
   const Vec2 c = room_centre(a);
   std::vector<TargetInstance> none;
-  CameraRenderer cam(world, a.camera);
+  CameraRenderer cam(world, a.robot.camera);
   Rng rng(5);
   cv::Mat bgr;
   cam.render({c.x - 0.5, c.y, 0.3}, none, rng, bgr);
@@ -130,17 +130,17 @@ TEST(RendererLight, AtAmbientZeroOnlyTheHeadlightLights) {
   const World world(a);
   const Vec2 c = room_centre(a);
   std::vector<TargetInstance> t{{{c.x + 0.3, c.y}, TargetKind::Criminal, false}};
-  CameraRenderer cam(world, a.camera);
+  CameraRenderer cam(world, a.robot.camera);
   Rng rng(5);
   cv::Mat bgr;
   cam.render({c.x - 0.5, c.y, 0.0}, t, rng, bgr);
   EXPECT_EQ(cv::countNonZero(bgr.reshape(1)), 0);  // pitch dark, no noise: black
   a.lighting.headlight_intensity = 0.6;
   const World lit_world(a);
-  CameraRenderer lit(lit_world, a.camera);
+  CameraRenderer lit(lit_world, a.robot.camera);
   lit.render({c.x - 0.5, c.y, 0.0}, t, rng, bgr);
   // The headlight cone lights the middle of the picture, not its corners.
-  const int horizon = static_cast<int>(a.camera.height_px / 2 - lit.focal_px() * std::tan(a.camera.tilt_deg * M_PI / 180));
+  const int horizon = static_cast<int>(a.robot.camera.height_px / 2 - lit.focal_px() * std::tan(a.robot.camera.tilt_deg * M_PI / 180));
   EXPECT_GT(bgr.at<cv::Vec3b>(horizon, bgr.cols / 2)[2], 40);  // the criminal, lit
   EXPECT_EQ(bgr.at<cv::Vec3b>(0, 0), cv::Vec3b(0, 0, 0));
 }
@@ -164,14 +164,14 @@ TEST(RendererLight, HeadlightFallsOffWithTheInverseSquare) {
     if (clear) { y = room.origin_m.y + offset; break; }
   }
   ASSERT_NE(y, 0);
-  CameraRenderer cam(world, a.camera);
-  const int horizon = static_cast<int>(a.camera.height_px / 2 - cam.focal_px() * std::tan(a.camera.tilt_deg * M_PI / 180));
+  CameraRenderer cam(world, a.robot.camera);
+  const int horizon = static_cast<int>(a.robot.camera.height_px / 2 - cam.focal_px() * std::tan(a.robot.camera.tilt_deg * M_PI / 180));
   std::vector<TargetInstance> none;
   Rng rng(1);
   cv::Mat bgr;
   const auto level_at = [&](double t) {
-    cam.render({east - t - a.camera.forward_m, y, 0.0}, none, rng, bgr);
-    return static_cast<double>(bgr.at<cv::Vec3b>(horizon, a.camera.width_px / 2)[1]);
+    cam.render({east - t - a.robot.camera.forward_m, y, 0.0}, none, rng, bgr);
+    return static_cast<double>(bgr.at<cv::Vec3b>(horizon, a.robot.camera.width_px / 2)[1]);
   };
   const double near = level_at(0.8), far = level_at(1.6);
   const double expected_near = 255 * world.materials().wall[1] * a.lighting.headlight_intensity / (0.8 * 0.8);
@@ -182,7 +182,7 @@ TEST(RendererLight, HeadlightFallsOffWithTheInverseSquare) {
 TEST(RendererLight, NoiseIsSeededAndRenderingAllocatesOnce) {
   const Arena a = empty_room();
   const World world(a);
-  CameraRenderer cam(world, a.camera);
+  CameraRenderer cam(world, a.robot.camera);
   const Vec2 c = room_centre(a);
   std::vector<TargetInstance> none;
   Rng r1(9), r2(9);
@@ -207,11 +207,11 @@ TEST(RendererLight, DoorFramesHaveTheirOwnColour) {
   const Vec2 eye_target = door + along * (room.exit.width_m / 2 + a.door_frame_m / 2);
   const Vec2 at = door + n * 0.8;
   const double heading = std::atan2(eye_target.y - at.y, eye_target.x - at.x);
-  CameraRenderer cam(world, a.camera);
+  CameraRenderer cam(world, a.robot.camera);
   std::vector<TargetInstance> none;
   Rng rng(1);
   cv::Mat bgr;
-  const Pose pose{at.x - std::cos(heading) * a.camera.forward_m, at.y - std::sin(heading) * a.camera.forward_m, heading};
+  const Pose pose{at.x - std::cos(heading) * a.robot.camera.forward_m, at.y - std::sin(heading) * a.robot.camera.forward_m, heading};
   cam.render(pose, none, rng, bgr);
   const auto p = cam.project(pose, eye_target.x, eye_target.y, 0.2);
   ASSERT_TRUE(p);

@@ -83,7 +83,7 @@ TEST_F(ShooterTest, MagazineAndCooldown) {
   arena.rules.time_limit_s = 3.0;
   Simulation sim(arena, SimOptions{120, 4, false, 1});
   sim.set_pose(pose);
-  testing::ScriptedController trigger([](const control::Observation&) { return testing::wheels(0, 0, true); });
+  testing::ScriptedController trigger([](const robot::Observation&) { return testing::wheels(0, 0, true); });
   DirectActuation act;
   const RunResult r = sim.run(trigger, act);
   ASSERT_EQ(r.shots_fired, 2);

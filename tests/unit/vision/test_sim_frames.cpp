@@ -23,7 +23,7 @@ vision::Score run(vision::ModelKind model, double ambient, int frames, std::uint
   go.ambient = ambient;
   const sim::Arena arena = sim::generate_arena(seed, go);
   const sim::World world(arena);
-  sim::CameraParams cam = arena.camera;
+  robot::CameraParams cam = arena.robot.camera;
   cam.width_px = 640;
   cam.height_px = 480;
   sim::CameraRenderer renderer(world, cam);

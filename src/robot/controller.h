@@ -14,7 +14,7 @@
 
 #include "common/line_sensors.h"
 
-namespace robocop::control {
+namespace robocop::robot {
 
 struct Command {
   double left = 0.0;   // wheel duty, -1 (full reverse) .. 1 (full forward)
@@ -41,4 +41,4 @@ public:
   virtual std::string name() const = 0;
 };
 
-}  // namespace robocop::control
+}  // namespace robocop::robot

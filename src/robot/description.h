@@ -1,0 +1,73 @@
+// The robot's description: what it is, independent of any world it runs in.
+//
+// Body and motors (differential drive: two wheels on one axle, a first-order
+// motor lag), footprint, the camera's mount and image, the five LED-LDR line
+// sensors, the fixed forward gun, and what the robot is told about the course
+// (the size of the cylinders it hunts, the wall height). The same description
+// serves the simulator (src/sim/ builds the body and sensors from it and adds
+// noise and slip) and the real robot (src/control/ plans with it). Read and
+// written by config/robot_file.h (`robot.yaml`, docs/robot.md); every field's
+// range, unit and meaning are in config/robot_schema.cpp, written once.
+// Units: metres, seconds, degrees where the name says _deg.
+#pragma once
+
+#include <string>
+
+namespace robocop::robot {
+
+struct CameraParams {
+  int width_px = 320;
+  int height_px = 240;
+  double hfov_deg = 60.0;
+  double height_m = 0.15;              // optical centre above the floor
+  double tilt_deg = 15.0;              // pitched down from horizontal
+  double forward_m = 0.08;             // ahead of the robot's axle centre
+  double rate_hz = 30.0;
+  bool stereo = false;
+  double baseline_m = 0.06;
+};
+
+struct LineSensorParams {
+  int count = 5;                       // fixed at 5 by the firmware
+  double spacing_m = 0.015;
+  double forward_m = 0.09;             // ahead of the axle centre
+  double spot_radius_m = 0.006;
+  double noise = 12.0;                 // sigma [ADC counts] (simulator)
+  double white_reading = 900.0;        // reading over the white line
+  double dark_reading = 120.0;         // reading over the dark floor
+};
+
+struct ShooterParams {
+  int magazine = 20;
+  double range_m = 2.5;
+  double dispersion_deg = 0.4;         // sigma of the aim error, truncated at 3 sigma
+  double cooldown_s = 0.5;
+  double muzzle_forward_m = 0.10;
+  double muzzle_height_m = 0.12;
+};
+
+// What the robot is told about the course: the competition's rules, not
+// something it measures. Vision ranges a cylinder by its known size.
+struct CourseSpec {
+  double target_diameter_m = 0.10;
+  double target_height_m = 0.25;
+  double wall_height_m = 0.30;
+};
+
+struct RobotDescription {
+  std::string name = "robocop";
+  double wheel_radius_m = 0.035;
+  double wheel_separation_m = 0.16;
+  double max_wheel_speed_radps = 12.0;
+  double motor_time_constant_s = 0.08; // first-order lag of wheel speed
+  double slip_noise = 0.0;             // relative sigma of wheel-speed slip per tick (simulator)
+  double length_m = 0.20;
+  double width_m = 0.20;
+  double tackle_speed_mps = 0.15;      // a cylinder touched faster than this falls over
+  CameraParams camera;
+  LineSensorParams line_sensors;
+  ShooterParams shooter;
+  CourseSpec course;
+};
+
+}  // namespace robocop::robot
