@@ -4,8 +4,9 @@
 //   robocop arena --default --out FILE
 //   robocop arena --check FILE
 //   robocop arena --map FILE|default --out map.png [--scale PX_PER_M]
+//   robocop arena --keys
 //
-// Exactly one of --seed, --default, --check, --map. Bad input (an invalid arena
+// Exactly one of --seed, --default, --check, --map, --keys. Bad input (an invalid arena
 // file, a flag out of range, an output folder that does not exist) exits 2;
 // a failure while writing exits 1. Outputs are written atomically.
 #include <cmath>
@@ -19,12 +20,14 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "apps/commands.h"
+#include "apps/output_paths.h"
 #include "common/errors.h"
 #include "sim/arena_generator.h"
+#include "sim/arena_schema.h"
 #include "sim/arena_geometry.h"
 #include "sim/arena_validate.h"
 #include "sim/arena_yaml.h"
-#include "sim/atomic_file.h"
+#include "config/atomic_file.h"
 #include "sim/default_arena.h"
 #include "sim/map_draw.h"
 
@@ -42,19 +45,8 @@ struct ArenaArgs {
   double ambient = 0.10;
   bool no_distractors = false;
   double scale = 250.0;
+  bool keys = false;
 };
-
-// The output's folder must exist: a typo there is bad input, not a crash.
-void require_writable_target(const std::string& out, const char* what) {
-  if (out.empty()) throw InputError(std::string("--out: missing, expected the ") + what + " to write");
-  const std::filesystem::path p(out);
-  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw InputError("--out " + out + ": the folder " + dir.string() + " does not exist, expected an existing folder");
-  if (std::filesystem::is_directory(p, ec))
-    throw InputError("--out " + out + ": is a folder, expected a file name");
-}
 
 std::string summary(const sim::Arena& a) {
   int criminals = 0, hostages = 0, patches = 0;
@@ -91,7 +83,7 @@ void run_generate(const ArenaArgs& args) {
 
 void run_default(const ArenaArgs& args) {
   require_writable_target(args.out, "arena file");
-  sim::write_file_atomically(args.out, sim::default_arena_yaml_text());
+  config::write_file_atomically(args.out, sim::default_arena_yaml_text());
   std::printf("wrote %s: %s\n", args.out.c_str(), summary(sim::default_arena()).c_str());
 }
 
@@ -116,7 +108,7 @@ void run_map(const ArenaArgs& args) {
   const cv::Mat img = sim::draw_map(arena, nullptr, args.scale);
   std::vector<unsigned char> png;
   if (!cv::imencode(".png", img, png)) throw std::runtime_error("cannot encode the map as PNG");
-  sim::write_file_atomically(
+  config::write_file_atomically(
       args.out, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
   std::printf("wrote %s: %dx%d map of %s\n", args.out.c_str(), img.cols, img.rows, summary(arena).c_str());
 }
@@ -131,7 +123,8 @@ void add_arena_command(CLI::App& root, int& exit_code) {
       "  robocop arena --seed 7 --out a.yaml          generate a random valid arena (same seed, same file)\n"
       "  robocop arena --default --out a.yaml         write the built-in default arena\n"
       "  robocop arena --check a.yaml                 validate a file: 'ok: ...' or the error, exit 2\n"
-      "  robocop arena --map a.yaml --out map.png     draw the top-down map ('--map default' for the built-in)");
+      "  robocop arena --map a.yaml --out map.png     draw the top-down map ('--map default' for the built-in)\n"
+      "  robocop arena --keys                         every key with its default, range and meaning");
   auto* seed = cmd->add_option("--seed", args->seed, "Generate an arena from this seed (0 .. 2^64-1)");
   auto* def = cmd->add_flag("--default", args->make_default, "Write the built-in default arena");
   auto* check = cmd->add_option("--check", args->check, "Validate this arena file");
@@ -141,14 +134,20 @@ void add_arena_command(CLI::App& root, int& exit_code) {
   auto* ambient = cmd->add_option("--ambient", args->ambient, "With --seed: ambient light, 0 (dark) .. 1 (lit)")
                       ->capture_default_str();
   auto* nodis = cmd->add_flag("--no-distractors", args->no_distractors, "With --seed: no wall patches or red light");
+  auto* keys = cmd->add_flag("--keys", args->keys, "Print every key of the format with its type, default, range and meaning "
+                                       "(Markdown tables, as in docs/arena.md)");
   auto* scale = cmd->add_option("--scale", args->scale, "With --map: pixels per metre, 20..1000")->capture_default_str();
-  seed->excludes(def, check, map);
-  def->excludes(check, map);
-  check->excludes(map, out);
+  seed->excludes(def, check, map, keys);
+  def->excludes(check, map, keys);
+  check->excludes(map, out, keys);
+  map->excludes(keys);
+  keys->excludes(out);
   for (auto* o : {rooms, ambient, nodis}) o->needs(seed);
   scale->needs(map);
-  cmd->callback([args, seed, def, check, map, &exit_code] {
-    if (*seed) {
+  cmd->callback([args, seed, def, check, map, keys, &exit_code] {
+    if (*keys) {
+      std::fputs(sim::arena_keys_markdown().c_str(), stdout);
+    } else if (*seed) {
       run_generate(*args);
     } else if (*def) {
       run_default(*args);
@@ -157,7 +156,7 @@ void add_arena_command(CLI::App& root, int& exit_code) {
     } else if (*map) {
       run_map(*args);
     } else {
-      throw InputError("arena: expected one of --seed, --default, --check or --map (see robocop arena --help)");
+      throw InputError("arena: expected one of --seed, --default, --check, --map or --keys (see robocop arena --help)");
     }
     exit_code = 0;
   });

@@ -23,7 +23,7 @@
 #include "eval/report_table.h"
 #include "eval/sweep_report.h"
 #include "eval/sweep_runner.h"
-#include "sim/atomic_file.h"
+#include "config/atomic_file.h"
 
 namespace robocop::cli {
 
@@ -59,7 +59,7 @@ void emit(const EvalArgs& a, const eval::SweepReport& report) {
   const std::string json = eval::report_to_json(report, a.bins).dump(2) + "\n";
   if (!a.out.empty()) {
     try {
-      sim::write_file_atomically(a.out, json);
+      config::write_file_atomically(a.out, json);
     } catch (const std::runtime_error& e) {
       throw InputError(std::string("--out: ") + e.what());
     }

@@ -7,7 +7,9 @@
 #include "apps/commands.h"
 #include "apps/controller_factory.h"
 #include "common/errors.h"
+#include "config/robot_file.h"
 #include "sim/arena_generator.h"
+#include "sim/arena_validate.h"
 #include "sim/arena_yaml.h"
 #include "sim/run_json.h"
 #include "sim/run_recorder.h"
@@ -21,6 +23,7 @@ namespace {
 
 struct SimArgs {
   std::string arena_file;
+  std::string robot_file;
   std::optional<std::uint64_t> seed;
   std::optional<double> ambient;
   std::optional<std::uint64_t> noise_seed;
@@ -33,85 +36,106 @@ struct SimArgs {
   control::MissionSettings settings;
 };
 
-int run_sim(const SimArgs& a) {
+// The arena to run and its description for the report; `--robot` replaces its robot.
+sim::Arena load_arena(const SimArgs& a, std::string& desc) {
+  std::optional<robot::RobotDescription> robot;
+  if (!a.robot_file.empty()) robot = config::load_robot_file(a.robot_file);
   sim::Arena arena;
-  std::string arena_desc;
   if (!a.arena_file.empty()) {
-    arena = sim::load_arena_file(a.arena_file);
-    arena_desc = a.arena_file;
+    arena = sim::load_arena_file(a.arena_file, robot ? &*robot : nullptr);
+    desc = a.arena_file;
   } else if (a.seed) {
     arena = sim::generate_arena(*a.seed);
-    arena_desc = "generated from seed " + std::to_string(*a.seed);
+    desc = "generated from seed " + std::to_string(*a.seed);
   } else {
     arena = sim::default_arena();
-    arena_desc = "built-in default arena";
+    desc = "built-in default arena";
   }
   if (a.ambient) {
     if (!(*a.ambient >= 0.0 && *a.ambient <= 1.0)) throw InputError("--ambient: expected 0..1");
     arena.lighting.ambient = *a.ambient;
   }
+  if (robot) {
+    arena.robot = arena.robot_base = *robot;
+    if (const auto issue = sim::find_arena_issue(arena))
+      throw InputError(a.robot_file + ": this robot does not fit the arena: " + issue->path + ": " + issue->message);
+  }
+  return arena;
+}
+
+std::unique_ptr<sim::Actuation> make_actuation(const SimArgs& a) {
+  if (a.firmware.empty()) return std::make_unique<sim::DirectActuation>();
+#if defined(ROBOCOP_HAVE_FIL)
+  return fil::make_firmware_actuation(a.firmware);
+#else
+  throw InputError("--firmware: this build has no simavr support (libsimavr-dev missing at build time)");
+#endif
+}
+
+std::unique_ptr<sim::RunRecorder> make_recorder(const SimArgs& a) {
+  if (a.record_dir.empty()) return nullptr;
+  try {
+    return std::make_unique<sim::RunRecorder>(sim::RecordOptions{a.record_dir, a.frame_every, a.video});
+  } catch (const std::runtime_error& e) {
+    throw InputError(std::string("--record: ") + e.what());
+  }
+}
+
+void print_json(const SimArgs& a, const sim::Simulation& simulation, const sim::RunResult& result,
+                const std::string& arena_desc, const std::string& motors) {
+  auto j = sim::result_to_json(result);
+  j["targets"] = sim::targets_to_json(simulation.world().arena(), result.record);
+  j["arena"] = arena_desc;
+  j["controller"] = a.controller;
+  j["actuation"] = motors;
+  if (a.controller == "mission") {
+    j["line"] = a.settings.line;
+    j["model"] = a.settings.model;
+    j["tackle"] = a.settings.tackle;
+  }
+  if (!a.record_dir.empty()) j["record_dir"] = a.record_dir;
+  std::printf("%s\n", j.dump().c_str());
+}
+
+void print_text(const SimArgs& a, const sim::Arena& arena, const sim::RunResult& result, const std::string& arena_desc,
+                const std::string& motors, const std::vector<std::string>& written) {
+  const auto& o = result.outcome;
+  const auto& s = result.score;
+  std::printf("arena: %s (%d rooms, ambient %.2f), controller: %s, motors: %s\n", arena_desc.c_str(),
+              result.rooms_total, arena.lighting.ambient, a.controller.c_str(), motors.c_str());
+  std::printf("result: %s after %.1f s simulated (%.2f s wall, %.0fx real time)\n", result.end_reason.c_str(),
+              o.sim_time_s, result.wall_time_s, o.sim_time_s / std::max(result.wall_time_s, 1e-9));
+  std::printf("score: %d\n", s.total());
+  std::printf("  criminals neutralised %d/%d  %+d\n", o.criminals_down, o.criminals_total, s.criminals);
+  std::printf("  hostages safe %d/%d         %+d\n", o.hostages_total - o.hostages_harmed, o.hostages_total,
+              s.hostages_safe);
+  std::printf("  hostages harmed %d          %+d\n", o.hostages_harmed, s.hostages_harmed);
+  std::printf("  wall collisions %d          %+d\n", o.collisions, s.collisions);
+  std::printf("  time bonus                 %+d\n", s.time_bonus);
+  std::printf("  rooms %d/%d, shots fired %d\n", result.rooms_completed, result.rooms_total, result.shots_fired);
+  if (written.empty()) return;
+  std::printf("wrote:\n");
+  for (const auto& w : written) std::printf("  %s\n", w.c_str());
+}
+
+int run_sim(const SimArgs& a) {
+  std::string arena_desc;
+  const sim::Arena arena = load_arena(a, arena_desc);
   const ControllerInfo& info = controller_info(a.controller);
   sim::SimOptions options;
   options.seed = a.noise_seed ? *a.noise_seed : arena.seed + 1;
   options.render = info.needs_camera || !a.record_dir.empty();
   sim::Simulation simulation(arena, options);
   auto controller = make_controller(a.controller, simulation, a.settings);
-  std::unique_ptr<sim::Actuation> actuation = std::make_unique<sim::DirectActuation>();
-  if (!a.firmware.empty()) {
-#if defined(ROBOCOP_HAVE_FIL)
-    actuation = fil::make_firmware_actuation(a.firmware);
-#else
-    throw InputError("--firmware: this build has no simavr support (libsimavr-dev missing at build time)");
-#endif
-  }
-
-  std::unique_ptr<sim::RunRecorder> recorder;
-  if (!a.record_dir.empty()) {
-    try {
-      recorder = std::make_unique<sim::RunRecorder>(sim::RecordOptions{a.record_dir, a.frame_every, a.video});
-    } catch (const std::runtime_error& e) {
-      throw InputError(std::string("--record: ") + e.what());
-    }
-  }
+  const std::unique_ptr<sim::Actuation> actuation = make_actuation(a);
+  const std::unique_ptr<sim::RunRecorder> recorder = make_recorder(a);
   const sim::RunResult result = simulation.run(*controller, *actuation, [&](const sim::TickInfo& t, const sim::Simulation& s) {
     if (recorder) recorder->on_tick(t, s);
   });
   std::vector<std::string> written;
   if (recorder) written = recorder->finish(simulation, result);
-
-  if (a.json) {
-    auto j = sim::result_to_json(result);
-    j["targets"] = sim::targets_to_json(simulation.world().arena(), result.record);
-    j["arena"] = arena_desc;
-    j["controller"] = a.controller;
-    j["actuation"] = actuation->name();
-    if (a.controller == "mission") {
-      j["line"] = a.settings.line;
-      j["model"] = a.settings.model;
-      j["tackle"] = a.settings.tackle;
-    }
-    if (!a.record_dir.empty()) j["record_dir"] = a.record_dir;
-    std::printf("%s\n", j.dump().c_str());
-  } else {
-    const auto& o = result.outcome;
-    const auto& s = result.score;
-    std::printf("arena: %s (%d rooms, ambient %.2f), controller: %s, motors: %s\n", arena_desc.c_str(),
-                result.rooms_total, arena.lighting.ambient, a.controller.c_str(), actuation->name().c_str());
-    std::printf("result: %s after %.1f s simulated (%.2f s wall, %.0fx real time)\n", result.end_reason.c_str(),
-                o.sim_time_s, result.wall_time_s, o.sim_time_s / std::max(result.wall_time_s, 1e-9));
-    std::printf("score: %d\n", s.total());
-    std::printf("  criminals neutralised %d/%d  %+d\n", o.criminals_down, o.criminals_total, s.criminals);
-    std::printf("  hostages safe %d/%d         %+d\n", o.hostages_total - o.hostages_harmed, o.hostages_total,
-                s.hostages_safe);
-    std::printf("  hostages harmed %d          %+d\n", o.hostages_harmed, s.hostages_harmed);
-    std::printf("  wall collisions %d          %+d\n", o.collisions, s.collisions);
-    std::printf("  time bonus                 %+d\n", s.time_bonus);
-    std::printf("  rooms %d/%d, shots fired %d\n", result.rooms_completed, result.rooms_total, result.shots_fired);
-    if (!written.empty()) {
-      std::printf("wrote:\n");
-      for (const auto& w : written) std::printf("  %s\n", w.c_str());
-    }
-  }
+  if (a.json) print_json(a, simulation, result, arena_desc, actuation->name());
+  else print_text(a, arena, result, arena_desc, actuation->name(), written);
   return 0;
 }
 
@@ -128,6 +152,10 @@ void add_sim_command(CLI::App& root, int& exit_code) {
   auto* arena = cmd->add_option("--arena", args->arena_file, "Arena YAML file (see docs/arena.md)")->check(CLI::ExistingFile);
   auto* seed = cmd->add_option("--seed", args->seed, "Generate a random arena from this seed instead");
   arena->excludes(seed);
+  cmd->add_option("--robot", args->robot_file,
+                  "Robot description file (docs/robot.md) to run instead of the arena's robot "
+                  "(the built-in one, or the arena's robot_file with its overrides)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--ambient", args->ambient, "Override the arena's ambient light, 0 (pitch dark) .. 1 (lit)");
   cmd->add_option("--noise-seed", args->noise_seed, "Seed of the camera/sensor/aim noise (default: arena seed + 1)");
   cmd->add_option("--record", args->record_dir, "Write map.png, camera frames, contact_sheet.png and ticks.jsonl here");

@@ -32,6 +32,13 @@ for src in "$root"/tests/fuzz/fuzz_*.cpp; do
   fi
   corpus="$build/corpus/$name"
   mkdir -p "$corpus"
+  # A target's "// fuzz-seeds: DIR ..." line (folders under the repository)
+  # seeds a new corpus with the project's own sample files.
+  if [ -z "$(ls -A "$corpus")" ]; then
+    for d in $(sed -n 's#^// fuzz-seeds:##p' "$src"); do
+      find "$root/$d" -maxdepth 1 -type f -name '*.yaml' -exec cp {} "$corpus/" \; 2>/dev/null || true
+    done
+  fi
   echo "== $name: ${seconds}s"
   if ! (cd "$build" && "$exe" -max_total_time="$seconds" -max_len=512 -print_final_stats=1 \
           -artifact_prefix="$build/crash-$name-" "$corpus" 2>&1 | tail -n 12); then

@@ -5,7 +5,9 @@
 #include <stdexcept>
 
 #include "common/errors.h"
+#include "config/robot_schema.h"
 #include "sim/arena_geometry.h"
+#include "sim/arena_schema.h"
 
 namespace robocop::sim {
 
@@ -19,22 +21,11 @@ constexpr double kMaxCoordinate_m = 1000.0;
 constexpr size_t kMaxLinePoints = 64;
 constexpr size_t kMaxPatches = 16;
 constexpr int kMaxTargetsOfAKind = 4;
-constexpr int kMaxImageSide_px = 4096;
 
-// Nine significant digits: what a file says, without binary noise (0.1 + 0.2 -> 0.3).
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-std::string pt(Vec2 p) {
-  std::string s(1, '[');
-  s += num(p.x);
-  s += ", ";
-  s += num(p.y);
-  s += ']';
-  return s;
-}
+using config::num9;
+
+std::string num(double v) { return num9(v); }
+std::string pt(Vec2 p) { return config::point9(p); }
 std::string idx(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 using Issue = std::optional<ArenaIssue>;
@@ -43,31 +34,11 @@ Issue issue(std::string path, std::string message) {
   return ArenaIssue{std::move(path), std::move(message)};
 }
 
-// Range checks on one scalar; each returns an issue naming the bound broken.
-Issue positive(const std::string& path, double v, const char* unit) {
-  if (v > 0.0) return std::nullopt;
-  return issue(path, "got " + num(v) + ", expected a positive number" + unit);
-}
-Issue non_negative(const std::string& path, double v, const char* unit) {
-  if (v >= 0.0) return std::nullopt;
-  return issue(path, "got " + num(v) + ", expected a number >= 0" + unit);
-}
-Issue in_closed(const std::string& path, double v, double lo, double hi, const char* unit = "") {
-  if (v >= lo && v <= hi) return std::nullopt;
-  return issue(path, "got " + num(v) + ", expected a number in [" + num(lo) + ", " + num(hi) + "]" + unit);
-}
-Issue in_open(const std::string& path, double v, double lo, double hi, const char* unit = "") {
-  if (v > lo && v < hi) return std::nullopt;
-  return issue(path, "got " + num(v) + ", expected a number in (" + num(lo) + ", " + num(hi) + ")" + unit);
-}
-Issue positive_up_to(const std::string& path, double v, double hi, const char* unit) {
-  if (v > 0.0 && v <= hi) return std::nullopt;
-  return issue(path, "got " + num(v) + ", expected a positive number up to " + num(hi) + unit);
-}
-Issue int_in(const std::string& path, long long v, long long lo, long long hi) {
-  if (v >= lo && v <= hi) return std::nullopt;
-  return issue(path, "got " + std::to_string(v) + ", expected an integer in [" + std::to_string(lo) +
-                         ", " + std::to_string(hi) + "]");
+// A range check on one number, worded as the schema's (config/schema.h).
+Issue in_range(const std::string& path, double v, const config::Range& range, const char* unit,
+               const char* note = "") {
+  if (range.contains(v)) return std::nullopt;
+  return issue(path, config::range_message(v, range, false, unit, "") + note);
 }
 
 #define ROBOCOP_CHECK(expr)            \
@@ -100,79 +71,8 @@ double wall_line(const Room& room, WallSide side) {
   return 0.0;
 }
 
-Issue check_geometry(const Arena& a) {
-  ROBOCOP_CHECK(positive_up_to("geometry.wall_height_m", a.wall_height_m, 2.0, " [m]"));
-  ROBOCOP_CHECK(positive_up_to("geometry.line_width_m", a.line_width_m, 0.2, " [m]"));
-  ROBOCOP_CHECK(in_closed("geometry.line_corner_radius_m", a.line_corner_radius_m, 0.0, 1.0, " [m]"));
-  ROBOCOP_CHECK(positive_up_to("geometry.target_diameter_m", a.target_diameter_m, 0.5, " [m]"));
-  ROBOCOP_CHECK(positive_up_to("geometry.target_height_m", a.target_height_m, 2.0, " [m]"));
-  ROBOCOP_CHECK(in_closed("geometry.door_frame_m", a.door_frame_m, 0.0, 0.5, " [m]"));
-  return std::nullopt;
-}
-
-Issue check_lighting(const Lighting& l) {
-  ROBOCOP_CHECK(in_closed("lighting.ambient", l.ambient, 0.0, 1.0));
-  ROBOCOP_CHECK(non_negative("lighting.headlight_intensity", l.headlight_intensity, ""));
-  ROBOCOP_CHECK(in_open("lighting.headlight_half_angle_deg", l.headlight_half_angle_deg, 0.0, 90.0, " [deg]"));
-  ROBOCOP_CHECK(non_negative("lighting.read_noise_dn", l.read_noise_dn, " [DN]"));
-  ROBOCOP_CHECK(non_negative("lighting.shot_noise_gain", l.shot_noise_gain, ""));
-  for (size_t i = 0; i < 3; ++i)
-    ROBOCOP_CHECK(in_closed(idx("lighting.colour_cast", i), l.colour_cast[i], 0.0, 4.0));
-  ROBOCOP_CHECK(in_closed("lighting.vignetting", l.vignetting, 0.0, 1.0));
-  return std::nullopt;
-}
-
-Issue check_camera(const robot::CameraParams& c) {
-  ROBOCOP_CHECK(int_in("camera.width_px", c.width_px, 1, kMaxImageSide_px));
-  ROBOCOP_CHECK(int_in("camera.height_px", c.height_px, 1, kMaxImageSide_px));
-  ROBOCOP_CHECK(in_open("camera.hfov_deg", c.hfov_deg, 0.0, 180.0, " [deg]"));
-  ROBOCOP_CHECK(positive_up_to("camera.height_m", c.height_m, 2.0, " [m]"));
-  ROBOCOP_CHECK(in_open("camera.tilt_deg", c.tilt_deg, -90.0, 90.0, " [deg]"));
-  ROBOCOP_CHECK(in_closed("camera.forward_m", c.forward_m, -1.0, 1.0, " [m]"));
-  ROBOCOP_CHECK(positive_up_to("camera.rate_hz", c.rate_hz, 1000.0, " [Hz]"));
-  ROBOCOP_CHECK(positive_up_to("camera.baseline_m", c.baseline_m, 1.0, " [m]"));
-  return std::nullopt;
-}
-
-Issue check_robot(const robot::RobotDescription& r) {
-  ROBOCOP_CHECK(positive_up_to("robot.wheel_radius_m", r.wheel_radius_m, 1.0, " [m]"));
-  ROBOCOP_CHECK(positive_up_to("robot.wheel_separation_m", r.wheel_separation_m, 2.0, " [m]"));
-  ROBOCOP_CHECK(positive_up_to("robot.max_wheel_speed_radps", r.max_wheel_speed_radps, 1000.0, " [rad/s]"));
-  ROBOCOP_CHECK(positive_up_to("robot.motor_time_constant_s", r.motor_time_constant_s, 10.0, " [s]"));
-  ROBOCOP_CHECK(in_closed("robot.slip_noise", r.slip_noise, 0.0, 1.0));
-  ROBOCOP_CHECK(positive_up_to("robot.length_m", r.length_m, 2.0, " [m]"));
-  ROBOCOP_CHECK(positive_up_to("robot.width_m", r.width_m, 2.0, " [m]"));
-  ROBOCOP_CHECK(positive("robot.tackle_speed_mps", r.tackle_speed_mps, " [m/s]"));
-  const robot::LineSensorParams& s = r.line_sensors;
-  if (s.count != 5)
-    return issue("robot.line_sensors.count",
-                 "got " + std::to_string(s.count) + ", expected 5 (the firmware reads five sensors)");
-  ROBOCOP_CHECK(positive_up_to("robot.line_sensors.spacing_m", s.spacing_m, 0.2, " [m]"));
-  ROBOCOP_CHECK(in_closed("robot.line_sensors.forward_m", s.forward_m, -1.0, 1.0, " [m]"));
-  ROBOCOP_CHECK(positive_up_to("robot.line_sensors.spot_radius_m", s.spot_radius_m, 0.1, " [m]"));
-  ROBOCOP_CHECK(non_negative("robot.line_sensors.noise", s.noise, " [ADC counts]"));
-  ROBOCOP_CHECK(in_closed("robot.line_sensors.white_reading", s.white_reading, 0.0, 1023.0, " [ADC counts]"));
-  ROBOCOP_CHECK(in_closed("robot.line_sensors.dark_reading", s.dark_reading, 0.0, 1023.0, " [ADC counts]"));
-  if (!(s.white_reading > s.dark_reading))
-    return issue("robot.line_sensors.white_reading",
-                 "got " + num(s.white_reading) + ", expected more than dark_reading (" + num(s.dark_reading) + ")");
-  const robot::ShooterParams& g = r.shooter;
-  ROBOCOP_CHECK(int_in("robot.shooter.magazine", g.magazine, 0, 1000));
-  ROBOCOP_CHECK(positive_up_to("robot.shooter.range_m", g.range_m, 100.0, " [m]"));
-  ROBOCOP_CHECK(in_closed("robot.shooter.dispersion_deg", g.dispersion_deg, 0.0, 30.0, " [deg]"));
-  ROBOCOP_CHECK(non_negative("robot.shooter.cooldown_s", g.cooldown_s, " [s]"));
-  ROBOCOP_CHECK(in_closed("robot.shooter.muzzle_forward_m", g.muzzle_forward_m, -1.0, 1.0, " [m]"));
-  ROBOCOP_CHECK(positive_up_to("robot.shooter.muzzle_height_m", g.muzzle_height_m, 2.0, " [m]"));
-  return std::nullopt;
-}
-
-Issue check_rules(const Rules& r) {
-  ROBOCOP_CHECK(positive_up_to("rules.time_limit_s", r.time_limit_s, 86400.0, " [s]"));
-  return std::nullopt;
-}
-
 Issue check_door(const Arena& a, const Room& room, const Door& d, const std::string& path) {
-  ROBOCOP_CHECK(positive_up_to(path + ".width_m", d.width_m, kMaxRoomSize_m, " [m]"));
+  ROBOCOP_CHECK(config::check_fields(path, d, door_fields()));
   const double need = a.robot.width_m + kDoorExtraWidth_m;
   if (d.width_m < need)
     return issue(path + ".width_m", "the door is " + num(d.width_m) +
@@ -284,10 +184,10 @@ Issue check_room_shape(const Arena& a, size_t i) {
   const std::string rp = idx("rooms", i);
   for (int k = 0; k < 2; ++k) {
     const double v = k == 0 ? room.origin_m.x : room.origin_m.y;
-    ROBOCOP_CHECK(in_closed(idx(rp + ".origin", static_cast<size_t>(k)), v, -kMaxCoordinate_m, kMaxCoordinate_m, " [m]"));
+    ROBOCOP_CHECK(in_range(idx(rp + ".origin", static_cast<size_t>(k)), v, config::closed(-kMaxCoordinate_m, kMaxCoordinate_m), "m"));
   }
-  ROBOCOP_CHECK(positive_up_to(rp + ".size[0]", room.size_m.x, kMaxRoomSize_m, " [m]"));
-  ROBOCOP_CHECK(positive_up_to(rp + ".size[1]", room.size_m.y, kMaxRoomSize_m, " [m]"));
+  ROBOCOP_CHECK(in_range(rp + ".size[0]", room.size_m.x, config::positive(kMaxRoomSize_m), "m"));
+  ROBOCOP_CHECK(in_range(rp + ".size[1]", room.size_m.y, config::positive(kMaxRoomSize_m), "m"));
   for (size_t j = 0; j < i; ++j) {
     const Room& o = a.rooms[j];
     const double dx = std::min(room.origin_m.x + room.size_m.x, o.origin_m.x + o.size_m.x) -
@@ -359,8 +259,8 @@ Issue check_patches(const Arena& a, size_t i) {
   for (size_t k = 0; k < room.patches.size(); ++k) {
     const WallPatch& w = room.patches[k];
     const std::string p = idx(pp, k);
-    ROBOCOP_CHECK(positive_up_to(p + ".width_m", w.width_m, kMaxRoomSize_m, " [m]"));
-    ROBOCOP_CHECK(positive_up_to(p + ".height_m", w.height_m, a.wall_height_m, " [m] (the wall height)"));
+    ROBOCOP_CHECK(config::check_fields(p, w, patch_fields()));
+    ROBOCOP_CHECK(in_range(p + ".height_m", w.height_m, config::positive(a.wall_height_m), "m", " (the wall height)"));
     const double len = side_length(room, w.wall);
     if (w.offset_m - w.width_m / 2 < 0.0 || w.offset_m + w.width_m / 2 > len)
       return issue(p + ".offset_m", "the patch spans " + num(w.offset_m - w.width_m / 2) + " .. " +
@@ -383,11 +283,11 @@ Issue check_patches(const Arena& a, size_t i) {
 }  // namespace
 
 std::optional<ArenaIssue> find_arena_issue(const Arena& a) {
-  ROBOCOP_CHECK(check_geometry(a));
-  ROBOCOP_CHECK(check_lighting(a.lighting));
-  ROBOCOP_CHECK(check_camera(a.robot.camera));
-  ROBOCOP_CHECK(check_robot(a.robot));
-  ROBOCOP_CHECK(check_rules(a.rules));
+  ROBOCOP_CHECK(config::check_fields("geometry", a, geometry_fields()));
+  ROBOCOP_CHECK(config::check_fields("lighting", a.lighting, lighting_fields()));
+  ROBOCOP_CHECK(config::check_camera(a.robot.camera, "camera"));
+  ROBOCOP_CHECK(config::check_body(a.robot, "robot"));
+  ROBOCOP_CHECK(config::check_fields("rules", a.rules, rules_fields()));
   if (a.rooms.empty() || a.rooms.size() > static_cast<size_t>(kMaxRooms))
     return issue("rooms", "got " + std::to_string(a.rooms.size()) + " rooms, expected 1 to " +
                               std::to_string(kMaxRooms));

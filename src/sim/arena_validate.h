@@ -13,14 +13,13 @@
 #include <optional>
 #include <string>
 
+#include "config/schema.h"
 #include "sim/arena.h"
 
 namespace robocop::sim {
 
-struct ArenaIssue {
-  std::string path;     // key path, e.g. "rooms[0].line[0]"
-  std::string message;  // what was wrong and what was expected
-};
+// A key path (e.g. "rooms[0].line[0]") and what was wrong, expected what.
+using ArenaIssue = config::Issue;
 
 std::optional<ArenaIssue> find_arena_issue(const Arena& arena);
 

@@ -135,92 +135,109 @@ std::optional<cv::Point2d> CameraRenderer::project(const Pose& pose, double x_m,
   return cv::Point2d(width_ / 2.0 + focal_px_ * xr / zc, height_ / 2.0 + focal_px_ * yd / zc);
 }
 
+namespace {
+
+// The camera's frame on the floor: forward f and left l unit vectors at `eye`.
+struct EyeFrame {
+  Vec2 eye, f, l;
+  Vec2 to_local(Vec2 p) const {
+    const Vec2 r = p - eye;
+    return Vec2{dot(r, f), dot(r, l)};
+  }
+};
+
+// Keeps the nearest kMaxCylindersPerBin hits of a bin, sorted by distance.
+template <class Bin, class Hit>
+void insert_cylinder(Bin& bh, const Hit& hit, int max_hits) {
+  int pos = bh.cylinders;
+  if (pos == max_hits) {
+    if (hit.t >= bh.cyl[pos - 1].t) return;
+    --pos;
+  } else {
+    ++bh.cylinders;
+  }
+  while (pos > 0 && bh.cyl[pos - 1].t > hit.t) {
+    bh.cyl[pos] = bh.cyl[pos - 1];
+    --pos;
+  }
+  bh.cyl[pos] = hit;
+}
+
+}  // namespace
+
+void CameraRenderer::bin_range(double az_lo, double az_hi, int& k0, int& k1) const {
+  k0 = std::max(0, static_cast<int>(std::floor((az_lo - azimuth_min_) / azimuth_step_)));
+  k1 = std::min(bins_count_ - 1, static_cast<int>(std::floor((az_hi - azimuth_min_) / azimuth_step_)));
+}
+
 void CameraRenderer::cast_bins(const Pose& pose, const std::vector<TargetInstance>& targets) {
   for (BinHits& b : bins_) {
     b.wall_t = kInf;
     b.wall = -1;
     b.cylinders = 0;
   }
-  const Vec2 eye = eye_position(pose);
-  const Vec2 f = unit(pose.theta_rad), l{-f.y, f.x};
-  const auto to_local = [&](Vec2 p) { const Vec2 r = p - eye; return Vec2{dot(r, f), dot(r, l)}; };
-  const auto bin_range = [&](double az_lo, double az_hi, int& k0, int& k1) {
-    k0 = std::max(0, static_cast<int>(std::floor((az_lo - azimuth_min_) / azimuth_step_)));
-    k1 = std::min(bins_count_ - 1, static_cast<int>(std::floor((az_hi - azimuth_min_) / azimuth_step_)));
-  };
-  constexpr double kNear = 0.01;
-
+  const Vec2 f = unit(pose.theta_rad);
+  const EyeFrame frame{eye_position(pose), f, {-f.y, f.x}};
   const auto& walls = world_.walls();
-  for (size_t w = 0; w < walls.size(); ++w) {
-    Vec2 a = to_local(walls[w].a), b = to_local(walls[w].b);
-    if (a.x < kNear && b.x < kNear) continue;
-    // Clip the part behind the camera (forward < kNear).
-    Vec2 ca = a, cb = b;
-    if (ca.x < kNear) ca = a + (b - a) * ((kNear - a.x) / (b.x - a.x));
-    if (cb.x < kNear) cb = b + (a - b) * ((kNear - b.x) / (a.x - b.x));
-    double az0 = std::atan2(ca.y, ca.x), az1 = std::atan2(cb.y, cb.x);
-    if (az0 > az1) std::swap(az0, az1);
-    int k0, k1;
-    bin_range(az0, az1, k0, k1);
-    const Vec2 e = b - a;
-    const double len = norm(e);
-    // Walls are one-sided: seen only from inside their room (joined rooms
-    // share a wall line, and the shared segments must not fight).
-    const Vec2 inward = inward_normal(walls[w].side);
-    const Vec2 n{dot(inward, f), dot(inward, l)};
-    for (int k = k0; k <= k1; ++k) {
-      const Vec2 d{bin_fwd_[static_cast<size_t>(k)], bin_left_[static_cast<size_t>(k)]};
-      // Solve a + s·e = t·d.
-      const double den = cross(d, e);
-      if (std::fabs(den) < 1e-12 || dot(d, n) >= 0) continue;
-      const double t = cross(a, e) / den;
-      const double s = cross(a, d) / den;
-      if (t <= 0 || s < 0 || s > 1) continue;
-      BinHits& bh = bins_[static_cast<size_t>(k)];
-      if (t < bh.wall_t) {
-        bh.wall_t = static_cast<float>(t);
-        bh.wall_u = static_cast<float>(s * len);
-        bh.wall = static_cast<std::int32_t>(w);
-        bh.wall_light = static_cast<float>(std::fabs(dot(d, n)) / (t * t));
-      }
+  for (size_t w = 0; w < walls.size(); ++w) cast_wall(walls[w], static_cast<std::int32_t>(w), frame.to_local(walls[w].a),
+                                                      frame.to_local(walls[w].b), frame.f, frame.l);
+  for (size_t i = 0; i < targets.size(); ++i) cast_cylinder(targets[i], i, frame.to_local(targets[i].position_m));
+}
+
+void CameraRenderer::cast_wall(const WallSegment& wall, std::int32_t w, Vec2 a, Vec2 b, Vec2 f, Vec2 l) {
+  constexpr double kNear = 0.01;  // [m] the part of a wall nearer than this to the eye plane is clipped
+  if (a.x < kNear && b.x < kNear) return;
+  // Clip the part behind the camera (forward < kNear).
+  Vec2 ca = a, cb = b;
+  if (ca.x < kNear) ca = a + (b - a) * ((kNear - a.x) / (b.x - a.x));
+  if (cb.x < kNear) cb = b + (a - b) * ((kNear - b.x) / (a.x - b.x));
+  double az0 = std::atan2(ca.y, ca.x), az1 = std::atan2(cb.y, cb.x);
+  if (az0 > az1) std::swap(az0, az1);
+  int k0, k1;
+  bin_range(az0, az1, k0, k1);
+  const Vec2 e = b - a;
+  const double len = norm(e);
+  // Walls are one-sided: seen only from inside their room (joined rooms
+  // share a wall line, and the shared segments must not fight).
+  const Vec2 inward = inward_normal(wall.side);
+  const Vec2 n{dot(inward, f), dot(inward, l)};
+  for (int k = k0; k <= k1; ++k) {
+    const Vec2 d{bin_fwd_[static_cast<size_t>(k)], bin_left_[static_cast<size_t>(k)]};
+    // Solve a + s·e = t·d.
+    const double den = cross(d, e);
+    if (std::fabs(den) < 1e-12 || dot(d, n) >= 0) continue;
+    const double t = cross(a, e) / den;
+    const double s = cross(a, d) / den;
+    if (t <= 0 || s < 0 || s > 1) continue;
+    BinHits& bh = bins_[static_cast<size_t>(k)];
+    if (t < bh.wall_t) {
+      bh.wall_t = static_cast<float>(t);
+      bh.wall_u = static_cast<float>(s * len);
+      bh.wall = w;
+      bh.wall_light = static_cast<float>(std::fabs(dot(d, n)) / (t * t));
     }
   }
+}
 
+void CameraRenderer::cast_cylinder(const TargetInstance& target, size_t i, Vec2 c) {
   const double r = world_.arena().target_diameter_m / 2;
-  for (size_t i = 0; i < targets.size(); ++i) {
-    const Vec2 c = to_local(targets[i].position_m);
-    const double dist = norm(c);
-    if (c.x < -r || dist <= r + 1e-6) continue;
-    const double centre_az = std::atan2(c.y, c.x), half = std::asin(r / dist);
-    int k0, k1;
-    bin_range(centre_az - half, centre_az + half, k0, k1);
-    const float top = static_cast<float>(targets[i].fallen ? world_.arena().target_diameter_m
-                                                           : world_.arena().target_height_m);
-    for (int k = k0; k <= k1; ++k) {
-      const Vec2 d{bin_fwd_[static_cast<size_t>(k)], bin_left_[static_cast<size_t>(k)]};
-      const double along = dot(c, d);
-      const double perp2 = dist * dist - along * along;
-      if (perp2 >= r * r || along <= 0) continue;
-      const double t = along - std::sqrt(r * r - perp2);
-      if (t <= 0) continue;
-      BinHits& bh = bins_[static_cast<size_t>(k)];
-      CylinderHit hit{static_cast<float>(t),
-                      static_cast<float>(std::sqrt(1.0 - perp2 / (r * r)) / (t * t)), top,
-                      static_cast<std::uint16_t>(i)};
-      // Keep the nearest kMaxCylindersPerBin, sorted by distance.
-      int pos = bh.cylinders;
-      if (pos == kMaxCylindersPerBin) {
-        if (hit.t >= bh.cyl[pos - 1].t) continue;
-        --pos;
-      } else {
-        ++bh.cylinders;
-      }
-      while (pos > 0 && bh.cyl[pos - 1].t > hit.t) {
-        bh.cyl[pos] = bh.cyl[pos - 1];
-        --pos;
-      }
-      bh.cyl[pos] = hit;
-    }
+  const double dist = norm(c);
+  if (c.x < -r || dist <= r + 1e-6) return;
+  const double centre_az = std::atan2(c.y, c.x), half = std::asin(r / dist);
+  int k0, k1;
+  bin_range(centre_az - half, centre_az + half, k0, k1);
+  const float top =
+      static_cast<float>(target.fallen ? world_.arena().target_diameter_m : world_.arena().target_height_m);
+  for (int k = k0; k <= k1; ++k) {
+    const Vec2 d{bin_fwd_[static_cast<size_t>(k)], bin_left_[static_cast<size_t>(k)]};
+    const double along = dot(c, d);
+    const double perp2 = dist * dist - along * along;
+    if (perp2 >= r * r || along <= 0) continue;
+    const double t = along - std::sqrt(r * r - perp2);
+    if (t <= 0) continue;
+    const CylinderHit hit{static_cast<float>(t), static_cast<float>(std::sqrt(1.0 - perp2 / (r * r)) / (t * t)), top,
+                          static_cast<std::uint16_t>(i)};
+    insert_cylinder(bins_[static_cast<size_t>(k)], hit, kMaxCylindersPerBin);
   }
 }
 

@@ -79,6 +79,12 @@ private:
   };
 
   void cast_bins(const Pose& pose, const std::vector<TargetInstance>& targets);
+  // One wall segment (end points a, b in the camera's floor frame f, l) and
+  // one cylinder (centre c in that frame) cast into the azimuth bins.
+  void cast_wall(const WallSegment& wall, std::int32_t index, Vec2 a, Vec2 b, Vec2 f, Vec2 l);
+  void cast_cylinder(const TargetInstance& target, size_t index, Vec2 c);
+  // The bins k0..k1 that azimuths az_lo..az_hi [rad] fall in, clamped to the image.
+  void bin_range(double az_lo, double az_hi, int& k0, int& k1) const;
   // Shades row by row; each finished row gets its noise and is quantised
   // while it is still in cache.
   void shade_surfaces(const Pose& pose, const std::vector<TargetInstance>& targets, Rng& rng,

@@ -2,6 +2,7 @@
 // or raise robocop::InputError; nothing else may escape, crash or hang. A file
 // that parses is valid, and writing and re-reading it gives the same text.
 //   seeds: tests/data/arenas/good and tests/data/arenas/broken
+// fuzz-seeds: tests/data/arenas/good tests/data/arenas/broken
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>

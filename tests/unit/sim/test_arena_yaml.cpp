@@ -59,7 +59,7 @@ TEST(ArenaYaml, CompareHelperSeesDifferences) {
   EXPECT_EQ(first_difference(a, b).rfind("robot.shooter.cooldown_s", 0), 0u);
   b = a;
   b.lighting.colour_cast[2] = 0.5;
-  EXPECT_EQ(first_difference(a, b).rfind("lighting.colour_cast[2]", 0), 0u);
+  EXPECT_EQ(first_difference(a, b).rfind("lighting.colour_cast: ", 0), 0u);
 }
 
 TEST(ArenaYaml, OmittedOptionalKeysTakeTheirDefaults) {
@@ -115,7 +115,9 @@ TEST(ArenaYaml, SemanticErrorsPointAtTheOffendingValue) {
 }
 
 TEST(ArenaYaml, RejectsStrangeScalars) {
-  const std::string base = arena_to_yaml(generate_arena(1));
+  // A camera section over the built-in robot's, as an arena may give one.
+  std::string base = arena_to_yaml(generate_arena(1));
+  base.replace(base.find("rules:\n"), 7, "camera:\n  width_px: 320\n  hfov_deg: 60\n  stereo: false\nrules:\n");
   auto with = [&](const std::string& from, const std::string& to) {
     std::string t = base;
     const auto at = t.find(from);

@@ -13,6 +13,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "../../common/cli_run.h"
 #include "sim/arena_yaml.h"
 #include "sim/arena_generator.h"
 #include "sim/default_arena.h"
@@ -26,23 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kArenas = fs::path(ROBOCOP_TEST_DATA) / "arenas";
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string("'") + ROBOCOP_EXE + "' " + args + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  CliRun r;
-  if (!p) return r;
-  char buf[4096];
-  size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using robocop::testing::CliRun;
+CliRun run(const std::string& args) { return robocop::testing::run_cli(ROBOCOP_EXE, args); }
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

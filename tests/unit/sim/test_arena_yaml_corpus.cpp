@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../../common/expected_tsv.h"
 #include "common/errors.h"
 #include "sim/arena_yaml.h"
 
@@ -20,21 +21,12 @@ namespace {
 
 const std::filesystem::path kArenas = std::filesystem::path(ROBOCOP_TEST_DATA) / "arenas";
 
-struct Case {
-  std::string file;
-  std::string fragment;
-};
+using Case = robocop::testing::ExpectedError;
 
 std::vector<Case> load_expected() {
-  std::ifstream in(kArenas / "broken" / "expected.tsv");
-  std::vector<Case> cases;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    const auto tab = line.find('\t');
-    if (tab == std::string::npos) ADD_FAILURE() << "expected.tsv line without a tab: " << line;
-    else cases.push_back({line.substr(0, tab), line.substr(tab + 1)});
-  }
+  std::vector<Case> cases = robocop::testing::read_expected_tsv((kArenas / "broken" / "expected.tsv").string());
+  for (const Case& c : cases)
+    if (c.fragment.empty()) ADD_FAILURE() << "expected.tsv line without a fragment: " << c.file;
   return cases;
 }
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-namespace robocop::sim {
+namespace robocop::config {
 
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
-}  // namespace robocop::sim
+}  // namespace robocop::config

@@ -1,4 +1,4 @@
-#include "sim/atomic_file.h"
+#include "config/atomic_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace robocop::sim {
+namespace robocop::config {
 
 namespace {
 [[noreturn]] void fail(const std::string& path, const char* step, int err) {
@@ -52,4 +52,4 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
   }
 }
 
-}  // namespace robocop::sim
+}  // namespace robocop::config

@@ -1,0 +1,20 @@
+#include "apps/output_paths.h"
+
+#include <filesystem>
+#include <system_error>
+
+#include "common/errors.h"
+
+namespace robocop::cli {
+
+void require_writable_target(const std::string& out, const char* what) {
+  if (out.empty()) throw InputError(std::string("--out: missing, expected the ") + what + " to write");
+  const std::filesystem::path p(out);
+  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InputError("--out " + out + ": the folder " + dir.string() + " does not exist, expected an existing folder");
+  if (std::filesystem::is_directory(p, ec)) throw InputError("--out " + out + ": is a folder, expected a file name");
+}
+
+}  // namespace robocop::cli

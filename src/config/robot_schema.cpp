@@ -1,0 +1,128 @@
+#include "config/robot_schema.h"
+
+namespace robocop::config {
+
+namespace {
+
+using robot::CameraParams;
+using robot::CourseSpec;
+using robot::LineSensorParams;
+using robot::RobotDescription;
+using robot::ShooterParams;
+
+const Field<RobotDescription> kBody[] = {
+    {"wheel_radius_m", &RobotDescription::wheel_radius_m, positive(1.0), "m", "drive wheel radius"},
+    {"wheel_separation_m", &RobotDescription::wheel_separation_m, positive(2.0), "m", "distance between the wheels' contact points"},
+    {"max_wheel_speed_radps", &RobotDescription::max_wheel_speed_radps, positive(1000.0), "rad/s", "wheel speed at full duty"},
+    {"motor_time_constant_s", &RobotDescription::motor_time_constant_s, positive(10.0), "s", "first-order lag of wheel speed"},
+    {"slip_noise", &RobotDescription::slip_noise, closed(0.0, 1.0), "", "simulator: relative sigma of wheel slip per tick"},
+    {"length_m", &RobotDescription::length_m, positive(2.0), "m", "footprint along the heading"},
+    {"width_m", &RobotDescription::width_m, positive(2.0), "m", "footprint across the heading"},
+    {"tackle_speed_mps", &RobotDescription::tackle_speed_mps, positive(), "m/s", "a cylinder touched faster than this falls over"},
+};
+
+const Field<CameraParams> kCamera[] = {
+    {"width_px", &CameraParams::width_px, closed(1, 4096), "px", "image width"},
+    {"height_px", &CameraParams::height_px, closed(1, 4096), "px", "image height"},
+    {"hfov_deg", &CameraParams::hfov_deg, open(0.0, 180.0), "deg", "horizontal field of view"},
+    {"height_m", &CameraParams::height_m, positive(2.0), "m", "optical centre above the floor"},
+    {"tilt_deg", &CameraParams::tilt_deg, open(-90.0, 90.0), "deg", "pitched down from horizontal"},
+    {"forward_m", &CameraParams::forward_m, closed(-1.0, 1.0), "m", "ahead of the axle centre"},
+    {"rate_hz", &CameraParams::rate_hz, positive(1000.0), "Hz", "frame rate"},
+    {"stereo", &CameraParams::stereo, {}, "", "a left/right pair"},
+    {"baseline_m", &CameraParams::baseline_m, positive(1.0), "m", "distance between the eyes of a stereo pair"},
+};
+
+const Field<LineSensorParams> kLineSensors[] = {
+    {"count", &LineSensorParams::count, closed(5, 5), "", "the firmware reads five sensors"},
+    {"spacing_m", &LineSensorParams::spacing_m, positive(0.2), "m", "between neighbouring sensors"},
+    {"forward_m", &LineSensorParams::forward_m, closed(-1.0, 1.0), "m", "ahead of the axle centre"},
+    {"spot_radius_m", &LineSensorParams::spot_radius_m, positive(0.1), "m", "radius of the floor spot each LDR sees"},
+    {"noise", &LineSensorParams::noise, at_least(0.0), "ADC counts", "simulator: sigma of a reading"},
+    {"white_reading", &LineSensorParams::white_reading, closed(0.0, 1023.0), "ADC counts", "reading over the white line; more than dark_reading"},
+    {"dark_reading", &LineSensorParams::dark_reading, closed(0.0, 1023.0), "ADC counts", "reading over the dark floor"},
+};
+
+const Field<ShooterParams> kShooter[] = {
+    {"magazine", &ShooterParams::magazine, closed(0, 1000), "rounds", "projectiles loaded"},
+    {"range_m", &ShooterParams::range_m, positive(100.0), "m", "farthest a projectile flies"},
+    {"dispersion_deg", &ShooterParams::dispersion_deg, closed(0.0, 30.0), "deg", "sigma of the aim error, truncated at 3 sigma"},
+    {"cooldown_s", &ShooterParams::cooldown_s, at_least(0.0), "s", "between two shots"},
+    {"muzzle_forward_m", &ShooterParams::muzzle_forward_m, closed(-1.0, 1.0), "m", "muzzle ahead of the axle centre"},
+    {"muzzle_height_m", &ShooterParams::muzzle_height_m, positive(2.0), "m", "muzzle above the floor"},
+};
+
+const Field<CourseSpec> kCourse[] = {
+    {"target_diameter_m", &CourseSpec::target_diameter_m, positive(0.5), "m", "diameter of the cylinders (the rules)"},
+    {"target_height_m", &CourseSpec::target_height_m, positive(2.0), "m", "height of the cylinders (the rules)"},
+    {"wall_height_m", &CourseSpec::wall_height_m, positive(2.0), "m", "height of the walls (the rules)"},
+};
+
+}  // namespace
+
+std::span<const Field<RobotDescription>> robot_body_fields() { return kBody; }
+std::span<const Field<CameraParams>> camera_fields() { return kCamera; }
+std::span<const Field<LineSensorParams>> line_sensor_fields() { return kLineSensors; }
+std::span<const Field<ShooterParams>> shooter_fields() { return kShooter; }
+std::span<const Field<CourseSpec>> course_fields() { return kCourse; }
+
+std::vector<std::string> body_section_keys(std::vector<std::string> extra) {
+  extra.insert(extra.begin(), {"line_sensors", "shooter"});
+  return keys_of(robot_body_fields(), std::move(extra));
+}
+
+void read_body(const MapView& m, RobotDescription& r) {
+  read_fields(m, r, robot_body_fields());
+  if (const YAML::Node* ls = m.find("line_sensors")) {
+    const MapView s(m.ctx(), *ls, m.path("line_sensors"), keys_of(line_sensor_fields()));
+    read_fields(s, r.line_sensors, line_sensor_fields());
+  }
+  if (const YAML::Node* sh = m.find("shooter")) {
+    const MapView s(m.ctx(), *sh, m.path("shooter"), keys_of(shooter_fields()));
+    read_fields(s, r.shooter, shooter_fields());
+  }
+}
+
+void read_camera(Ctx& c, const YAML::Node& n, const std::string& path, CameraParams& cam) {
+  read_fields(MapView(c, n, path, keys_of(camera_fields())), cam, camera_fields());
+}
+
+void read_course(Ctx& c, const YAML::Node& n, const std::string& path, CourseSpec& course) {
+  read_fields(MapView(c, n, path, keys_of(course_fields())), course, course_fields());
+}
+
+std::optional<Issue> check_camera(const CameraParams& cam, const std::string& camera) {
+  return check_fields(camera, cam, camera_fields());
+}
+
+std::optional<Issue> check_body(const RobotDescription& r, const std::string& body) {
+  if (auto i = check_fields(body, r, robot_body_fields())) return i;
+  const LineSensorParams& s = r.line_sensors;
+  if (auto i = check_fields(join(body, "line_sensors"), s, line_sensor_fields())) return i;
+  if (!(s.white_reading > s.dark_reading))
+    return Issue{join(body, "line_sensors.white_reading"),
+                 "got " + num9(s.white_reading) + ", expected more than dark_reading (" + num9(s.dark_reading) + ")"};
+  return check_fields(join(body, "shooter"), r.shooter, shooter_fields());
+}
+
+std::optional<Issue> check_course(const CourseSpec& c, const std::string& course) {
+  return check_fields(course, c, course_fields());
+}
+
+std::string write_body(int indent, const RobotDescription& r, const RobotDescription* base) {
+  const std::string pad(static_cast<size_t>(indent), ' ');
+  std::string out = write_fields(indent, r, robot_body_fields(), base);
+  const std::string sensors = write_fields(indent + 2, r.line_sensors, line_sensor_fields(), base ? &base->line_sensors : nullptr);
+  if (!sensors.empty()) out += pad + "line_sensors:\n" + sensors;
+  const std::string shooter = write_fields(indent + 2, r.shooter, shooter_fields(), base ? &base->shooter : nullptr);
+  if (!shooter.empty()) out += pad + "shooter:\n" + shooter;
+  return out;
+}
+
+bool robots_equal(const RobotDescription& a, const RobotDescription& b) {
+  return a.name == b.name && fields_equal(a, b, robot_body_fields()) && fields_equal(a.camera, b.camera, camera_fields()) &&
+         fields_equal(a.line_sensors, b.line_sensors, line_sensor_fields()) &&
+         fields_equal(a.shooter, b.shooter, shooter_fields()) && fields_equal(a.course, b.course, course_fields());
+}
+
+}  // namespace robocop::config

@@ -1,0 +1,2 @@
+robocop_robot: 1
+camera: 5

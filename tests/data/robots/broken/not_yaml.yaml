@@ -1,0 +1,1 @@
+robocop_robot: [1

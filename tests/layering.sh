@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The layering of src/ (docs/architecture.md), checked on the includes:
+#   robot/   includes only common/ and robot/ (a robot free of any world);
+#   config/  includes only common/, robot/ and config/;
+#   vision/, control/, robot/ never include sim/ (the brain never sees the simulator);
+#   sim/     never includes control/ or vision/ (the simulator never knows the brain).
+# The link side (robocop_control without robocop_sim) is checked when CMake
+# configures (tests/CMakeLists.txt). Exits 1 listing every offending include.
+set -euo pipefail
+src="$(cd "$(dirname "$0")/../src" && pwd)"
+status=0
+check() {  # folder, allowed-include regex, rule
+  local folder=$1 allowed=$2 rule=$3 bad
+  bad=$(grep -rnE '^#include "[a-z_]+/' "$src/$folder" --include='*.h' --include='*.cpp' |
+        grep -vE "#include \"($allowed)/" || true)
+  if [ -n "$bad" ]; then
+    echo "layering: $rule:"; echo "$bad" | sed "s#$src/#  src/#"; status=1
+  fi
+}
+check robot 'common|robot' 'src/robot includes only common/ and robot/'
+check config 'common|robot|config' 'src/config includes only common/, robot/ and config/'
+check vision 'common|robot|config|vision' 'src/vision includes only common/, robot/, config/ and vision/'
+check control 'common|robot|config|vision|control' 'src/control includes only common/, robot/, config/, vision/ and control/'
+check sim 'common|robot|config|sim' 'src/sim includes only common/, robot/, config/ and sim/'
+[ $status -eq 0 ] && echo "layering: ok"
+exit $status
