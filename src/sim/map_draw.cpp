@@ -191,26 +191,18 @@ MapLayout map_layout(const Arena& arena, double px_per_m) {
   return l;
 }
 
-cv::Mat draw_map(const Arena& arena, const MapOverlay* overlay, double px_per_m) {
-  const MapLayout l = map_layout(arena, px_per_m);
-  const std::vector<FlatTarget> flat = flat_targets(arena);
-  if (overlay && !overlay->target_states.empty() && overlay->target_states.size() != flat.size())
-    throw std::invalid_argument("map overlay has " + std::to_string(overlay->target_states.size()) +
-                                " target states for " + std::to_string(flat.size()) + " targets");
-  cv::Mat img(l.size, CV_8UC3, kMapOutside);
+namespace {
 
-  // Floors, then the line, then walls over both (door openings stay open).
-  for (size_t i = 0; i < arena.rooms.size(); ++i) {
-    const Room& r = arena.rooms[i];
+// Floors, room names, the line, then walls over both (door openings stay open), and the patches.
+void draw_rooms(cv::Mat& img, const MapLayout& l, const Arena& arena, const DenseLine& line) {
+  for (const Room& r : arena.rooms)
     cv::rectangle(img, px(l, {r.origin_m.x, r.origin_m.y + r.size_m.y}), px(l, {r.origin_m.x + r.size_m.x, r.origin_m.y}),
                   kMapFloor, cv::FILLED);
-  }
   for (size_t i = 0; i < arena.rooms.size(); ++i) {
     const Room& r = arena.rooms[i];
     text(img, "room " + std::to_string(i), px(l, {r.origin_m.x, r.origin_m.y + r.size_m.y}) + cv::Point(8, 20), 0.45,
          kRoomLabel);
   }
-  const DenseLine line = build_dense_line(arena);
   if (line.points.size() >= 2) {
     std::vector<cv::Point> pts;
     pts.reserve(line.points.size());
@@ -223,8 +215,11 @@ cv::Mat draw_map(const Arena& arena, const MapOverlay* overlay, double px_per_m)
              cv::LINE_8);
   for (const Room& r : arena.rooms)
     for (const WallPatch& p : r.patches) draw_patch(img, l, r, p);
+}
 
-  // Targets with their flat index.
+// Targets with their flat index, and the start pose: an arrow along the line and the robot's outline.
+void draw_targets_and_start(cv::Mat& img, const MapLayout& l, const Arena& arena, const std::vector<FlatTarget>& flat,
+                            const DenseLine& line) {
   const int radius = len_px(l, arena.target_diameter_m / 2);
   for (size_t i = 0; i < flat.size(); ++i) {
     const cv::Point c = px(l, flat[i].target.position_m);
@@ -232,48 +227,61 @@ cv::Mat draw_map(const Arena& arena, const MapOverlay* overlay, double px_per_m)
     cv::circle(img, c, radius, criminal ? kMapCriminal : kMapHostage, cv::FILLED, cv::LINE_AA);
     text(img, std::to_string(i), c + cv::Point(radius + 2, -radius + 2), 0.45, kTitle);
   }
+  if (line.points.size() < 2) return;
+  const Pose s = start_pose(arena, line);
+  const Vec2 at{s.x_m, s.y_m};
+  const Vec2 f = unit(s.theta_rad), side{-f.y, f.x};
+  const double hl = arena.robot.length_m / 2, hw = arena.robot.width_m / 2;
+  const cv::Point body[4] = {px(l, at + f * hl + side * hw), px(l, at + f * hl - side * hw),
+                             px(l, at - f * hl - side * hw), px(l, at - f * hl + side * hw)};
+  cv::polylines(img, std::vector<cv::Point>(body, body + 4), true, kStart, 1, cv::LINE_AA);
+  cv::arrowedLine(img, px(l, at), px(l, at + f * 0.25), kStart, 2, cv::LINE_AA, 0, 0.3);
+}
 
-  // Start pose: an arrow along the line and the robot's outline.
-  if (line.points.size() >= 2) {
-    const Pose s = start_pose(arena, line);
-    const Vec2 at{s.x_m, s.y_m};
-    const Vec2 f = unit(s.theta_rad), side{-f.y, f.x};
-    const double hl = arena.robot.length_m / 2, hw = arena.robot.width_m / 2;
-    const cv::Point body[4] = {px(l, at + f * hl + side * hw), px(l, at + f * hl - side * hw),
-                               px(l, at - f * hl - side * hw), px(l, at - f * hl + side * hw)};
-    cv::polylines(img, std::vector<cv::Point>(body, body + 4), true, kStart, 1, cv::LINE_AA);
-    cv::arrowedLine(img, px(l, at), px(l, at + f * 0.25), kStart, 2, cv::LINE_AA, 0, 0.3);
-  }
-
-  if (overlay) {
-    const auto& tr = overlay->trajectory;
-    for (size_t i = 1; i < tr.size(); ++i)
-      cv::line(img, px(l, {tr[i - 1].x_m, tr[i - 1].y_m}), px(l, {tr[i].x_m, tr[i].y_m}),
-               time_colour(static_cast<double>(i) / static_cast<double>(tr.size() - 1)), 2, cv::LINE_AA);
-    for (const ShotRecord& shot : overlay->shots) {
-      if (shot.hit_target >= 0) {
-        cv::line(img, px(l, shot.from_m), px(l, shot.to_m), kShotHit, 2, cv::LINE_AA);
-      } else {
-        dashed_line(img, l, shot.from_m, shot.to_m, kShotMiss, 1);
-        cv::circle(img, px(l, shot.to_m), 3, kShotMiss, cv::FILLED, cv::LINE_AA);
-      }
+// A run's trajectory coloured by time, its shots, what fell, and the collisions.
+void draw_overlay(cv::Mat& img, const MapLayout& l, const Arena& arena, const std::vector<FlatTarget>& flat,
+                  const MapOverlay& overlay) {
+  const auto& tr = overlay.trajectory;
+  for (size_t i = 1; i < tr.size(); ++i)
+    cv::line(img, px(l, {tr[i - 1].x_m, tr[i - 1].y_m}), px(l, {tr[i].x_m, tr[i].y_m}),
+             time_colour(static_cast<double>(i) / static_cast<double>(tr.size() - 1)), 2, cv::LINE_AA);
+  for (const ShotRecord& shot : overlay.shots) {
+    if (shot.hit_target >= 0) {
+      cv::line(img, px(l, shot.from_m), px(l, shot.to_m), kShotHit, 2, cv::LINE_AA);
+    } else {
+      dashed_line(img, l, shot.from_m, shot.to_m, kShotMiss, 1);
+      cv::circle(img, px(l, shot.to_m), 3, kShotMiss, cv::FILLED, cv::LINE_AA);
     }
-    for (size_t i = 0; i < overlay->target_states.size(); ++i) {
-      const TargetState st = overlay->target_states[i];
-      if (st == TargetState::Standing) continue;
-      const cv::Point c = px(l, flat[i].target.position_m);
-      if (flat[i].target.kind == TargetKind::Hostage)
-        cv::circle(img, c, radius + 6, kHarmed, 3, cv::LINE_AA);
-      if (st == TargetState::Shot) {
-        cross_mark(img, c, std::max(3, radius * 7 / 10), kMark, 2);
-      } else {
-        cv::circle(img, c, std::max(2, radius * 6 / 10), kMark, 2, cv::LINE_AA);
-        cv::line(img, c + cv::Point(-radius, 0), c + cv::Point(radius, 0), kMark, 2, cv::LINE_AA);
-      }
-    }
-    for (const Vec2& p : overlay->collisions_m) cross_mark(img, px(l, p), 7, kCollision, 2);
   }
+  const int radius = len_px(l, arena.target_diameter_m / 2);
+  for (size_t i = 0; i < overlay.target_states.size(); ++i) {
+    const TargetState st = overlay.target_states[i];
+    if (st == TargetState::Standing) continue;
+    const cv::Point c = px(l, flat[i].target.position_m);
+    if (flat[i].target.kind == TargetKind::Hostage) cv::circle(img, c, radius + 6, kHarmed, 3, cv::LINE_AA);
+    if (st == TargetState::Shot) {
+      cross_mark(img, c, std::max(3, radius * 7 / 10), kMark, 2);
+    } else {
+      cv::circle(img, c, std::max(2, radius * 6 / 10), kMark, 2, cv::LINE_AA);
+      cv::line(img, c + cv::Point(-radius, 0), c + cv::Point(radius, 0), kMark, 2, cv::LINE_AA);
+    }
+  }
+  for (const Vec2& p : overlay.collisions_m) cross_mark(img, px(l, p), 7, kCollision, 2);
+}
 
+}  // namespace
+
+cv::Mat draw_map(const Arena& arena, const MapOverlay* overlay, double px_per_m) {
+  const MapLayout l = map_layout(arena, px_per_m);
+  const std::vector<FlatTarget> flat = flat_targets(arena);
+  if (overlay && !overlay->target_states.empty() && overlay->target_states.size() != flat.size())
+    throw std::invalid_argument("map overlay has " + std::to_string(overlay->target_states.size()) +
+                                " target states for " + std::to_string(flat.size()) + " targets");
+  cv::Mat img(l.size, CV_8UC3, kMapOutside);
+  const DenseLine line = build_dense_line(arena);
+  draw_rooms(img, l, arena, line);
+  draw_targets_and_start(img, l, arena, flat, line);
+  if (overlay) draw_overlay(img, l, arena, flat, *overlay);
   draw_legend(img, arena, overlay != nullptr);
   draw_footer(img, l, overlay ? overlay->caption : std::string());
   return img;
