@@ -6,16 +6,38 @@
 
 namespace robocop::control {
 
+const char* to_string(InterlockReason r) {
+  switch (r) {
+    case InterlockReason::NoRequest: return "no request";
+    case InterlockReason::Clear: return "clear";
+    case InterlockReason::NoTarget: return "no target";
+    case InterlockReason::FrameTooOld: return "frame too old";
+    case InterlockReason::NotCriminal: return "target is not a criminal";
+    case InterlockReason::NotConfident: return "classification not confident";
+    case InterlockReason::NotConfirmed: return "classification not confirmed";
+    case InterlockReason::TooCloseOrUnknown: return "target too close or distance unknown";
+    case InterlockReason::OutOfRange: return "target out of sure range";
+    case InterlockReason::CutByBorder: return "target cut by the image border";
+    case InterlockReason::GunOffTarget: return "gun not on the target";
+    case InterlockReason::HostageInLineOfFire: return "hostage near the line of fire";
+    case InterlockReason::DistanceUnknown: return "distance unknown";
+    case InterlockReason::HostageInTacklePath: return "hostage in the tackle path";
+  }
+  return "?";
+}
+
 namespace {
-InterlockVerdict no(const char* why) { return {false, why}; }
+using R = InterlockReason;
+InterlockVerdict no(InterlockReason why) { return {false, why}; }
+constexpr InterlockVerdict kClear{true, R::Clear};
 
 InterlockVerdict common_checks(const InterlockParams& p, const InterlockInput& in) {
-  if (!in.aim || !in.camera) return no("no target");
-  if (!(in.frame_age_s <= p.max_frame_age_s)) return no("frame too old");
-  if (in.aim->kind != vision::ColourClass::Criminal) return no("target is not a criminal");
-  if (in.aim->confidence < p.min_confidence) return no("classification not confident");
-  if (in.confirmations < p.min_confirmations) return no("classification not confirmed");
-  return {true, "clear"};
+  if (!in.aim || !in.camera) return no(R::NoTarget);
+  if (!(in.frame_age_s <= p.max_frame_age_s)) return no(R::FrameTooOld);
+  if (in.aim->kind != vision::ColourClass::Criminal) return no(R::NotCriminal);
+  if (in.aim->confidence < p.min_confidence) return no(R::NotConfident);
+  if (in.confirmations < p.min_confirmations) return no(R::NotConfirmed);
+  return kClear;
 }
 
 // The nearest distance a hostage blob's silhouette allows, or nullopt if the
@@ -74,33 +96,33 @@ InterlockVerdict check_shot(const InterlockParams& p, const InterlockInput& in) 
   const InterlockVerdict base = common_checks(p, in);
   if (!base.allowed) return base;
   const vision::Target& t = *in.aim;
-  if (!(t.distance_m >= p.min_range_m)) return no("target too close or distance unknown");
-  if (t.distance_m > p.max_range_m) return no("target out of sure range");
-  if (t.x <= 0 || t.x + t.w >= in.camera->width_px) return no("target cut by the image border");
+  if (!(t.distance_m >= p.min_range_m)) return no(R::TooCloseOrUnknown);
+  if (t.distance_m > p.max_range_m) return no(R::OutOfRange);
+  if (t.x <= 0 || t.x + t.w >= in.camera->width_px) return no(R::CutByBorder);
   const double gun_col = in.camera->cx();
   const double centre = t.x + t.w / 2.0;
-  if (std::fabs(gun_col - centre) > p.centre_tolerance * t.w) return no("gun not on the target");
+  if (std::fabs(gun_col - centre) > p.centre_tolerance * t.w) return no(R::GunOffTarget);
   // The band is sized on a whole cylinder at least: a criminal partly hidden
   // by a hostage in front shows a sliver, and a band on the sliver's width
   // would miss the hostage beside it.
   const double whole_w = in.camera->width_rows_at(t.distance_m);
   const double band = p.band_factor * std::max<double>(t.w, whole_w);
-  if (hostage_in_band(p, in, gun_col - band, gun_col + band, &t)) return no("hostage near the line of fire");
-  return {true, "clear"};
+  if (hostage_in_band(p, in, gun_col - band, gun_col + band, &t)) return no(R::HostageInLineOfFire);
+  return kClear;
 }
 
 InterlockVerdict check_tackle(const InterlockParams& p, const InterlockInput& in) {
   const InterlockVerdict base = common_checks(p, in);
   if (!base.allowed) return base;
   const vision::Target& t = *in.aim;
-  if (!(t.distance_m > 0)) return no("distance unknown");
+  if (!(t.distance_m > 0)) return no(R::DistanceUnknown);
   // The body's swept band at the target's distance, in pixels, plus the box.
-  const double body_px = p.robot_width_m / std::max(t.distance_m, 0.05) * in.camera->focal_px();
+  const double body_px = p.robot_width_m / std::max(t.distance_m, p.tackle_min_distance_m) * in.camera->focal_px();
   const double centre = t.x + t.w / 2.0;
   const double half = std::max(body_px, static_cast<double>(t.w)) * 0.5 + t.w;
   // A tackle drives through whatever stands behind: no exception for it.
-  if (hostage_in_band(p, in, centre - half, centre + half, nullptr)) return no("hostage in the tackle path");
-  return {true, "clear"};
+  if (hostage_in_band(p, in, centre - half, centre + half, nullptr)) return no(R::HostageInTacklePath);
+  return kClear;
 }
 
 }  // namespace robocop::control

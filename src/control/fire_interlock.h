@@ -37,6 +37,9 @@
 // cylinder's width at its distance — or the cone may pass beside it.
 // A tackle is allowed when 1, 2 hold and no hostage blob lies within the band
 // the robot's body sweeps on its way to the criminal.
+//
+// A verdict names its reason as an InterlockReason; to_string() gives the
+// fixed text that `--trace` prints and MissionController::refusals() counts.
 #pragma once
 
 #include <span>
@@ -62,6 +65,7 @@ struct InterlockParams {
   double behind_margin_m = 0.10;        // hostage's near surface at least this beyond the criminal's
   double edge_slack_px = 1.5;           // each silhouette edge may be off by this much
   double silhouette_agreement = 0.15;   // top and bottom distances within this ratio of each other
+  double tackle_min_distance_m = 0.05;  // the body's band is sized at no nearer than this (no division by ~0)
 };
 
 struct InterlockInput {
@@ -72,9 +76,30 @@ struct InterlockInput {
   const vision::CameraModel* camera = nullptr;
 };
 
+// Why the interlock said no (or Clear when it said yes).
+enum class InterlockReason {
+  NoRequest,            // no verdict yet
+  Clear,
+  NoTarget,
+  FrameTooOld,
+  NotCriminal,
+  NotConfident,
+  NotConfirmed,
+  TooCloseOrUnknown,    // a shot's distance below min_range_m, or unknown
+  OutOfRange,
+  CutByBorder,
+  GunOffTarget,
+  HostageInLineOfFire,
+  DistanceUnknown,      // a tackle's
+  HostageInTacklePath,
+};
+
+// The reason's fixed text ("clear", "hostage near the line of fire", ...).
+const char* to_string(InterlockReason r);
+
 struct InterlockVerdict {
   bool allowed = false;
-  const char* reason = "no request";  // static text: why not (or "clear")
+  InterlockReason reason = InterlockReason::NoRequest;  // why not (or Clear)
 };
 
 InterlockVerdict check_shot(const InterlockParams& p, const InterlockInput& in);

@@ -390,11 +390,12 @@ Command MissionController::step(const Observation& obs) {
         const InterlockVerdict v = p_.tackle ? check_tackle(interlock_, in) : check_shot(interlock_, in);
         last_reason_ = v.reason;
         if (!v.allowed) {
-          if (p_.trace) std::fprintf(p_.trace, "%.3f interlock refused track %d: %s\n", now_s_, track_, v.reason);
+          if (p_.trace) std::fprintf(p_.trace, "%.3f interlock refused track %d: %s\n", now_s_, track_,
+                                  to_string(v.reason));
           ++refused_;
-          ++refusals_[v.reason];
+          ++refusals_[to_string(v.reason)];
           // Blocked by a hostage: look again from a little further along the line.
-          if (std::string(v.reason) == "hostage near the line of fire" &&
+          if (v.reason == InterlockReason::HostageInLineOfFire &&
               std::find(pending_.begin(), pending_.end(), track_) == pending_.end())
             pending_.push_back(track_);
           enter(State::Choose);  // not from here; perhaps from a later station

@@ -108,7 +108,7 @@ public:
   const Odometry& odometry() const { return odometry_; }
   int shots_requested() const { return shots_; }
   int shots_refused() const { return refused_; }
-  const char* last_interlock_reason() const { return last_reason_; }
+  InterlockReason last_interlock_reason() const { return last_reason_; }
   // How often the interlock refused, by reason.
   const std::map<std::string, int>& refusals() const { return refusals_; }
   // Every state change, for tests and logs: (time, new state).
@@ -165,7 +165,7 @@ private:
   double tackle_start_m_ = 0.0, tackle_length_m_ = 0.0;
   double search_turned_ = 0.0;
   int shots_ = 0, refused_ = 0;
-  const char* last_reason_ = "";
+  InterlockReason last_reason_ = InterlockReason::NoRequest;
   std::map<std::string, int> refusals_;
   std::string halt_reason_;
 };

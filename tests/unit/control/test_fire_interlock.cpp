@@ -2,11 +2,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "control/fire_interlock.h"
+#include "interlock_print.h"
 
 namespace robocop::control {
+
 namespace {
 
 struct InterlockTest : ::testing::Test {
@@ -47,7 +51,7 @@ struct InterlockTest : ::testing::Test {
 
 TEST_F(InterlockTest, ClearShotIsAllowed) {
   const InterlockVerdict v = check_shot(params, input());
-  EXPECT_TRUE(v.allowed) << v.reason;
+  EXPECT_TRUE(v.allowed) << to_string(v.reason);
 }
 
 TEST_F(InterlockTest, HostageInFrontBehindOrTouchingBlocks) {
@@ -61,7 +65,7 @@ TEST_F(InterlockTest, HostageInFrontBehindOrTouchingBlocks) {
   hostages = {hostage_at(290, 20)};
   const InterlockVerdict v = check_shot(params, input());
   EXPECT_FALSE(v.allowed);
-  EXPECT_STREQ(v.reason, "hostage near the line of fire");
+  EXPECT_EQ(v.reason, InterlockReason::HostageInLineOfFire);
   // Well to the side: allowed.
   hostages = {hostage_at(400, 20)};
   EXPECT_TRUE(check_shot(params, input()).allowed);
@@ -90,7 +94,7 @@ TEST_F(InterlockTest, NotACriminalOrNotConfidentRefuses) {
 
 TEST_F(InterlockTest, OutOfRangeRefuses) {
   criminal.distance_m = 2.2;
-  EXPECT_STREQ(check_shot(params, input()).reason, "target out of sure range");
+  EXPECT_EQ(check_shot(params, input()).reason, InterlockReason::OutOfRange);
   criminal.distance_m = 0.2;
   EXPECT_FALSE(check_shot(params, input()).allowed);
   criminal.distance_m = 0.0;  // unknown
@@ -99,7 +103,7 @@ TEST_F(InterlockTest, OutOfRangeRefuses) {
 
 TEST_F(InterlockTest, GunMustBeOnTheTargetAndTheTargetWhole) {
   criminal.x = 330;  // centre at 340: 20 px off, tolerance 5 px
-  EXPECT_STREQ(check_shot(params, input()).reason, "gun not on the target");
+  EXPECT_EQ(check_shot(params, input()).reason, InterlockReason::GunOffTarget);
   criminal.x = 0;
   criminal.w = 640;
   EXPECT_FALSE(check_shot(params, input()).allowed);
@@ -156,17 +160,17 @@ TEST_F(BehindTest, AHostageWhollyBehindTheCriminalDoesNotBlockAShot) {
   place_criminal(1.0);
   place_hostage(1.0 + 0.10 + 0.20, 20.0, 12);  // 0.2 m behind the criminal's far side, peeking out
   const InterlockVerdict v = check_shot(params, input());
-  EXPECT_TRUE(v.allowed) << v.reason;
+  EXPECT_TRUE(v.allowed) << to_string(v.reason);
 }
 
 TEST_F(BehindTest, NotFarEnoughBehindOrInFrontBlocks) {
   place_criminal(1.0);
   place_hostage(1.05, 20.0, 12);  // only 5 cm beyond the criminal's near surface
-  EXPECT_STREQ(check_shot(params, input()).reason, "hostage near the line of fire");
+  EXPECT_EQ(check_shot(params, input()).reason, InterlockReason::HostageInLineOfFire);
   place_hostage(0.7, 25.0);  // in front
-  EXPECT_STREQ(check_shot(params, input()).reason, "hostage near the line of fire");
+  EXPECT_EQ(check_shot(params, input()).reason, InterlockReason::HostageInLineOfFire);
   place_hostage(1.0, 30.0);  // beside it, touching
-  EXPECT_STREQ(check_shot(params, input()).reason, "hostage near the line of fire");
+  EXPECT_EQ(check_shot(params, input()).reason, InterlockReason::HostageInLineOfFire);
 }
 
 TEST_F(BehindTest, WithoutProofFromBothEdgesItBlocks) {
@@ -195,9 +199,9 @@ TEST_F(BehindTest, TheRuleCanBeTurnedOffAndNeverAppliesToATackle) {
   place_criminal(1.0);
   place_hostage(1.3, 20.0, 12);
   ASSERT_TRUE(check_shot(params, input()).allowed);
-  EXPECT_STREQ(check_tackle(params, input()).reason, "hostage in the tackle path");
+  EXPECT_EQ(check_tackle(params, input()).reason, InterlockReason::HostageInTacklePath);
   params.allow_hostage_behind = false;
-  EXPECT_STREQ(check_shot(params, input()).reason, "hostage near the line of fire");
+  EXPECT_EQ(check_shot(params, input()).reason, InterlockReason::HostageInLineOfFire);
 }
 
 TEST_F(BehindTest, APartlyHiddenCriminalWidensTheBandAndLosesTheBehindRule) {
@@ -211,14 +215,38 @@ TEST_F(BehindTest, APartlyHiddenCriminalWidensTheBandAndLosesTheBehindRule) {
   criminal.x = 316;
   criminal.w = 8;
   place_hostage(1.15, 6.0 + camera.width_rows_at(1.15) / 2);
-  EXPECT_STREQ(check_shot(params, input()).reason, "hostage near the line of fire");
+  EXPECT_EQ(check_shot(params, input()).reason, InterlockReason::HostageInLineOfFire);
   // Behind a partly hidden criminal, nothing is exempt: the cone may pass beside it.
   place_criminal(1.0);
   place_hostage(1.3, 20.0, 12);
   ASSERT_TRUE(check_shot(params, input()).allowed);
   criminal.x += criminal.w / 2 - 6;
   criminal.w = 12;
-  EXPECT_STREQ(check_shot(params, input()).reason, "hostage near the line of fire");
+  EXPECT_EQ(check_shot(params, input()).reason, InterlockReason::HostageInLineOfFire);
+}
+
+// The texts are what `--trace` prints and MissionController::refusals() counts
+// (scripts/explain_misses.py reads them): they must not change.
+TEST(InterlockReasonText, EveryReasonKeepsItsText) {
+  using R = InterlockReason;
+  const std::vector<std::pair<R, std::string>> texts = {
+      {R::NoRequest, "no request"},
+      {R::Clear, "clear"},
+      {R::NoTarget, "no target"},
+      {R::FrameTooOld, "frame too old"},
+      {R::NotCriminal, "target is not a criminal"},
+      {R::NotConfident, "classification not confident"},
+      {R::NotConfirmed, "classification not confirmed"},
+      {R::TooCloseOrUnknown, "target too close or distance unknown"},
+      {R::OutOfRange, "target out of sure range"},
+      {R::CutByBorder, "target cut by the image border"},
+      {R::GunOffTarget, "gun not on the target"},
+      {R::HostageInLineOfFire, "hostage near the line of fire"},
+      {R::DistanceUnknown, "distance unknown"},
+      {R::HostageInTacklePath, "hostage in the tackle path"},
+  };
+  for (const auto& [reason, text] : texts) EXPECT_EQ(to_string(reason), text);
+  EXPECT_EQ(InterlockVerdict{}.reason, R::NoRequest);
 }
 
 }  // namespace
