@@ -6,6 +6,11 @@
 
 namespace robocop::control {
 
+namespace {
+// Index of the middle sensor: sensor i sits (kCentreSensor − i) spacings left of it.
+constexpr int kCentreSensor = kLineSensorCount / 2;
+}  // namespace
+
 SensorCalibration::SensorCalibration(double min_range_counts) : min_range_(min_range_counts) {}
 
 SensorCalibration::SensorCalibration(const SensorValues& lo, const SensorValues& hi)
@@ -66,7 +71,7 @@ std::optional<double> sensor_line_position(const SensorValues& v, double spacing
     const double w = vi - noise_floor;
     if (w <= 0.0) continue;
     sw += w;
-    swp += w * (2 - i) * spacing_m;
+    swp += w * (kCentreSensor - i) * spacing_m;
   }
   if (!seen || sw <= 0.0) return std::nullopt;
   return swp / sw;
@@ -94,7 +99,7 @@ Steer SensorLineFollower::update(const LineInput& in) {
     s.line_seen = true;
     s.error = *position_;
     s.turn = dt > 0.0 ? pid_.update(*position_, dt) : std::clamp(p_.pid.kp * *position_, -1.0, 1.0);
-    s.forward = std::max(0.0, 1.0 - p_.slow_down * std::abs(*position_) / (2.0 * p_.spacing_m));
+    s.forward = std::max(0.0, 1.0 - p_.slow_down * std::abs(*position_) / (kCentreSensor * p_.spacing_m));
     return s;
   }
   s.line_seen = false;
@@ -106,7 +111,7 @@ Steer SensorLineFollower::update(const LineInput& in) {
     const double side = last_seen_m_ > 0.0 ? 1.0 : -1.0;
     s.forward = p_.lost_forward;
     s.turn = side * p_.lost_turn;
-    s.error = side * 3.0 * p_.spacing_m;  // beyond the outer sensor
+    s.error = side * p_.lost_error_spacings * p_.spacing_m;
   }
   return s;
 }

@@ -19,9 +19,15 @@
 //
 // Steer: turn = PID(position) [position in metres], forward slowed by
 // |position|. Time comes from LineInput::time_s. No allocation in update().
+//
+// Raw "line seen" (sensors_see_line()): without calibration, some reading
+// above kLineSeenCounts. The mission decides with it that the robot stands
+// on the line (at the start, after a search, back from a tackle).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -32,6 +38,15 @@
 namespace robocop::control {
 
 using SensorValues = std::array<double, kLineSensorCount>;
+
+// [ADC counts] a raw reading above this is over the line: between the dark
+// floor's ~120 and the white line's ~900 (robot::LineSensorParams), clear of both.
+inline constexpr std::uint16_t kLineSeenCounts = 500;
+
+// Whether any sensor reads the line, uncalibrated. Pure.
+inline bool sensors_see_line(const LineSensorReadings& r, std::uint16_t threshold_counts = kLineSeenCounts) {
+  return std::any_of(r.begin(), r.end(), [&](std::uint16_t v) { return v > threshold_counts; });
+}
 
 class SensorCalibration {
 public:
@@ -73,6 +88,7 @@ struct SensorLineParams {
   double lost_forward = 0.1;
   double centre_band_m = 0.006;  // lost within this of the middle → straight on
   double lost_straight_forward = 0.6;
+  double lost_error_spacings = 3.0;  // lost to one side: error reported this many spacings out (beyond the outer sensor)
 };
 
 class SensorLineFollower final : public LineFollower {

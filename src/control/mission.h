@@ -39,10 +39,16 @@
 // lost for longer than line_lost_timeout_s, camera frames that stop arriving
 // (older than frame_timeout_s) or freeze (frozen_frames identical frames).
 // It never fires without a fresh, confirmed, interlock-cleared frame.
+//
+// Code: step() checks the frames, perceives and dispatches to one method per
+// state (mission.cpp: start, search, follow, settle, scan, realign;
+// mission_engage.cpp: choose, turn-to, aim, verify, tackle-out, tackle-back);
+// frame checks and perception are in mission_perception.cpp. Each state
+// method returns the wheel command; only aim's interlock-cleared path sets
+// the fire flag that step() puts on the command.
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
@@ -53,6 +59,7 @@
 #include "robot/controller.h"
 #include "control/fire_interlock.h"
 #include "control/line_following.h"
+#include "control/mission_params.h"
 #include "control/odometry.h"
 #include "control/target_tracker.h"
 #include "vision/perception.h"
@@ -62,34 +69,6 @@ namespace robocop::control {
 using robot::Command;
 using robot::Controller;
 using robot::Observation;
-
-struct MissionParams {
-  double cruise_duty = 0.85;          // line following, ~0.36 m/s with the default robot
-  double turn_duty = 0.45;            // follower's full turn
-  double scan_duty = 0.50;            // in-place turn while scanning (~2.6 rad/s)
-  double turn_gain = 1.4;             // duty per radian when turning to a heading…
-  double turn_max_duty = 0.60;        // …at most this
-  double aim_gain = 2.5;              // duty per radian of bearing error
-  double station_spacing_m = 0.8;     // travel between scan stations
-  double first_station_m = 0.0;       // travel before the first one
-  double peek_spacing_m = 0.2;        // while a criminal waits for a clear shot, look again this often
-  double door_clearance_m = 0.0;      // no station until this far past a close door sighting (0: none)
-  double door_near_m = 0.7;           // a door frame closer than this is "close"
-  double engage_range_m = 1.65;       // tracks farther than this are left for later stations
-  int max_shots_per_target = 3;
-  double verify_wait_s = 0.65;        // after a shot, before looking (cooldown is 0.5 s)
-  int verify_frames = 4;
-  double aim_timeout_s = 4.0;
-  double frame_timeout_s = 0.5;
-  int frozen_frames = 8;
-  double line_lost_timeout_s = 3.0;
-  double coast_m = 0.35;              // straight on when the line ends, before searching
-  double search_timeout_s = 7.0;
-  bool tackle = false;                // knock criminals over instead of shooting
-  double tackle_duty = 0.85;          // ~0.36 m/s, above the tackle speed
-  double tackle_overshoot_m = 0.2;    // how far past the outward length it backs up looking for the line
-  std::FILE* trace = nullptr;         // if set: one line per decision (state, choice, refusal), for debugging
-};
 
 class MissionController final : public Controller {
 public:
@@ -118,15 +97,47 @@ private:
   Command drive(double left, double right) const;
   Command halt(const std::string& why);
   void enter(State s);
-  bool check_frames(const Observation& obs, std::string& fault);
-  void perceive(const Observation& obs);
+  // One tick of the present state; `fire` is set only by aim's cleared shot.
+  Command step_state(const Observation& obs, double in_state_s, bool& fire);
+
+  // The states (mission.cpp).
+  Command step_start(double in_state_s, const Observation& obs);
+  Command step_search(double in_state_s, const Observation& obs);
+  Command step_follow(const Observation& obs);
+  Command step_settle();
+  Command step_scan();
+  Command step_realign(double in_state_s);
+  bool station_due();
+  void begin_station();
+  void follow_from_here();
   Command follow_line(const Observation& obs);
-  LineInput line_input(const Observation& obs) const;
   Command turn_towards(double heading_rad, double tolerance_rad, bool& done) const;
+
+  // The engagement states (mission_engage.cpp).
+  Command step_choose();
+  Command step_turn_to(double in_state_s);
+  Command step_aim(const Observation& obs, double in_state_s, bool& fire);
+  Command step_verify(double in_state_s);
+  Command step_tackle_out(double in_state_s);
+  Command step_tackle_back(double in_state_s, const Observation& obs);
+  Command lose_sight();
+  Command aim_command(double bearing_err_rad, bool centred) const;
+  Command ask_interlock(const Observation& obs, const vision::Target& aim, Track& t, bool& fire);
+  Command refused(InterlockReason reason);
+  void start_aim();
+  void start_verify();
+  Track& engaged();
   const vision::Target* find_aimed(int track) const;
   int choose_track() const;
   void prune_pending();
   void trace_tracks() const;
+  void trace_choice() const;
+
+  // Frames and perception (mission_perception.cpp).
+  bool check_frames(const Observation& obs, std::string& fault);
+  void perceive(const Observation& obs);
+  void note_close_doors();
+  LineInput line_input(const Observation& obs) const;
 
   vision::Perception perception_;
   vision::CameraModel camera_;
