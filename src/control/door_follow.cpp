@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 namespace robocop::control {
 
 namespace {
-constexpr double kTwoPi = 6.283185307179586;
+constexpr double kFullTurnRad = 2 * std::numbers::pi;
 
 // A floor point seen at image column u, at forward distance z [m], in the
 // camera's frame (x forward, y left).
@@ -33,11 +34,12 @@ double footprint_distance(const robot::Pose& pose, Vec2 obstacle, double half) {
 bool DoorFollower::corridor_clear(std::span<const vision::Blob> blobs) const {
   const double f = p_.camera.focal_px(), cx = p_.camera.cx();
   for (const vision::Blob& b : blobs) {
-    if (b.cls != vision::ColourClass::Hostage || b.area < p_.obstacle_min_area_px / 4) continue;
+    if (b.cls != vision::ColourClass::Hostage || b.area < p_.obstacle_min_area_px / p_.hostage_area_divisor) continue;
     const auto foot = foot_distance_m(p_.camera, b);
     if (!foot || *foot > p_.creep_check_m) continue;
     const double d = *foot;
-    const double half_px = (p_.robot_half_m + p_.obstacle_radius_m + p_.contact_margin_m) * f / std::max(d, 0.2);
+    const double half_px =
+        (p_.robot_half_m + p_.obstacle_radius_m + p_.contact_margin_m) * f / std::max(d, p_.corridor_min_distance_m);
     if (b.x + b.w >= cx - half_px && b.x <= cx + half_px) return false;
   }
   return true;
@@ -58,19 +60,21 @@ void DoorFollower::keep_believed_obstacles(const robot::Pose& pose, std::span<co
   for (const Vec2& o : obstacles) {
     int contradicted = 0;
     for (const Doubt& d : doubts_)
-      if (norm(d.position - o) < 0.08) contradicted = std::max(contradicted, d.frames);
+      if (norm(d.position - o) < p_.doubt_associate_m) contradicted = std::max(contradicted, d.frames);
     const Vec2 rel = rotate(o - cam, -pose.theta_rad);
-    const bool in_view = rel.x > p_.nearest_seen_floor_m && std::fabs(std::atan2(rel.y, rel.x)) < half_fov - 0.05;
+    const bool in_view = rel.x > p_.nearest_seen_floor_m &&
+                         std::fabs(std::atan2(rel.y, rel.x)) < half_fov - p_.view_edge_margin_rad;
     if (in_view) {
       const double col = p_.camera.cx() - f * rel.y / rel.x;
       const double slack = p_.obstacle_radius_m * f / rel.x + p_.obstacle_column_slack_px;
       bool supported = false;
       for (const vision::Blob& b : blobs) {
-        if (b.cls != vision::ColourClass::Hostage || b.area < p_.obstacle_min_area_px / 4 || b.x + b.w < col - slack ||
-            b.x > col + slack)
+        if (b.cls != vision::ColourClass::Hostage || b.area < p_.obstacle_min_area_px / p_.hostage_area_divisor ||
+            b.x + b.w < col - slack || b.x > col + slack)
           continue;
         const auto foot = foot_distance_m(p_.camera, b);
-        if (foot && *foot > 1.3 * rel.x + 0.1) continue;  // another hostage, beyond it
+        // Another hostage, beyond it:
+        if (foot && *foot > p_.support_far_factor * rel.x + p_.support_far_slack_m) continue;
         supported = true;
         break;
       }
@@ -88,13 +92,13 @@ bool DoorFollower::safe(const robot::Pose& pose, const Steer& s, std::span<const
   for (const Vec2& o : obstacles) {
     const double now = footprint_distance(pose, o, p_.robot_half_m);
     robot::Pose q = pose;
-    for (int k = 1; k <= 6; ++k) {
-      const double dt = p_.safety_horizon_s / 6;
+    for (int k = 1; k <= p_.safety_steps; ++k) {
+      const double dt = p_.safety_horizon_s / p_.safety_steps;
       q.x_m += v * std::cos(q.theta_rad) * dt;
       q.y_m += v * std::sin(q.theta_rad) * dt;
       q.theta_rad += w * dt;
       const double d = footprint_distance(q, o, p_.robot_half_m);
-      if (d < keep && d < now - 1e-4) return false;  // closing in on it
+      if (d < keep && d < now - p_.closing_tol_m) return false;  // closing in on it
     }
   }
   return true;
@@ -104,7 +108,7 @@ Steer DoorFollower::govern(const robot::Pose& pose, Steer s, std::span<const Vec
   const Vec2 robot{pose.x_m, pose.y_m};
   Steer back{};
   back.line_seen = s.line_seen;
-  back.forward = -0.4;
+  back.forward = -p_.back_off_forward;
   // Backing out of a dead end: straight back, committed, then plan afresh.
   if (backing_) {
     if (norm(robot - backing_from_) < p_.back_off_m && safe(pose, back, obstacles)) return back;
@@ -132,7 +136,7 @@ Steer DoorFollower::govern(const robot::Pose& pose, Steer s, std::span<const Vec
   }
   Steer turn = s;
   turn.forward = 0.0;
-  if (std::fabs(turn.turn) >= 0.1 && safe(pose, turn, obstacles)) return turn;
+  if (std::fabs(turn.turn) >= p_.min_turn_in_place && safe(pose, turn, obstacles)) return turn;
   Steer stop = s;
   stop.forward = stop.turn = 0.0;
   return stop;
@@ -199,15 +203,15 @@ Steer DoorFollower::avoid(Steer s, std::span<const vision::Blob> blobs) const {
     if (!foot || *foot >= nearest) continue;
     const double d = *foot;
     // The corridor in columns at that distance (at least the nearest floor row's).
-    const double at = std::max(d, 0.25);
+    const double at = std::max(d, p_.avoid_min_distance_m);
     const double half_px = p_.avoid_halfwidth_m * f / at;
     if (b.x + b.w < cx - half_px || b.x > cx + half_px) continue;
     nearest = d;
     away = (b.x + b.w / 2.0 > cx) ? 1.0 : -1.0;  // it is right of the path: turn left
   }
   if (away == 0.0) return s;
-  s.turn = away * (nearest < p_.stop_distance_m ? 0.6 : 0.45);
-  s.forward = nearest < p_.stop_distance_m ? 0.0 : 0.35;
+  s.turn = away * (nearest < p_.stop_distance_m ? p_.avoid_stop_turn : p_.avoid_turn);
+  s.forward = nearest < p_.stop_distance_m ? 0.0 : p_.avoid_forward;
   return s;
 }
 
@@ -228,10 +232,10 @@ Steer DoorFollower::drive_to(const robot::Pose& pose, Vec2 target, double speed_
   s.error = bearing;
   s.turn = std::clamp(p_.turn_gain * bearing, -1.0, 1.0);
   if (std::fabs(bearing) > p_.turn_in_place_rad) {
-    if (std::fabs(s.turn) < 0.15) s.turn = std::copysign(0.15, bearing);
+    if (std::fabs(s.turn) < p_.min_turn) s.turn = std::copysign(p_.min_turn, bearing);
     return s;
   }
-  s.forward = std::min(speed_cap, 0.3 + 2.0 * norm(rel));
+  s.forward = std::min(speed_cap, p_.approach_forward + p_.approach_forward_per_m * norm(rel));
   return s;
 }
 
@@ -255,13 +259,13 @@ Vec2 DoorFollower::detour(Vec2 robot, Vec2 target, std::span<const Vec2> obstacl
   // Pass on the side away from it; the other side if that one is blocked too.
   const double away = cross(u, *first - robot) > 0 ? -1.0 : 1.0;
   for (double side : {away, -away}) {
-    const Vec2 d = *first + side_dir * (side * (p_.clearance_m + 0.06));
+    const Vec2 d = *first + side_dir * (side * (p_.clearance_m + p_.detour_extra_m));
     bool free = true;
     for (const Vec2& o : obstacles)
       if (&o != first && norm(o - d) < p_.clearance_m) free = false;
     if (free) return d;
   }
-  return *first + side_dir * (away * (p_.clearance_m + 0.06));
+  return *first + side_dir * (away * (p_.clearance_m + p_.detour_extra_m));
 }
 
 Steer DoorFollower::through(const robot::Pose& pose, double time_s) {
@@ -277,7 +281,7 @@ Steer DoorFollower::through(const robot::Pose& pose, double time_s) {
     return s;
   }
   // Later sightings of the same door refine it; its side stays the one it was approached from.
-  if (const auto g = map_.goal(robot); g && norm(g->centre - door_.centre) < 0.3) {
+  if (const auto g = map_.goal(robot); g && norm(g->centre - door_.centre) < p_.same_door_m) {
     door_.centre = g->centre;
     door_.normal = dot(g->normal, door_.normal) < 0 ? g->normal * -1.0 : g->normal;
   }
@@ -292,7 +296,7 @@ Steer DoorFollower::through(const robot::Pose& pose, double time_s) {
     station_ok_ = true;
     Steer s;
     s.line_seen = true;
-    s.forward = 0.6;
+    s.forward = p_.enter_room_forward;
     return s;
   }
   const Vec2 target = door_.centre + door_.normal * (along - p_.lookahead_m);
@@ -332,7 +336,8 @@ Steer DoorFollower::plan(const LineInput& in, const robot::Pose& pose) {
     const Vec2 rel = robot - door_.centre;
     const double along = dot(rel, door_.normal);
     const double lateral = cross(door_.normal, rel);
-    const bool on_axis = along > 0.0 && along < p_.approach_m + 0.02 && std::fabs(lateral) < 0.04;
+    const bool on_axis =
+        along > 0.0 && along < p_.approach_m + p_.on_axis_slack_m && std::fabs(lateral) < p_.on_axis_lateral_m;
     if (norm(waypoint - robot) < p_.waypoint_tol_m || on_axis) {
       mode_ = Mode::Through;
       through_since_s_ = in.time_s;
@@ -348,7 +353,7 @@ Steer DoorFollower::plan(const LineInput& in, const robot::Pose& pose) {
   if (mode_ == Mode::Explore) {
     if (norm(robot - explore_from_) < p_.explore_m) {
       const Vec2 ahead = explore_from_ + unit(room_heading_) * p_.explore_m;
-      return avoid(drive_to(pose, detour(robot, ahead, in.obstacles), 0.6), in.blobs);
+      return avoid(drive_to(pose, detour(robot, ahead, in.obstacles), p_.explore_forward), in.blobs);
     }
     mode_ = Mode::Search;
     search_turned_ = 0.0;
@@ -357,15 +362,16 @@ Steer DoorFollower::plan(const LineInput& in, const robot::Pose& pose) {
   // …then one full turn in place; if that found nothing, a little farther on
   // (along the heading it entered the room with) and again.
   if (mode_ == Mode::Reposition) {
-    if (norm(reposition_to_ - robot) > p_.waypoint_tol_m && norm(robot - explore_from_) < p_.reposition_m + 0.1)
-      return avoid(drive_to(pose, detour(robot, reposition_to_, in.obstacles), 0.6), in.blobs);
+    if (norm(reposition_to_ - robot) > p_.waypoint_tol_m &&
+        norm(robot - explore_from_) < p_.reposition_m + p_.reposition_slack_m)
+      return avoid(drive_to(pose, detour(robot, reposition_to_, in.obstacles), p_.explore_forward), in.blobs);
     mode_ = Mode::Search;
     search_turned_ = 0.0;
     search_last_heading_ = pose.theta_rad;
   }
   search_turned_ += std::fabs(wrap_angle(pose.theta_rad - search_last_heading_));
   search_last_heading_ = pose.theta_rad;
-  if (search_turned_ >= kTwoPi) {
+  if (search_turned_ >= kFullTurnRad) {
     if (searches_ < p_.search_rounds) {
       ++searches_;
       mode_ = Mode::Reposition;

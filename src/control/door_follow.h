@@ -89,6 +89,31 @@ struct DoorFollowParams {
   double creep = 0.28;               // …it creeps on (~0.10 m/s, below the 0.15 m/s tackle speed)
   double back_off_m = 0.15;          // else it backs off this far and plans again
   double turn_clearance_m = 0.25;    // no station with a hostage centre nearer the axle than this
+  // Steering shapes.
+  double min_turn = 0.15;            // turning in place: at least this Steer::turn (slower stalls)
+  double approach_forward = 0.3;     // drive_to's forward: this…
+  double approach_forward_per_m = 2.0;  // …plus this per metre to the target, up to the leg's cap
+  double explore_forward = 0.6;      // the cap while exploring or repositioning in a room
+  double enter_room_forward = 0.6;   // straight on just past a door
+  double reposition_slack_m = 0.1;   // a reposition ends this far beyond reposition_m, reached or not
+  double on_axis_slack_m = 0.02;     // on the door's axis: at most approach_m + this in front…
+  double on_axis_lateral_m = 0.04;   // …and this far to the side: start the passage
+  double same_door_m = 0.3;          // a later sighting this near the goal refines it during the passage
+  double detour_extra_m = 0.06;      // a detour point lies clearance_m + this beside the obstacle
+  double avoid_min_distance_m = 0.25;  // the avoidance corridor is sized at no nearer than this (the nearest floor row)
+  double avoid_turn = 0.45;          // turning away from a blob in the corridor…
+  double avoid_stop_turn = 0.6;      // …harder when nearer than stop_distance_m…
+  double avoid_forward = 0.35;       // …at this forward otherwise
+  double back_off_forward = 0.4;     // backing out of a dead end (Steer::forward, reversed)
+  double min_turn_in_place = 0.1;    // blocked: turn in place only for at least this Steer::turn
+  int safety_steps = 6;              // the safety check's samples over safety_horizon_s
+  double closing_tol_m = 1e-4;       // nearer than now by more than this is "closing in"
+  double corridor_min_distance_m = 0.2;  // the creep check's corridor sized at no nearer than this
+  int hostage_area_divisor = 4;      // hostage blobs count from obstacle_min_area_px / this (far or partly hidden)
+  double doubt_associate_m = 0.08;   // a doubt is about the obstacle within this
+  double view_edge_margin_rad = 0.05;  // in view: this far inside the half field of view
+  double support_far_factor = 1.3;   // a hostage blob whose foot is beyond this × the obstacle's distance…
+  double support_far_slack_m = 0.1;  // …plus this is another hostage behind it, not support
 };
 
 class DoorFollower final : public LineFollower {

@@ -9,7 +9,7 @@ namespace robocop::control {
 void DoorMap::add_sighting(const robot::Pose& pose, Vec2 centre_cam, Vec2 normal_cam, bool normal_valid) {
   const Vec2 camera = Vec2{pose.x_m, pose.y_m} + unit(pose.theta_rad) * p_.camera_forward_m;
   const Vec2 centre = camera + rotate(centre_cam, pose.theta_rad);
-  const double d = std::max(norm(centre_cam), 0.3);
+  const double d = std::max(norm(centre_cam), p_.weight_min_distance_m);
   const double w = 1.0 / (d * d * d * d);  // a near sighting's depths are much finer
   Door* best = nullptr;
   double best_d = p_.associate_m;

@@ -34,6 +34,7 @@ struct DoorMapParams {
   double min_weight_share = 0.25;  // of the best-seen unpassed door's weight, to be a goal
   bool snap_to_axes = true;
   double camera_forward_m = 0.08;  // camera ahead of the axle centre
+  double weight_min_distance_m = 0.3;  // sightings nearer than this weigh as if this far (1/d⁴ stays bounded)
 };
 
 struct MappedDoor {
