@@ -4,13 +4,16 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace robocop::control {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+// All points at one distance (no slope information) when the normal
+// equations' determinant is below this, relative to n².
+constexpr double kFlatDeterminant = 1e-12;
 
 struct LineLsq {
   double a = 0.0, b = 0.0;
@@ -34,7 +37,7 @@ LineLsq least_squares(const std::vector<FloorPoint>& pts, std::size_t count, Kee
   r.n = static_cast<int>(n);
   if (r.n == 0) return r;
   const double det = n * sxx - sx * sx;
-  if (std::abs(det) < 1e-12 * n * n) {  // all at one distance: no slope information
+  if (std::abs(det) < kFlatDeterminant * n * n) {  // all at one distance: no slope information
     r.b = 0.0;
     r.a = sy / n;
   } else {
@@ -46,19 +49,42 @@ LineLsq least_squares(const std::vector<FloorPoint>& pts, std::size_t count, Kee
 
 }  // namespace
 
-std::optional<FloorLineFit> fit_floor_line(const cv::Mat& mask, const FitLineParams& p,
-                                           const std::optional<FloorLineFit>& previous,
-                                           std::vector<FloorPoint>& points) {
-  if (mask.empty() || mask.type() != CV_8UC1 || mask.cols != p.camera.width_px ||
-      mask.rows != p.camera.height_px)
-    throw std::invalid_argument("fit_floor_line: mask must be CV_8UC1 of the camera's size " +
-                                std::to_string(p.camera.width_px) + "x" + std::to_string(p.camera.height_px));
-  if (p.row_step < 1 || p.min_run_px < 1 || p.min_points < 2)
-    throw std::invalid_argument("fit_floor_line: row_step, min_run_px ≥ 1 and min_points ≥ 2 required");
+namespace {
+
+// The run of one mask row nearest `ref` laterally, of those at least
+// min_run_px wide; err is infinite when there is none.
+struct RowRun {
+  double lateral_m = 0.0;  // + = left
+  double err = std::numeric_limits<double>::infinity();
+  int side = 0;            // +1 touches the left border, −1 the right
+};
+
+RowRun nearest_run(const std::uint8_t* row, int w, const FitLineParams& p, double depth, double ref) {
+  RowRun best;
+  int x = 0;
+  while (x < w) {
+    while (x < w && row[x] == 0) ++x;
+    const int x0 = x;
+    while (x < w && row[x] != 0) ++x;
+    if (x - x0 < p.min_run_px) continue;
+    const double lateral = std::tan(p.camera.bearing(0.5 * (x0 + x))) * depth;
+    const double err = std::abs(lateral - ref);
+    if (err < best.err) {
+      best.err = err;
+      best.lateral_m = lateral;
+      best.side = x0 == 0 ? 1 : (x == w ? -1 : 0);
+    }
+  }
+  return best;
+}
+
+// Tracks the line row by row from the bottom of `mask` up into `points`
+// (cleared first); returns the exit side of the last accepted run.
+int track_line(const cv::Mat& mask, const FitLineParams& p, const std::optional<FloorLineFit>& previous,
+               std::vector<FloorPoint>& points) {
   points.clear();
-  const double tilt = p.camera.tilt_deg * kPi / 180.0;
+  const double tilt = p.camera.tilt_deg * std::numbers::pi / 180.0;
   const double cos_t = std::cos(tilt), sin_t = std::sin(tilt);
-  const int w = mask.cols;
   int misses = 0;
   bool started = false;
   int exit_side = 0;  // of the last accepted run: +1 touches the left border, −1 the right
@@ -75,30 +101,14 @@ std::optional<FloorLineFit> fit_floor_line(const cv::Mat& mask, const FitLinePar
     } else if (previous) {
       ref = previous->a_m + previous->b * x_fwd;
     }
-    const std::uint8_t* row = mask.ptr<std::uint8_t>(y);
-    double best_y = 0.0, best_err = std::numeric_limits<double>::infinity();
-    int best_side = 0;
-    int x = 0;
-    while (x < w) {
-      while (x < w && row[x] == 0) ++x;
-      const int x0 = x;
-      while (x < w && row[x] != 0) ++x;
-      if (x - x0 < p.min_run_px) continue;
-      const double lateral = std::tan(p.camera.bearing(0.5 * (x0 + x))) * depth;
-      const double err = std::abs(lateral - ref);
-      if (err < best_err) {
-        best_err = err;
-        best_y = lateral;
-        best_side = x0 == 0 ? 1 : (x == w ? -1 : 0);
-      }
-    }
-    if (std::isfinite(best_err) && best_err <= allow) {
-      last = {x_fwd, best_y};
+    const RowRun best = nearest_run(mask.ptr<std::uint8_t>(y), mask.cols, p, depth, ref);
+    if (std::isfinite(best.err) && best.err <= allow) {
+      last = {x_fwd, best.lateral_m};
       points.push_back(last);
-      exit_side = best_side;
+      exit_side = best.side;
       started = true;
       misses = 0;
-    } else if (started && ++misses >= 3) {
+    } else if (started && ++misses >= p.max_missed_rows) {
       if (static_cast<int>(points.size()) > p.speck_rows || exit_side != 0) break;
       points.clear();  // a speck of noise: start again higher up
       exit_side = 0;
@@ -106,23 +116,25 @@ std::optional<FloorLineFit> fit_floor_line(const cv::Mat& mask, const FitLinePar
       misses = 0;
     }
   }
-  FloorLineFit f;
-  f.tracked = static_cast<int>(points.size());
-  f.exit_side = exit_side;
-  if (f.tracked == 0) return std::nullopt;
-  if (f.tracked < p.min_points) {
-    if (exit_side == 0) return std::nullopt;
-    // Too short to fit, but the line leaves the view sideways: report where it was.
-    double sy = 0.0;
-    for (const FloorPoint& q : points) sy += q.y_m;
-    f.a_m = f.offset_m = sy / f.tracked;
-    f.points = f.tracked;
-    f.near_m = points.front().x_m;
-    f.far_m = points.back().x_m;
-    f.short_track = true;
-    return f;
-  }
-  // The near portion only (curves): points are in increasing forward distance.
+  return exit_side;
+}
+
+// Too short to fit, but the line leaves the view sideways: where it was.
+FloorLineFit short_track_fit(const std::vector<FloorPoint>& points, FloorLineFit f) {
+  double sy = 0.0;
+  for (const FloorPoint& q : points) sy += q.y_m;
+  f.a_m = f.offset_m = sy / f.tracked;
+  f.points = f.tracked;
+  f.near_m = points.front().x_m;
+  f.far_m = points.back().x_m;
+  f.short_track = true;
+  return f;
+}
+
+// Least squares over the near portion (curves: points are in increasing
+// forward distance), then again without the outliers.
+std::optional<FloorLineFit> fit_near_portion(const std::vector<FloorPoint>& points, const FitLineParams& p,
+                                             FloorLineFit f) {
   const double limit = points.front().x_m + p.fit_span_m;
   std::size_t count = 0;
   while (count < points.size() && points[count].x_m <= limit) ++count;
@@ -140,6 +152,28 @@ std::optional<FloorLineFit> fit_floor_line(const cv::Mat& mask, const FitLinePar
   f.near_m = points.front().x_m;
   f.far_m = points[count - 1].x_m;
   return f;
+}
+
+}  // namespace
+
+std::optional<FloorLineFit> fit_floor_line(const cv::Mat& mask, const FitLineParams& p,
+                                           const std::optional<FloorLineFit>& previous,
+                                           std::vector<FloorPoint>& points) {
+  if (mask.empty() || mask.type() != CV_8UC1 || mask.cols != p.camera.width_px ||
+      mask.rows != p.camera.height_px)
+    throw std::invalid_argument("fit_floor_line: mask must be CV_8UC1 of the camera's size " +
+                                std::to_string(p.camera.width_px) + "x" + std::to_string(p.camera.height_px));
+  if (p.row_step < 1 || p.min_run_px < 1 || p.min_points < 2)
+    throw std::invalid_argument("fit_floor_line: row_step, min_run_px ≥ 1 and min_points ≥ 2 required");
+  FloorLineFit f;
+  f.exit_side = track_line(mask, p, previous, points);
+  f.tracked = static_cast<int>(points.size());
+  if (f.tracked == 0) return std::nullopt;
+  if (f.tracked < p.min_points) {
+    if (f.exit_side == 0) return std::nullopt;
+    return short_track_fit(points, f);
+  }
+  return fit_near_portion(points, p, f);
 }
 
 FitLineFollower::FitLineFollower(const FitLineParams& p)

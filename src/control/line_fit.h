@@ -14,7 +14,7 @@
 // fit predicts the line (the centreline at first), each next row the run
 // nearest the previous row's point, if within max_jump_m + max_slope · (the
 // forward step) (max_slope 2.5: lines up to 68° off the robot's heading);
-// three missed rows in a row end the track (a second line, a door frame or
+// max_missed_rows (3) missed rows in a row end the track (a second line, a door frame or
 // noise is never joined) — or, when it holds at most speck_rows points,
 // discard it and start again higher up (a speck of noise near the bottom).
 // Fit: least squares L = a + b·X over the tracked points within fit_span_m of
@@ -70,6 +70,7 @@ struct FitLineParams {
   double fit_span_m = 0.12;
   double outlier_m = 0.02;
   int min_points = 4;
+  int max_missed_rows = 3;           // rows in a row without the line end the track
   int speck_rows = 3;
   double lookahead_m = 0.30;         // from the axle
   // On the aim angle [rad] and the heading [rad]; output in turn fractions.
