@@ -3,6 +3,7 @@
 // and the follower's steering signs and line-lost behaviour.
 #include <cmath>
 #include <cstdlib>
+#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -34,7 +35,7 @@ FitLineParams params_320() {
 template <typename F>
 cv::Mat draw_floor_line(const FitLineParams& p, F lateral, double width_m = 0.025) {
   cv::Mat m(p.camera.height_px, p.camera.width_px, CV_8UC1, cv::Scalar(0));
-  const double t = p.camera.tilt_deg * 3.14159265358979323846 / 180.0;
+  const double t = p.camera.tilt_deg * std::numbers::pi / 180.0;
   for (int y = 0; y < m.rows; ++y) {
     const auto d = p.camera.distance_from_floor(y + 0.5);
     if (!d) continue;
