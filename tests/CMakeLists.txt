@@ -7,8 +7,9 @@ foreach(part unit/robot unit/config unit/sim unit/vision unit/control unit/io un
 endforeach()
 
 # Layering. Includes: tests/layering.sh. Links, checked here when CMake
-# configures: the brain (robocop_control) and the robot core never link the
-# simulator, and the robot core links nothing of the project but common.
+# configures: the brain (robocop_control), the robot core, the config library
+# and the tests of the brain alone never link the simulator, and the robot
+# core links nothing of the project but common.
 function(robocop_link_closure target out)
   set(seen "")
   set(todo ${target})
@@ -32,7 +33,7 @@ function(robocop_link_closure target out)
   endwhile()
   set(${out} ${seen} PARENT_SCOPE)
 endfunction()
-foreach(lib robocop_control robocop_vision robocop_robot robocop_config)
+foreach(lib robocop_control robocop_vision robocop_robot robocop_config robocop_control_tests robocop_config_tests robocop_robot_tests)
   robocop_link_closure(${lib} closure)
   if("robocop_sim" IN_LIST closure)
     message(FATAL_ERROR "layering: ${lib} links robocop_sim (through: ${closure}); the brain must build without the simulator")
