@@ -107,6 +107,17 @@ bool known_failure(const std::string& kind, const std::string& arena, double amb
   return kind == "fit" && arena == "gen5" && std::abs(ambient - 0.1) < 1e-9;
 }
 
+// Mean distance from the line [m] each follower must keep on these runs:
+// measured 3.8–4.0 mm (sensors), 48.5–50.5 mm (tutorial), 53.0–54.8 mm (fit)
+// on the default arena and gen3 at ambient 0 and 1; the bound is the worst
+// measured value plus about 10 % (a change that makes a follower wander
+// measurably fails here).
+double max_mean_error_m(const std::string& kind) {
+  if (kind == "sensors") return 0.0045;
+  if (kind == "tutorial") return 0.0555;
+  return 0.0600;  // fit
+}
+
 class LineClosedLoop : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(LineClosedLoop, FollowsEveryArenaToTheLastExit) {
@@ -128,6 +139,7 @@ TEST_P(LineClosedLoop, FollowsEveryArenaToTheLastExit) {
       }
       EXPECT_TRUE(st.finished) << kind << " on " << a.name << " at ambient " << ambient << ": " << st.end;
       EXPECT_EQ(st.collisions, 0) << kind << " on " << a.name << " at ambient " << ambient;
+      EXPECT_LE(st.mean_err_m, max_mean_error_m(kind)) << kind << " on " << a.name << " at ambient " << ambient;
     }
   }
 }

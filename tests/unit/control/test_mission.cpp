@@ -64,7 +64,7 @@ TEST(Mission, DefaultArenaAllCriminalsDownNoHostageHarmed) {
   EXPECT_EQ(r.result.outcome.hostages_harmed, 0);
   EXPECT_EQ(r.result.outcome.collisions, 0);
   EXPECT_TRUE(every_shot_hit_a_criminal(arena, r.result));
-  EXPECT_LT(r.result.outcome.sim_time_s, 150.0);
+  EXPECT_LT(r.result.outcome.sim_time_s, 110.0);  // measured 103.9 s; 6 % margin
   // It went through every state of a shooting run, in a legal order.
   std::set<State> seen;
   for (const auto& [t, s] : r.transitions) seen.insert(s);
@@ -185,7 +185,8 @@ TEST(MissionFaults, FramesThatStopArrivingStopTheRobot) {
   o.camera_stops_at_s = 6.0;
   const MissionRun r = run_mission(sim::default_arena(), {}, o);
   EXPECT_EQ(r.result.end_reason, "controller halted: camera frames stopped arriving");
-  EXPECT_LT(r.result.outcome.sim_time_s, 7.0);
+  // The mission waits frame_timeout_s (0.5 s) for a frame, then halts within a tick.
+  EXPECT_LT(r.result.outcome.sim_time_s, 6.0 + MissionParams{}.frame_timeout_s + 0.05);
   for (const auto& s : r.result.record.shots) EXPECT_LT(s.time_s, 6.0);
 }
 
@@ -194,7 +195,8 @@ TEST(MissionFaults, FrozenFramesStopTheRobot) {
   o.camera_freezes_at_s = 6.0;
   const MissionRun r = run_mission(sim::default_arena(), {}, o);
   EXPECT_EQ(r.result.end_reason, "controller halted: camera frames frozen");
-  EXPECT_LT(r.result.outcome.sim_time_s, 7.0);
+  // frozen_frames (8) identical frames at 30 Hz after the freeze, then a tick.
+  EXPECT_LT(r.result.outcome.sim_time_s, 6.0 + (MissionParams{}.frozen_frames + 1) / 30.0 + 0.05);
   for (const auto& s : r.result.record.shots) EXPECT_LT(s.time_s, 6.0);
 }
 
