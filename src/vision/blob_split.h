@@ -35,10 +35,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "vision/blob_split_stages.h"
 #include "vision/blobs.h"
 #include "vision/camera_model.h"
 #include "vision/targets.h"
@@ -58,29 +60,37 @@ public:
   // rows both lower and higher. The neighbours are the nearest two columns or
   // more on either side (a cut may leave a one-column part between).
   bool behind_neighbour(std::size_t part, int margin) const;
+  // The last cut blob's column profiles.
+  const ColumnProfiles& profiles() const { return profile_; }
 
 private:
-  bool filled(std::size_t k) const { return col_bottom_[k] >= col_top_[k]; }  // upright column k holds pixels
-  // Highest top row and lowest bottom row over upright columns [from, to).
-  struct Extent {
-    int top, bottom;
-  };
-  Extent extent(std::size_t from, std::size_t to) const;
-  // Step 1's firm cuts (two-sided steps) into firm_cuts_, sorted.
-  void find_firm_cuts(const CameraModel& camera);
+  // The blob's row scales and its upright columns' origin and count.
+  void bin_columns(const Blob& b, std::span<const Run> runs, const CameraModel& camera);
+  // Bins a run covers: those whose centre its upright span holds (at least one).
+  std::pair<std::size_t, std::size_t> bins_of(const Run& r) const;
+  // The first and last row of the blob in each upright column.
+  void build_profiles(std::span<const Run> runs);
+  // Marks the columns whose top borders a clipped pixel.
+  void mark_clipped_tops(const cv::Mat& bgr);
+  // Brightness steps along the voting rows, counted per upright column.
+  void count_edge_votes(const cv::Mat& bgr, std::span<const Run> runs, const EdgeBand& band,
+                        const TargetOptions& options);
+  // Step 1's cuts, sorted and unique, from 0 to the profile's width.
+  void find_cuts(const cv::Mat& bgr, std::span<const Run> runs, const CameraModel& camera,
+                 const TargetOptions& options);
   double upright(double x, int row) const;
 
-  double cx_ = 0.0, origin_ = 0.0;  // principal column; upright column of bin 0
-  int blob_x0_ = 0, blob_x1_ = 0, blob_y_ = 0, blob_h_ = 0;
-  std::vector<double> row_scale_;   // lean_scale() of each blob row to its bottom row
-  std::vector<double> row_inverse_; // and its reciprocal
-  std::vector<int> col_top_, col_bottom_;
+  double cx_ = 0.0;                  // principal column
+  double ref_row_ = 0.0;             // the blob's bottom row's centre, where upright columns are measured
+  double vanishing_ = 0.0;           // the verticals' vanishing row
+  int blob_x0_ = 0, blob_x1_ = 0, blob_y_ = 0;
+  std::vector<double> row_scale_;    // lean_scale() of each blob row to its bottom row
+  std::vector<double> row_inverse_;  // and its reciprocal
+  ColumnProfiles profile_;
   std::vector<std::size_t> cuts_;
-  std::vector<std::size_t> firm_cuts_;         // two-sided steps (sorted): never joined again
+  std::vector<std::size_t> firm_cuts_;  // two-sided steps (sorted): never joined again
   std::vector<int> edge_votes_;
-  std::vector<std::uint8_t> top_clipped_;     // the pixel above the column's top is clipped
-  std::vector<int> notch_left_, notch_right_;  // running maxima of the bottom profile
-  std::vector<int> nearest_before_;            // prefix counts of the nearest cylinder's columns
+  SplitScratch scratch_;
 };
 
 }  // namespace robocop::vision
