@@ -34,10 +34,8 @@ void ShapeAnalyser::reserve(int max_height) {
   poly_.reserve(2 * rows + 4);
 }
 
-Shape ShapeAnalyser::analyse(const Blob& blob, std::span<const Run> runs, const ShapeOptions& options) {
-  Shape shape;
+void ShapeAnalyser::row_extremes(const Blob& blob, std::span<const Run> runs) {
   const auto rows = static_cast<std::size_t>(blob.h);
-  if (left_.capacity() < rows) reserve(blob.h);
   left_.assign(rows, blob.x + blob.w);
   right_.assign(rows, blob.x);
   for (const Run& r : runs) {
@@ -45,8 +43,12 @@ Shape ShapeAnalyser::analyse(const Blob& blob, std::span<const Run> runs, const 
     left_[k] = std::min(left_[k], r.x0);
     right_[k] = std::max(right_[k], r.x1);
   }
+}
+
+void ShapeAnalyser::lattice_points(const Blob& blob) {
   // Points on the pixel-edge lattice, sorted by (y, x): at each row boundary
   // yy the extreme pixel edges of the rows above and below it.
+  const std::size_t rows = left_.size();
   pts_.clear();
   for (std::size_t yy = 0; yy <= rows; ++yy) {
     int lo = blob.x + blob.w + 1, hi = blob.x - 1;
@@ -62,6 +64,9 @@ Shape ShapeAnalyser::analyse(const Blob& blob, std::span<const Run> runs, const 
     pts_.push_back({static_cast<double>(lo), y});
     pts_.push_back({static_cast<double>(hi), y});
   }
+}
+
+void ShapeAnalyser::convex_hull() {
   // Andrew's monotone chain with y as the major key.
   hull_.clear();
   for (const auto& p : pts_) {
@@ -75,10 +80,12 @@ Shape ShapeAnalyser::analyse(const Blob& blob, std::span<const Run> runs, const 
     hull_.push_back(p);
   }
   hull_.pop_back();
-  shape.hull_area = polygon_area(hull_);
-  // Visvalingam simplification.
+}
+
+void ShapeAnalyser::simplify(double budget) {
+  // Visvalingam: drop the vertex whose removal adds the least area while that
+  // stays within the budget.
   poly_.assign(hull_.begin(), hull_.end());
-  const double budget = options.simplify_area * shape.hull_area;
   while (poly_.size() > 3) {
     const std::size_t n = poly_.size();
     std::size_t best = 0;
@@ -93,30 +100,46 @@ Shape ShapeAnalyser::analyse(const Blob& blob, std::span<const Run> runs, const 
     if (best_cost > budget) break;
     poly_.erase(poly_.begin() + static_cast<std::ptrdiff_t>(best));
   }
+}
+
+double ShapeAnalyser::filled_area() const {
+  // Each row filled between its extreme pixels: holes inside (clipped
+  // highlights, noise) do not matter, notches at the outline do.
+  double filled = 0.0;
+  for (std::size_t k = 0; k < left_.size(); ++k)
+    if (right_[k] > left_[k]) filled += right_[k] - left_[k];
+  return filled;
+}
+
+void ShapeAnalyser::judge_quad(const ShapeOptions& options, Shape& shape) const {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const PointF& a = poly_[(i + 3) % 4];
+    const PointF& b = poly_[i];
+    const PointF& c = poly_[(i + 1) % 4];
+    const double ux = a.x - b.x, uy = a.y - b.y, vx = c.x - b.x, vy = c.y - b.y;
+    const double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / 3.14159265358979323846;
+    worst = std::max(worst, std::abs(ang - 90.0));
+    shape.quad[i] = b;
+  }
+  shape.max_angle_error_deg = worst;
+  shape.rectangle = worst <= options.angle_tol_deg && shape.solidity >= options.min_solidity &&
+                    shape.solidity <= options.max_solidity;
+}
+
+Shape ShapeAnalyser::analyse(const Blob& blob, std::span<const Run> runs, const ShapeOptions& options) {
+  Shape shape;
+  if (left_.capacity() < static_cast<std::size_t>(blob.h)) reserve(blob.h);
+  row_extremes(blob, runs);
+  lattice_points(blob);
+  convex_hull();
+  shape.hull_area = polygon_area(hull_);
+  simplify(options.simplify_area * shape.hull_area);
   shape.corners = static_cast<int>(poly_.size());
   const double poly_area = polygon_area(poly_);
-  // Solidity counts each row as filled between its extreme pixels: holes
-  // inside (clipped highlights, noise) do not matter, notches at the outline do.
-  double filled = 0.0;
-  for (std::size_t k = 0; k < rows; ++k)
-    if (right_[k] > left_[k]) filled += right_[k] - left_[k];
-  shape.filled_area = filled;
-  shape.solidity = poly_area > 0.0 ? filled / poly_area : 0.0;
-  if (shape.corners == 4) {
-    double worst = 0.0;
-    for (std::size_t i = 0; i < 4; ++i) {
-      const PointF& a = poly_[(i + 3) % 4];
-      const PointF& b = poly_[i];
-      const PointF& c = poly_[(i + 1) % 4];
-      const double ux = a.x - b.x, uy = a.y - b.y, vx = c.x - b.x, vy = c.y - b.y;
-      const double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / 3.14159265358979323846;
-      worst = std::max(worst, std::abs(ang - 90.0));
-      shape.quad[i] = b;
-    }
-    shape.max_angle_error_deg = worst;
-    shape.rectangle = worst <= options.angle_tol_deg && shape.solidity >= options.min_solidity &&
-                      shape.solidity <= options.max_solidity;
-  }
+  shape.filled_area = filled_area();
+  shape.solidity = poly_area > 0.0 ? shape.filled_area / poly_area : 0.0;
+  if (shape.corners == 4) judge_quad(options, shape);
   return shape;
 }
 

@@ -55,6 +55,17 @@ public:
   std::span<const PointF> polygon() const { return {poly_.data(), poly_.size()}; }
 
 private:
+  // Leftmost and rightmost pixel edge of each blob row.
+  void row_extremes(const Blob& blob, std::span<const Run> runs);
+  // The outline's candidate points on the pixel-edge lattice, sorted by (y, x).
+  void lattice_points(const Blob& blob);
+  void convex_hull();
+  // Removes vertices while one adds at most `budget` [px²].
+  void simplify(double budget);
+  double filled_area() const;
+  // Angles and the rectangle test of a 4-corner polygon.
+  void judge_quad(const ShapeOptions& options, Shape& shape) const;
+
   std::vector<int> left_, right_;
   std::vector<PointF> pts_, hull_, poly_;
 };

@@ -2,20 +2,40 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace robocop::vision {
 
 const char* shape_filter_name(ShapeFilter f) { return f == ShapeFilter::Cylinder ? "cylinder" : "any"; }
 
-bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& camera,
-                     const TargetOptions& options, Target& out, const BlobSurroundings& around) {
-  out = Target{};
-  auto reject = [&out](const char* why) {
-    out.rejected = why;
-    return false;
-  };
-  if (blob.cls != ColourClass::Criminal && blob.cls != ColourClass::Hostage) return reject("not a target colour");
-  if (blob.area < options.min_area) return reject("smaller than min_area");
+namespace {
+
+// Which borders of the image cut the blob.
+struct BorderCuts {
+  bool top, bottom, side;
+};
+
+// The near-surface distances the blob's outline implies [m].
+struct Distances {
+  std::optional<double> floor, height, width;
+};
+
+// One blob being judged, and what has been found out about it so far.
+struct Judgement {
+  const Blob& blob;
+  const Shape& shape;
+  const CameraModel& camera;
+  const TargetOptions& options;
+  const BlobSurroundings& around;
+  Target& out;
+  BorderCuts cut;
+  Distances d;
+  double near = 0.0;          // the distance in use [m, to the near surface]
+  double agreement = 1.0;     // how well the distances agree, 0..1
+  bool heights_agree = false; // the height and floor distances agree
+};
+
+void describe(const Blob& blob, const Shape& shape, const CameraModel& camera, Target& out) {
   out.kind = blob.cls;
   out.x = blob.x;
   out.y = blob.y;
@@ -26,115 +46,163 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
   out.area = blob.area;
   out.bearing_rad = camera.bearing(blob.cx + 0.5);
   out.shape = shape;
+}
 
-  const bool cut_top = blob.y <= 0;
-  const bool cut_bottom = blob.y + blob.h >= camera.height_px;
-  const bool cut_side = blob.x <= 0 || blob.x + blob.w >= camera.width_px;
-  std::optional<double> d_floor, d_height, d_width;
-  if (!cut_bottom) d_floor = camera.distance_from_floor(blob.y + blob.h);
-  if (!cut_top && !cut_bottom) d_height = camera.distance_from_height(blob.h);
-  if (!cut_side && blob.w > 0) {
-    // Invert width_rows_at() by bisection (it decreases with distance).
-    double lo = 0.01, hi = 100.0;
-    if (camera.width_rows_at(hi) < blob.w && camera.width_rows_at(lo) > blob.w) {
-      for (int i = 0; i < 32; ++i) {
-        const double mid = std::sqrt(lo * hi);
-        (camera.width_rows_at(mid) > blob.w ? lo : hi) = mid;
-      }
-      d_width = std::sqrt(lo * hi);
-    }
+// Inverts width_rows_at() by bisection (it decreases with distance).
+std::optional<double> distance_from_width(const CameraModel& camera, int width_px) {
+  double lo = 0.01, hi = 100.0;
+  if (!(camera.width_rows_at(hi) < width_px && camera.width_rows_at(lo) > width_px)) return std::nullopt;
+  for (int i = 0; i < 32; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (camera.width_rows_at(mid) > width_px ? lo : hi) = mid;
   }
-  double near = 0.0;
-  if (d_height) {
-    near = *d_height;
-    out.distance_source = DistanceSource::Height;
-  } else if (d_floor) {
-    near = *d_floor;
-    out.distance_source = DistanceSource::Floor;
-  } else if (d_width) {
-    near = *d_width;
-    out.distance_source = DistanceSource::Width;
-  } else if (cut_top && cut_bottom) {
+  return std::sqrt(lo * hi);
+}
+
+Distances measure_distances(const Blob& blob, const CameraModel& camera, const BorderCuts& cut) {
+  Distances d;
+  if (!cut.bottom) d.floor = camera.distance_from_floor(blob.y + blob.h);
+  if (!cut.top && !cut.bottom) d.height = camera.distance_from_height(blob.h);
+  if (!cut.side && blob.w > 0) d.width = distance_from_width(camera, blob.w);
+  return d;
+}
+
+// The distance to report and its source: from the height, else the floor,
+// else the width, else (cut at the top and the bottom) the bound.
+double choose_distance(const Distances& d, const BorderCuts& cut, const CameraModel& camera, DistanceSource& source) {
+  if (d.height) {
+    source = DistanceSource::Height;
+    return *d.height;
+  }
+  if (d.floor) {
+    source = DistanceSource::Floor;
+    return *d.floor;
+  }
+  if (d.width) {
+    source = DistanceSource::Width;
+    return *d.width;
+  }
+  if (cut.top && cut.bottom) {
     // Its foot is below the image and its top above: it stands nearer than
     // the floor seen at the bottom row, so that distance bounds it.
     if (const auto bound = camera.distance_from_floor(camera.height_px)) {
-      near = *bound;
-      out.distance_source = DistanceSource::Bound;
+      source = DistanceSource::Bound;
+      return *bound;
     }
   }
-  out.distance_m = out.distance_source == DistanceSource::None ? 0.0 : near + camera.target_diameter_m / 2.0;
+  return 0.0;
+}
 
-  if (options.filter == ShapeFilter::Any) {
-    out.confidence = 1.0;
-    return true;
-  }
+// Why the outline is no cylinder's, or nullptr.
+const char* check_outline(const Judgement& j) {
+  const Blob& blob = j.blob;
+  const Shape& shape = j.shape;
   // Cut by a side of the image, the outline's lower corners are the border's,
   // not the target's; and a narrow blob's corners are a few pixels apart, so
   // its angles mean little: of both only the solidity is asked.
   // So is a strip much narrower than a whole cylinder at its distance (the
   // rest hidden behind something): its lower corners sit on a short piece of
   // the foot's arc, as steep as the arc is there.
-  const bool strip = out.distance_source != DistanceSource::None &&
-                     blob.w < options.strip_width_frac * camera.box_width_at(near, blob.x + blob.w / 2.0, blob.h);
-  const bool loose = cut_side || blob.w < options.narrow_px || strip;
+  const bool strip = j.out.distance_source != DistanceSource::None &&
+                     blob.w < j.options.strip_width_frac * j.camera.box_width_at(j.near, blob.x + blob.w / 2.0, blob.h);
+  const bool loose = j.cut.side || blob.w < j.options.narrow_px || strip;
   // A cylinder with one corner cut off (by the headlight's edge in the dark,
   // or by an occluder) outlines a pentagon; it must fill it like a rectangle
   // and, below, stand at the floor distance its height gives.
-  const bool cut_corner = shape.corners == 5 && !cut_top && !cut_bottom && shape.solidity >= options.shape.min_solidity &&
-                          shape.solidity <= options.shape.max_solidity;
-  if (!shape.rectangle && !cut_corner && !(loose && shape.corners >= 3 && shape.solidity >= options.narrow_solidity))
-    return reject(shape.corners != 4 ? "outline is not four-sided" : "not a rectangle (angles or solidity)");
-  double agreement = out.distance_source == DistanceSource::Bound ? 0.5 : 1.0;
-  bool heights_agree = false;
-  // The height seen is only a lower bound: the floor contact gives the distance.
-  auto take_floor_distance = [&] {
-    near = *d_floor;
-    out.distance_source = DistanceSource::Floor;
-    out.distance_m = near + camera.target_diameter_m / 2.0;
-  };
-  if (cut_side && d_floor) {
+  const bool cut_corner = shape.corners == 5 && !j.cut.top && !j.cut.bottom &&
+                          shape.solidity >= j.options.shape.min_solidity && shape.solidity <= j.options.shape.max_solidity;
+  if (!shape.rectangle && !cut_corner && !(loose && shape.corners >= 3 && shape.solidity >= j.options.narrow_solidity))
+    return shape.corners != 4 ? "outline is not four-sided" : "not a rectangle (angles or solidity)";
+  return nullptr;
+}
+
+// The height seen is only a lower bound: the floor contact gives the distance.
+void take_floor_distance(Judgement& j) {
+  j.near = *j.d.floor;
+  j.out.distance_source = DistanceSource::Floor;
+  j.out.distance_m = j.near + j.camera.target_diameter_m / 2.0;
+}
+
+// Why the floor and height distances rule the blob out, or nullptr; settles
+// the distance in use and the agreement.
+const char* check_distances(Judgement& j) {
+  const Blob& blob = j.blob;
+  j.agreement = j.out.distance_source == DistanceSource::Bound ? 0.5 : 1.0;
+  if (j.cut.side && j.d.floor) {
     // A leaning cylinder cut by the side border loses its upper part through
     // that border.
-    take_floor_distance();
-    if (!cut_top && blob.h < options.cut_min_height_frac * camera.height_rows_at(near))
-      return reject("cut by the side and too short for its floor distance");
-  } else if (d_height && d_floor) {
-    const double err = std::abs(std::log(*d_height / *d_floor));
-    const double tol = std::log(1.0 + options.distance_tol);
+    take_floor_distance(j);
+    if (!j.cut.top && blob.h < j.options.cut_min_height_frac * j.camera.height_rows_at(j.near))
+      return "cut by the side and too short for its floor distance";
+  } else if (j.d.height && j.d.floor) {
+    const double err = std::abs(std::log(*j.d.height / *j.d.floor));
+    const double tol = std::log(1.0 + j.options.distance_tol);
     if (err <= tol) {
-      agreement = 1.0 - 0.5 * err / tol;
-      heights_agree = true;
-    } else if (around.top_in_dark && *d_height > *d_floor &&
-               blob.h >= options.cut_min_height_frac * camera.height_rows_at(*d_floor)) {
+      j.agreement = 1.0 - 0.5 * err / tol;
+      j.heights_agree = true;
+    } else if (j.around.top_in_dark && *j.d.height > *j.d.floor &&
+               blob.h >= j.options.cut_min_height_frac * j.camera.height_rows_at(*j.d.floor)) {
       // Shorter than a cylinder at its floor distance, with its top lost in
       // the dark.
-      take_floor_distance();
-      agreement = 0.5;
+      take_floor_distance(j);
+      j.agreement = 0.5;
     } else {
-      return reject("height does not match the floor distance");
+      return "height does not match the floor distance";
     }
-  } else if (!cut_bottom && !d_floor) {
-    return reject("bottom above the horizon: not on the floor");
+  } else if (!j.cut.bottom && !j.d.floor) {
+    return "bottom above the horizon: not on the floor";
   }
-  if (out.distance_source != DistanceSource::None) {
-    const double expected_w = camera.box_width_at(near, blob.x + blob.w / 2.0, blob.h);
-    if (blob.w > expected_w * (1.0 + options.width_tol) + 2.0) return reject("wider than a target at its distance");
-    // A strip of a cylinder standing behind a nearer one, seen whole from foot
-    // to top at the distance both give, may be narrower than any other part.
-    const double min_width_frac =
-        around.behind_neighbour && heights_agree ? options.hidden_min_width_frac : options.min_width_frac;
-    if (!cut_side && blob.w < expected_w * min_width_frac) return reject("a sliver: too narrow for its distance");
-    // Cut by the top, the height seen is only a lower bound, but that bound
-    // must still fit a cylinder standing at the floor distance.
-    if (!cut_bottom) {
-      const double expected_h = camera.height_rows_at(near);
-      if (blob.h > expected_h * (1.0 + options.distance_tol) + 2.0) return reject("taller than a target at its distance");
-    }
-  } else {
-    return reject("no way to tell its size (cut on every side)");
+  return nullptr;
+}
+
+// Why the blob's size does not fit a cylinder at its distance, or nullptr.
+const char* check_size(const Judgement& j) {
+  const Blob& blob = j.blob;
+  const TargetOptions& options = j.options;
+  if (j.out.distance_source == DistanceSource::None) return "no way to tell its size (cut on every side)";
+  const double expected_w = j.camera.box_width_at(j.near, blob.x + blob.w / 2.0, blob.h);
+  if (blob.w > expected_w * (1.0 + options.width_tol) + 2.0) return "wider than a target at its distance";
+  // A strip of a cylinder standing behind a nearer one, seen whole from foot
+  // to top at the distance both give, may be narrower than any other part.
+  const double min_width_frac =
+      j.around.behind_neighbour && j.heights_agree ? options.hidden_min_width_frac : options.min_width_frac;
+  if (!j.cut.side && blob.w < expected_w * min_width_frac) return "a sliver: too narrow for its distance";
+  // Cut by the top, the height seen is only a lower bound, but that bound
+  // must still fit a cylinder standing at the floor distance.
+  if (!j.cut.bottom) {
+    const double expected_h = j.camera.height_rows_at(j.near);
+    if (blob.h > expected_h * (1.0 + options.distance_tol) + 2.0) return "taller than a target at its distance";
   }
+  return nullptr;
+}
+
+}  // namespace
+
+bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& camera,
+                     const TargetOptions& options, Target& out, const BlobSurroundings& around) {
+  out = Target{};
+  auto reject = [&out](const char* why) {
+    out.rejected = why;
+    return false;
+  };
+  if (blob.cls != ColourClass::Criminal && blob.cls != ColourClass::Hostage) return reject("not a target colour");
+  if (blob.area < options.min_area) return reject("smaller than min_area");
+  describe(blob, shape, camera, out);
+  const BorderCuts cut{blob.y <= 0, blob.y + blob.h >= camera.height_px,
+                       blob.x <= 0 || blob.x + blob.w >= camera.width_px};
+  Judgement j{blob, shape, camera, options, around, out, cut, measure_distances(blob, camera, cut)};
+  j.near = choose_distance(j.d, cut, camera, out.distance_source);
+  out.distance_m = out.distance_source == DistanceSource::None ? 0.0 : j.near + camera.target_diameter_m / 2.0;
+  if (options.filter == ShapeFilter::Any) {
+    out.confidence = 1.0;
+    return true;
+  }
+  const char* why = check_outline(j);
+  if (!why) why = check_distances(j);
+  if (!why) why = check_size(j);
+  if (why) return reject(why);
   const double fit = std::clamp(shape.solidity, 0.0, 1.0) * (1.0 - shape.max_angle_error_deg / 90.0);
-  out.confidence = std::clamp(fit * agreement, 0.0, 1.0);
+  out.confidence = std::clamp(fit * j.agreement, 0.0, 1.0);
   return true;
 }
 
