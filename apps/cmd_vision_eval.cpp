@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -13,10 +14,9 @@
 
 #include "apps/commands.h"
 #include "common/errors.h"
-#include "common/rng.h"
 #include "sim/arena_generator.h"
-#include "sim/camera_renderer.h"
-#include "sim/world.h"
+#include "sim/frame_sampler.h"
+#include "vision/camera_model.h"
 #include "vision/colours_file.h"
 #include "vision/evaluation.h"
 #include "vision/overlay.h"
@@ -43,18 +43,6 @@ struct EvalArgs {
   std::string dump;
   std::string shape = "cylinder";
 };
-
-vision::CameraModel camera_model(const sim::Arena& arena, const robot::CameraParams& cam) {
-  vision::CameraModel m;
-  m.width_px = cam.width_px;
-  m.height_px = cam.height_px;
-  m.hfov_deg = cam.hfov_deg;
-  m.height_m = cam.height_m;
-  m.tilt_deg = cam.tilt_deg;
-  m.target_height_m = arena.target_height_m;
-  m.target_diameter_m = arena.target_diameter_m;
-  return m;
-}
 
 // For each missed target, the largest blob on it and why it was not a target.
 void explain_misses(const vision::Perception& p, const cv::Mat& labels, const std::vector<int>& missed,
@@ -110,12 +98,15 @@ struct Model {
   std::unique_ptr<vision::Perception> perception;
 };
 
-void run(const EvalArgs& a) {
+void check_args(const EvalArgs& a) {
   if (a.frames < 1 || a.levels < 1 || a.levels > 101) throw InputError("vision-eval: --frames must be >= 1 and --levels 1..101");
   if (a.width < 32 || a.height < 24 || a.width > 4096 || a.height > 4096)
     throw InputError("vision-eval: --width/--height out of range (expected 32..4096 x 24..4096)");
   if (a.min_px < 1) throw InputError("vision-eval: --min-px must be >= 1");
   if (a.shape != "cylinder" && a.shape != "any") throw InputError("vision-eval: --shape must be 'cylinder' or 'any'");
+}
+
+std::vector<Model> make_models(const EvalArgs& a) {
   std::vector<Model> models;
   if (!a.colours.empty()) {
     models.push_back({"file", vision::load_colours_file(a.colours), {}, {}});
@@ -123,85 +114,103 @@ void run(const EvalArgs& a) {
     models.push_back({"chroma", vision::default_colours(vision::ModelKind::Chroma), {}, {}});
     models.push_back({"tutorial", vision::default_colours(vision::ModelKind::Tutorial), {}, {}});
   }
-  if (!a.dump.empty()) std::filesystem::create_directories(a.dump);
-  const int per_level = (a.frames + a.levels - 1) / a.levels;
-  cv::Mat bgr, labels;
-  long dumped = 0;
   for (auto& m : models) m.by_level.assign(static_cast<std::size_t>(a.levels), {});
-  for (int level = 0; level < a.levels; ++level) {
-    const double ambient = a.levels == 1 ? 0.0 : 1.0 - static_cast<double>(level) / (a.levels - 1);
-    for (int f0 = 0; f0 < per_level; f0 += a.frames_per_arena) {
-      sim::GeneratorOptions go;
-      go.rooms = a.rooms;
-      go.ambient = ambient;
-      go.distractors = !a.no_distractors;
-      const std::uint64_t arena_seed = a.seed * 1000003ull + static_cast<std::uint64_t>(level) * 1009ull +
-                                       static_cast<std::uint64_t>(f0);
-      sim::Arena arena = sim::generate_arena(arena_seed, go);
-      sim::World world(arena);
-      robot::CameraParams cam = arena.robot.camera;
-      cam.width_px = a.width;
-      cam.height_px = a.height;
-      sim::CameraRenderer renderer(world, cam);
-      const vision::CameraModel cm = camera_model(arena, cam);
-      vision::PerceptionOptions po;
-      po.targets.filter = a.shape == "any" ? vision::ShapeFilter::Any : vision::ShapeFilter::Cylinder;
-      po.targets.min_area = std::max(1, static_cast<int>(std::lround(60.0 * a.width * a.height / (640.0 * 480.0))));
-      for (auto& m : models) {
-        m.perception = std::make_unique<vision::Perception>(m.colours, cm, po);
-        m.perception->record_candidates(a.explain);
-      }
-      std::vector<sim::TargetInstance> targets;
-      std::vector<vision::ColourClass> kinds;
-      for (const auto& t : world.targets()) {
-        targets.push_back({t.target.position_m, t.target.kind, false});
-        kinds.push_back(t.target.kind == sim::TargetKind::Criminal ? vision::ColourClass::Criminal
-                                                                   : vision::ColourClass::Hostage);
-      }
-      Rng rng(arena_seed ^ 0x5eedULL);
-      const auto& pts = world.line().points;
-      for (int f = f0; f < std::min(per_level, f0 + a.frames_per_arena); ++f) {
-        const int i = rng.uniform_int(0, static_cast<int>(pts.size()) - 2);
-        const Vec2 p = pts[static_cast<std::size_t>(i)], q = pts[static_cast<std::size_t>(i + 1)];
-        const double heading = std::atan2(q.y - p.y, q.x - p.x) +
-                               rng.uniform(-a.max_yaw_deg, a.max_yaw_deg) * 3.14159265358979323846 / 180.0;
-        renderer.render(sim::Pose{p.x, p.y, heading}, targets, rng, bgr, &labels);
-        for (auto& m : models) {
-          const auto found = m.perception->process(bgr);
-          std::vector<int> missed, falses;
-          const vision::Score s =
-              vision::score_frame(found, *m.perception, labels, kinds, a.min_px, &missed, &falses, &bgr,
-                                  a.min_level);
-          if (a.explain && &m == &models.front())
-            for (int d : falses) {
-              const auto& t = found[static_cast<std::size_t>(d)];
-              std::printf("false amb %.2f frame %d: %s box %d,%d %dx%d area %d corners %d solidity %.2f angle_err %.1f "
-                          "distance %.2f (source %d) confidence %.2f\n",
-                          ambient, f, vision::class_name(t.kind), t.x, t.y, t.w, t.h, t.area, t.shape.corners,
-                          t.shape.solidity, t.shape.max_angle_error_deg, t.distance_m,
-                          static_cast<int>(t.distance_source), t.confidence);
-            }
-          m.by_level[static_cast<std::size_t>(level)] += s;
-          if (a.explain && &m == &models.front()) explain_misses(*m.perception, labels, missed, ambient, f);
-          if (!a.dump.empty() && &m == &models.front() && (s.found < s.visible || s.false_positives || s.confusions) &&
-              dumped < 200) {
-            cv::Mat shot = bgr.clone();
-            vision::draw_targets(shot, found);
-            char name[256];
-            std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_raw.png", a.dump.c_str(), ambient,
-                          static_cast<unsigned long long>(arena_seed), f);
-            cv::imwrite(name, bgr);
-            std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_miss%ld_fp%ld.png", a.dump.c_str(), ambient,
-                          static_cast<unsigned long long>(arena_seed), f, s.visible - s.found, s.false_positives);
-            cv::imwrite(name, shot);
-            ++dumped;
-          }
-        }
-      }
+  return models;
+}
+
+vision::PerceptionOptions perception_options(const EvalArgs& a) {
+  vision::PerceptionOptions po;
+  po.targets.filter = a.shape == "any" ? vision::ShapeFilter::Any : vision::ShapeFilter::Cylinder;
+  po.targets.min_area = std::max(1, static_cast<int>(std::lround(60.0 * a.width * a.height / (640.0 * 480.0))));
+  return po;
+}
+
+// Where a frame comes from: its darkness level's ambient light, its arena's
+// seed and its number within the level.
+struct FrameOrigin {
+  double ambient;
+  std::uint64_t arena_seed;
+  int frame;
+};
+
+void print_false_detections(std::span<const vision::Target> found, const std::vector<int>& falses,
+                            const FrameOrigin& at) {
+  for (int d : falses) {
+    const auto& t = found[static_cast<std::size_t>(d)];
+    std::printf("false amb %.2f frame %d: %s box %d,%d %dx%d area %d corners %d solidity %.2f angle_err %.1f "
+                "distance %.2f (source %d) confidence %.2f\n",
+                at.ambient, at.frame, vision::class_name(t.kind), t.x, t.y, t.w, t.h, t.area, t.shape.corners,
+                t.shape.solidity, t.shape.max_angle_error_deg, t.distance_m, static_cast<int>(t.distance_source),
+                t.confidence);
+  }
+}
+
+// Writes the raw frame and the frame with the detections drawn.
+void dump_frame(const std::string& dir, const cv::Mat& bgr, std::span<const vision::Target> found,
+                const vision::Score& s, const FrameOrigin& at) {
+  cv::Mat shot = bgr.clone();
+  vision::draw_targets(shot, found);
+  char name[256];
+  std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_raw.png", dir.c_str(), at.ambient,
+                static_cast<unsigned long long>(at.arena_seed), at.frame);
+  cv::imwrite(name, bgr);
+  std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_miss%ld_fp%ld.png", dir.c_str(), at.ambient,
+                static_cast<unsigned long long>(at.arena_seed), at.frame, s.visible - s.found, s.false_positives);
+  cv::imwrite(name, shot);
+}
+
+// Scores one frame with every model into its level's row; the first model's
+// misses and false detections are explained or dumped when asked.
+void score_models(const EvalArgs& a, std::vector<Model>& models, const sim::SampledFrame& frame,
+                  std::span<const vision::ColourClass> kinds, std::size_t level, const FrameOrigin& at,
+                  long& dumped) {
+  for (auto& m : models) {
+    const bool first = &m == &models.front();
+    const auto found = m.perception->process(frame.bgr);
+    std::vector<int> missed, falses;
+    const vision::Score s = vision::score_frame(found, *m.perception, frame.labels, kinds, a.min_px, &missed, &falses,
+                                                &frame.bgr, a.min_level);
+    if (a.explain && first) print_false_detections(found, falses, at);
+    m.by_level[level] += s;
+    if (a.explain && first) explain_misses(*m.perception, frame.labels, missed, at.ambient, at.frame);
+    if (!a.dump.empty() && first && (s.found < s.visible || s.false_positives || s.confusions) && dumped < 200) {
+      dump_frame(a.dump, frame.bgr, found, s, at);
+      ++dumped;
     }
   }
-  nlohmann::json out = nlohmann::json::object();
+}
+
+// Frames [f0, f0 + frames_per_arena) of darkness level `level`, in one new arena.
+void evaluate_arena(const EvalArgs& a, std::vector<Model>& models, int level, int f0, int per_level,
+                    sim::SampledFrame& frame, long& dumped) {
+  const double ambient = a.levels == 1 ? 0.0 : 1.0 - static_cast<double>(level) / (a.levels - 1);
+  sim::GeneratorOptions go;
+  go.rooms = a.rooms;
+  go.ambient = ambient;
+  go.distractors = !a.no_distractors;
+  const std::uint64_t arena_seed =
+      a.seed * 1000003ull + static_cast<std::uint64_t>(level) * 1009ull + static_cast<std::uint64_t>(f0);
+  sim::FrameSampler sampler(sim::generate_arena(arena_seed, go),
+                            {a.width, a.height, a.max_yaw_deg, arena_seed ^ 0x5eedULL});
+  const vision::CameraModel cm = vision::camera_model_of(sampler.robot());
+  const vision::PerceptionOptions po = perception_options(a);
   for (auto& m : models) {
+    m.perception = std::make_unique<vision::Perception>(m.colours, cm, po);
+    m.perception->record_candidates(a.explain);
+  }
+  std::vector<vision::ColourClass> kinds;
+  for (const auto& t : sampler.world().targets())
+    kinds.push_back(t.target.kind == sim::TargetKind::Criminal ? vision::ColourClass::Criminal
+                                                               : vision::ColourClass::Hostage);
+  for (int f = f0; f < std::min(per_level, f0 + a.frames_per_arena); ++f) {
+    sampler.next(frame);
+    score_models(a, models, frame, kinds, static_cast<std::size_t>(level), {ambient, arena_seed, f}, dumped);
+  }
+}
+
+void report(const EvalArgs& a, const std::vector<Model>& models) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& m : models) {
     vision::Score total;
     nlohmann::json rows = nlohmann::json::array();
     if (!a.json) {
@@ -232,6 +241,19 @@ void run(const EvalArgs& a) {
                               {"duplicates", total.duplicates}}}};
   }
   if (a.json) std::printf("%s\n", out.dump(2).c_str());
+}
+
+void run(const EvalArgs& a) {
+  check_args(a);
+  std::vector<Model> models = make_models(a);
+  if (!a.dump.empty()) std::filesystem::create_directories(a.dump);
+  const int per_level = (a.frames + a.levels - 1) / a.levels;
+  sim::SampledFrame frame;
+  long dumped = 0;
+  for (int level = 0; level < a.levels; ++level)
+    for (int f0 = 0; f0 < per_level; f0 += a.frames_per_arena)
+      evaluate_arena(a, models, level, f0, per_level, frame, dumped);
+  report(a, models);
 }
 
 }  // namespace

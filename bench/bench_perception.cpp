@@ -3,7 +3,6 @@
 // red and for green, 3×3 opening, connectedComponentsWithStats, findContours),
 // on the same rendered frames of the dark arena at three sizes. Each benchmark
 // checks its result: both pipelines must see at least one target blob.
-#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -14,10 +13,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "common/rng.h"
 #include "sim/arena_generator.h"
-#include "sim/camera_renderer.h"
-#include "sim/world.h"
+#include "sim/frame_sampler.h"
+#include "vision/camera_model.h"
 #include "vision/perception.h"
 
 using namespace robocop;
@@ -29,40 +27,26 @@ struct Frames {
   vision::CameraModel camera;
 };
 
-// Eight frames of generated dark arenas (ambient 0.1, distractors on) with a
-// target in view, rendered at w×h.
+// Eight frames of generated dark arenas (ambient 0.1, distractors on) with
+// targets on at least 1 % of the pixels, rendered at w×h.
 const Frames& frames(int w, int h) {
   static std::vector<std::pair<int, Frames>> cache;
   for (auto& [key, f] : cache)
     if (key == w) return f;
+  constexpr double kMaxYawDeg = 35.0;  // [deg] the camera faces along the line ± up to this
   Frames f;
   std::uint64_t seed = 11;
   while (f.bgr.size() < 8) {
     sim::GeneratorOptions go;
     go.ambient = 0.1;
-    sim::Arena arena = sim::generate_arena(seed++, go);
-    sim::World world(arena);
-    robot::CameraParams cam = arena.robot.camera;
-    cam.width_px = w;
-    cam.height_px = h;
-    sim::CameraRenderer renderer(world, cam);
-    std::vector<sim::TargetInstance> targets;
-    for (const auto& t : world.targets()) targets.push_back({t.target.position_m, t.target.kind, false});
-    Rng rng(seed);
-    const auto& pts = world.line().points;
+    const std::uint64_t arena_seed = seed++;
+    sim::FrameSampler sampler(sim::generate_arena(arena_seed, go), {w, h, kMaxYawDeg, seed});
     for (int tries = 0; tries < 40 && f.bgr.size() < 8; ++tries) {
-      const int i = rng.uniform_int(0, static_cast<int>(pts.size()) - 2);
-      const Vec2 p = pts[static_cast<std::size_t>(i)], q = pts[static_cast<std::size_t>(i + 1)];
-      cv::Mat bgr, labels;
-      renderer.render(sim::Pose{p.x, p.y, std::atan2(q.y - p.y, q.x - p.x) + rng.uniform(-0.6, 0.6)}, targets, rng,
-                      bgr, &labels);
-      if (cv::countNonZero(labels) > w * h / 100) f.bgr.push_back(bgr);
+      sim::SampledFrame frame;
+      sampler.next(frame);
+      if (frame.target_pixels() > w * h / 100) f.bgr.push_back(frame.bgr);
     }
-    f.camera.width_px = w;
-    f.camera.height_px = h;
-    f.camera.hfov_deg = cam.hfov_deg;
-    f.camera.height_m = cam.height_m;
-    f.camera.tilt_deg = cam.tilt_deg;
+    f.camera = vision::camera_model_of(sampler.robot());
   }
   cache.emplace_back(w, std::move(f));
   return cache.back().second;
