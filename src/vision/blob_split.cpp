@@ -8,6 +8,9 @@ namespace robocop::vision {
 
 namespace {
 constexpr int kClippedLevel = 250;  // a channel this bright has lost its value (colour_model.h clips at 252)
+constexpr std::size_t kMinEdgeColumns = 8;  // [upright columns] a narrower blob is too narrow for an occlusion edge
+constexpr std::size_t kNeighbourColumns = 2;  // [columns] a neighbouring part is this wide or more
+constexpr int kFixedOne = 256;      // 1.0 in the edge test's fixed-point arithmetic
 }  // namespace
 
 void BlobSplitter::reserve(int width_px, int height_px) {
@@ -36,8 +39,8 @@ bool BlobSplitter::behind_neighbour(std::size_t part, int margin) const {
     return n.bottom >= own.bottom + margin && n.top <= own.top - margin;
   };
   std::size_t left = part, right = part + 1;
-  while (left > 0 && cuts_[part] - cuts_[left] < 2) --left;
-  while (right + 1 < cuts_.size() && cuts_[right] - cuts_[part + 1] < 2) ++right;
+  while (left > 0 && cuts_[part] - cuts_[left] < kNeighbourColumns) --left;
+  while (right + 1 < cuts_.size() && cuts_[right] - cuts_[part + 1] < kNeighbourColumns) ++right;
   return (left < part && hides(cuts_[left], cuts_[part])) ||
          (right > part + 1 && hides(cuts_[part + 1], cuts_[right]));
 }
@@ -125,10 +128,11 @@ void BlobSplitter::mark_clipped_tops(const cv::Mat& bgr) {
 
 void BlobSplitter::count_edge_votes(const cv::Mat& bgr, std::span<const Run> runs, const EdgeBand& band,
                                     const TargetOptions& options) {
-  // Integer arithmetic: step·256 > frac·256·max + 6·256.
+  // Integer arithmetic: step·256 > frac·256·max + levels·256.
   const std::size_t w = profile_.width();
   edge_votes_.assign(w, 0);
-  const int frac = static_cast<int>(options.edge_step_frac * 256.0);
+  const int frac = static_cast<int>(options.edge_step_frac * kFixedOne);
+  const int offset = options.edge_step_levels * kFixedOne;
   for (const Run& r : runs) {
     if (r.y < band.row0 || r.y >= band.row1 || (r.y - band.row0) % band.stride != 0) continue;
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
@@ -140,7 +144,7 @@ void BlobSplitter::count_edge_votes(const cv::Mat& bgr, std::span<const Run> run
     for (int x = r.x0 + 1; x < r.x1; ++x) {
       p += 3;
       const int v = std::max({p[0], p[1], p[2]});
-      if (std::abs(v - prev) * 256 > frac * std::max(v, prev) + 6 * 256) {
+      if (std::abs(v - prev) * kFixedOne > frac * std::max(v, prev) + offset) {
         // The step between pixels x−1 and x: at upright column u(x).
         const auto k = static_cast<long>(at + x * scale);
         ++edge_votes_[static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(w) - 1))];
@@ -160,7 +164,7 @@ void BlobSplitter::find_cuts(const cv::Mat& bgr, std::span<const Run> runs, cons
   // same colour, the brightness steps between neighbouring columns along most
   // of their common height (the tutorial's edge test, across columns only);
   // the smooth shading of a single cylinder does not.
-  if (profile_.width() >= 8) {
+  if (profile_.width() >= kMinEdgeColumns) {
     const EdgeBand band = edge_band(profile_.y0, profile_.rows);
     count_edge_votes(bgr, runs, band, options);
     find_edge_cuts(profile_, edge_votes_, band, options.edge_rows_frac, cuts_);

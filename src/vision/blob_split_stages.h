@@ -85,7 +85,7 @@ double cylinder_width_px(const ColumnProfiles& p, const CameraModel& camera, dou
                          std::size_t e);
 // Step 2: removes every cut of `cuts` (first and last kept) not in `firm`
 // whose two parts stand within same_distance_tol and together are no wider
-// than a cylinder there (by width_tol, + 2 px).
+// than a cylinder there (by width_tol, + size_slack_px).
 void join_one_cylinder_parts(const ColumnProfiles& p, const CameraModel& camera, const TargetOptions& options,
                              std::span<const std::size_t> firm, std::vector<std::size_t>& cuts);
 
@@ -99,7 +99,7 @@ std::size_t deepest_notch(const ColumnProfiles& p, std::size_t a, std::size_t e,
 std::size_t nearest_window(const ColumnProfiles& p, std::size_t a, std::size_t e, std::size_t span,
                            SplitScratch& scratch);
 // Step 3: while a part is wider than a cylinder at its floor distance (by
-// split_width_tol, + 2 px), cuts it at its deepest notch or around
+// split_width_tol, + size_slack_px), cuts it at its deepest notch or around
 // its nearest window (at most 8 rounds).
 void split_wide_parts(const ColumnProfiles& p, const CameraModel& camera, const TargetOptions& options,
                       SplitScratch& scratch, std::vector<std::size_t>& cuts);

@@ -7,6 +7,11 @@
 
 namespace robocop::vision {
 
+namespace {
+constexpr int kMaxRadiusPx = 50;       // [px] a larger window is no longer one patch of one colour
+constexpr double kMeanScale = 100.0;   // means are rounded to 1/this of a level: short, readable colours files
+}  // namespace
+
 const char* sample_stat_name(SampleStat s) { return s == SampleStat::Mean ? "mean" : "mode"; }
 
 std::array<double, 3> sample_at(const cv::Mat& bgr, int x, int y, int radius, SampleStat stat) {
@@ -16,8 +21,9 @@ std::array<double, 3> sample_at(const cv::Mat& bgr, int x, int y, int radius, Sa
                      std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
                      " image (expected 0 <= x < " + std::to_string(bgr.cols) + ", 0 <= y < " +
                      std::to_string(bgr.rows) + ")");
-  if (radius < 0 || radius > 50)
-    throw InputError("sample radius " + std::to_string(radius) + " is out of range (expected 0..50)");
+  if (radius < 0 || radius > kMaxRadiusPx)
+    throw InputError("sample radius " + std::to_string(radius) + " is out of range (expected 0.." +
+                     std::to_string(kMaxRadiusPx) + ")");
   const int x0 = std::max(x - radius, 0), x1 = std::min(x + radius, bgr.cols - 1);
   const int y0 = std::max(y - radius, 0), y1 = std::min(y + radius, bgr.rows - 1);
   std::array<double, 3> out{};
@@ -29,7 +35,7 @@ std::array<double, 3> sample_at(const cv::Mat& bgr, int x, int y, int radius, Sa
       for (int xx = x0; xx <= x1; ++xx, ++n)
         for (int k = 0; k < 3; ++k) sum[k] += p[3 * xx + k];
     }
-    for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(k)] = std::round(100.0 * sum[k] / static_cast<double>(n)) / 100.0;
+    for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(k)] = std::round(kMeanScale * sum[k] / static_cast<double>(n)) / kMeanScale;
   } else {
     int hist[3][256] = {};
     for (int yy = y0; yy <= y1; ++yy) {

@@ -2,15 +2,20 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace robocop::vision {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // [rad] how near ±90° off the axis (or 0° of depression) counts as reached;
 // compared with the sine or cosine of the angle, which equal it to 1e-19 there.
 constexpr double kEdge = 1e-6;
-double rad(double deg) { return deg * kPi / 180.0; }
+constexpr double kHeightNearestM = 0.05;   // [m] distance_from_height's bracket: a target nearer fills the frame…
+constexpr double kHeightFarthestM = 100.0; // [m] …and one farther is a few pixels tall
+constexpr int kBisectionSteps = 32;        // log-scale: ratio error 2000^(2^-32)
+constexpr double kLevelTan = 1e-9;         // a tilt whose tangent is smaller is level: verticals stay upright
+constexpr double kAtVanishingRows = 1e-6;  // [rows] a row this near the vanishing point has no lean scale
+double rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
 // The angles below are sums of atan(a) and the tilt: with T = tan(tilt),
 // tan(atan a ± tilt) = (a ± T) / (1 ∓ a·T), and the sum's sine and cosine are
@@ -85,10 +90,10 @@ std::optional<double> CameraModel::distance_from_height(double height_rows) cons
   if (!(height_rows > 0.0)) return std::nullopt;
   const HeightRows rows{focal_px(), std::tan(rad(tilt_deg)), height_m, target_height_m};
   // The height decreases with distance: bisect on a log scale.
-  double lo = 0.05, hi = 100.0;
+  double lo = kHeightNearestM, hi = kHeightFarthestM;
   if (rows(hi) > height_rows) return std::nullopt;
   if (rows(lo) < height_rows) return lo;
-  for (int i = 0; i < 32; ++i) {  // log-scale: ratio error 2000^(2^-32)
+  for (int i = 0; i < kBisectionSteps; ++i) {
     const double mid = std::sqrt(lo * hi);
     (rows(mid) > height_rows ? lo : hi) = mid;
   }
@@ -113,14 +118,14 @@ double CameraModel::bearing(double x) const { return std::atan((cx() - x) / foca
 
 double CameraModel::vanishing_row() const {
   const double t = std::tan(rad(tilt_deg));
-  if (std::abs(t) < 1e-9) return std::numeric_limits<double>::infinity();
+  if (std::abs(t) < kLevelTan) return std::numeric_limits<double>::infinity();
   return cy() + focal_px() / t;
 }
 
 double CameraModel::lean_scale_from(double vanishing, double y, double ref_row) {
   if (!std::isfinite(vanishing)) return 1.0;
   const double from = vanishing - y, to = vanishing - ref_row;
-  if (std::abs(from) < 1e-6 || to / from <= 0.0) return 1.0;  // the vanishing point lies in between
+  if (std::abs(from) < kAtVanishingRows || to / from <= 0.0) return 1.0;  // the vanishing point lies in between
   return to / from;
 }
 

@@ -64,8 +64,10 @@ ColourSet default_colours(ModelKind model) {
 
 namespace {
 
+constexpr double kNoMatch = 2.0;  // a score above every match's (those are at most 1)
+
 std::uint8_t classify_tutorial(const ColourSet& set, int b, int g, int r) {
-  double best = 2.0;
+  double best = kNoMatch;
   std::uint8_t bit = 0;
   for (const auto& s : set.samples) {
     const double tol = s.tolerance.value_or(set.tolerance);
@@ -82,7 +84,11 @@ std::uint8_t classify_tutorial(const ColourSet& set, int b, int g, int r) {
 
 // A sample whose chromaticity lies farther than this from grey is coloured.
 constexpr double kNeutralChroma = 0.10;
+// [of the noise widening] how much nearer a coloured sample than grey a pixel must be.
 constexpr double kGreyMargin = 0.5;
+// [of saturation − black_level] the least a clipped channel's implied value may be: a sample
+// whose colour would leave that channel well below the clip level did not clip it.
+constexpr double kClippedImpliedFrac = 0.9;
 
 std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
   const int v[3] = {b, g, r};
@@ -102,7 +108,7 @@ std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
   for (int k = 0; k < 3; ++k)
     if (clipped != 1 || k != clipped_channel) sum += x[k];
   if (sum <= 0.0 && clipped != 3) return 0;
-  double best = 2.0;
+  double best = kNoMatch;
   std::uint8_t bit = 0;
   for (const auto& s : set.samples) {
     const double y[3] = {std::max(s.bgr[0] - bl, 0.0), std::max(s.bgr[1] - bl, 0.0),
@@ -126,7 +132,7 @@ std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
         if (k != clipped_channel) d = std::max(d, std::abs(x[k] / sum - y[k] / sy));
       allow = tol + set.noise_margin / sum;
       const double implied = sum * y[clipped_channel] / sy;  // the clipped channel's true value
-      if (implied < 0.9 * (set.saturation - bl)) continue;
+      if (implied < kClippedImpliedFrac * (set.saturation - bl)) continue;
     } else {
       double sample_to_grey = 0.0, pixel_to_grey = 0.0;
       for (int k = 0; k < 3; ++k) {

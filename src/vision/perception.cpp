@@ -5,6 +5,18 @@
 
 namespace robocop::vision {
 
+namespace {
+constexpr int kMinSplitWidthPx = 6;          // [px] a narrower blob holds no two cylinders' parts: judged whole
+constexpr std::size_t kMinPartColumns = 2;   // [upright columns] a narrower part is not tried
+constexpr int kFootEndDivisor = 5;           // a fifth of the columns off each side: the foot's middle three fifths
+constexpr int kFootBandMinRows = 3;          // [rows] a foot within this of the bottom stands on it…
+constexpr int kFootBandDivisor = 30;         // …or within this part of the target's height (a lower foot arc)
+constexpr int kOwnRowsAboveFoot = 4;         // [rows] the target's own brightness: its foot row and these above
+constexpr int kFloorGapRows = 2;             // [rows] the floor from this far below the foot (the edge blurs)…
+constexpr int kFloorEndRows = 5;             // …to before this far: close enough to be what it stands on
+constexpr int kFloorQuantileDivisor = 4;     // the darker quarter below the foot must be floor-dark
+}  // namespace
+
 Perception::Perception(const ColourSet& colours, const CameraModel& camera, const PerceptionOptions& options)
     : lut_(colours), camera_(camera), options_(options), part_options_(options.targets),
       min_value_(colours.min_value) {
@@ -27,7 +39,7 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
   if (cuts.size() <= 2) return false;  // no split point: nothing new to try
   bool any = false;
   for (std::size_t s = 0; s + 1 < cuts.size(); ++s) {
-    if (cuts[s + 1] - cuts[s] < 2) continue;
+    if (cuts[s + 1] - cuts[s] < kMinPartColumns) continue;
     // The part as a blob of its own: runs clipped, row by row, to the pixel
     // columns between its two (upright) cuts.
     const std::size_t first = target_runs_.size();
@@ -124,21 +136,22 @@ bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> r
 }
 
 bool Perception::top_in_dark(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs) const {
-  if (b.y < 2) return false;
+  const TargetOptions& o = options_.targets;
+  if (b.y < o.dark_top_above_rows) return false;
   long own = 0, own_n = 0;
   for (const Run& r : runs) {
-    if (r.y >= b.y + 3) break;  // runs come in raster order
+    if (r.y >= b.y + o.dark_top_rows) break;  // runs come in raster order
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
     for (int x = r.x0; x < r.x1; ++x, p += 3) own += std::max({p[0], p[1], p[2]});
     own_n += r.x1 - r.x0;
   }
-  if (own_n == 0 || static_cast<double>(own) >= options_.targets.dark_top_fade * min_value_ * static_cast<double>(own_n))
+  if (own_n == 0 || static_cast<double>(own) >= o.dark_top_fade * min_value_ * static_cast<double>(own_n))
     return false;  // a lit top: the silhouette's own
-  const std::uint8_t* above = bgr.ptr<std::uint8_t>(b.y - 2) + 3 * b.x;
+  const std::uint8_t* above = bgr.ptr<std::uint8_t>(b.y - o.dark_top_above_rows) + 3 * b.x;
   int dark = 0;
-  const double dim = options_.targets.dark_top_above * min_value_;
+  const double dim = o.dark_top_above * min_value_;
   for (int x = 0; x < b.w; ++x, above += 3) dark += std::max({above[0], above[1], above[2]}) < dim;
-  return 4 * dark >= 3 * b.w;
+  return dark >= o.dark_top_above_frac * b.w;
 }
 
 bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<const Run> runs) {
@@ -147,9 +160,9 @@ bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<
   // lowest pixel; the columns whose lowest pixel lies within a few rows of the
   // target's bottom stand on its floor contact (the others end at an occluder
   // or at the foot arc's raised sides).
-  const int x0 = t.x + t.w / 5, x1 = std::max(x0 + 1, t.x + t.w - t.w / 5);
+  const int x0 = t.x + t.w / kFootEndDivisor, x1 = std::max(x0 + 1, t.x + t.w - t.w / kFootEndDivisor);
   const int bottom = t.y + t.h;  // first row below the target
-  const int foot_band = std::max(3, t.h / 30);
+  const int foot_band = std::max(kFootBandMinRows, t.h / kFootBandDivisor);
   foot_row_.assign(static_cast<std::size_t>(x1 - x0), -1);
   for (const Run& r : runs) {
     if (r.y < bottom - foot_band) continue;  // only feet in the bottom band count
@@ -174,14 +187,14 @@ bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<
   for (int x = x0; x < x1; ++x) {
     const int foot = foot_row_[static_cast<std::size_t>(x - x0)];
     if (foot < bottom - foot_band) continue;
-    for (int y = std::max(t.y, foot - 4); y <= foot; ++y) {
+    for (int y = std::max(t.y, foot - kOwnRowsAboveFoot); y <= foot; ++y) {
       const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x;
       if (cls.ptr<std::uint8_t>(y)[x] == bit) {
         own += std::max({p[0], p[1], p[2]});
         ++own_n;
       }
     }
-    for (int y = foot + 2; y < std::min(foot + 5, camera_.height_px); ++y) {
+    for (int y = foot + kFloorGapRows; y < std::min(foot + kFloorEndRows, camera_.height_px); ++y) {
       const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x;
       if (!(cls.ptr<std::uint8_t>(y)[x] & in_front_bits)) {
         ++histogram[std::max({p[0], p[1], p[2]})];
@@ -191,7 +204,8 @@ bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<
   }
   if (own_n == 0 || below_n == 0) return true;
   int quartile = 0;
-  for (int seen = histogram[0]; 4 * seen < below_n; seen += histogram[static_cast<std::size_t>(++quartile)]) {
+  for (int seen = histogram[0]; kFloorQuantileDivisor * seen < below_n;
+       seen += histogram[static_cast<std::size_t>(++quartile)]) {
   }
   return quartile < options_.targets.floor_contrast * static_cast<double>(own) / static_cast<double>(own_n);
 }
@@ -216,7 +230,7 @@ std::span<const Target> Perception::process(const cv::Mat& bgr) {
     // A blob running off both the top and the bottom shows no feet or tops to
     // cut at: it is judged whole.
     const bool full_height = b.y <= 0 && b.y + b.h >= camera_.height_px;
-    if (options_.targets.filter == ShapeFilter::Cylinder && b.w >= 6 && !full_height &&
+    if (options_.targets.filter == ShapeFilter::Cylinder && b.w >= kMinSplitWidthPx && !full_height &&
         split_and_evaluate(bgr, b, static_cast<int>(i)))
       continue;
     judge(bgr, b, segmenter_.runs_of(b), static_cast<int>(i), -1);

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 namespace robocop::vision {
 
 namespace {
+
+constexpr double kRightAngleDeg = 90.0;  // [deg] a rectangle's corners
 
 double cross(const PointF& o, const PointF& a, const PointF& b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
@@ -89,7 +93,7 @@ void ShapeAnalyser::simplify(double budget) {
   while (poly_.size() > 3) {
     const std::size_t n = poly_.size();
     std::size_t best = 0;
-    double best_cost = 1e300;
+    double best_cost = std::numeric_limits<double>::max();
     for (std::size_t i = 0; i < n; ++i) {
       const double c = triangle_area(poly_[(i + n - 1) % n], poly_[i], poly_[(i + 1) % n]);
       if (c < best_cost) {
@@ -118,8 +122,8 @@ void ShapeAnalyser::judge_quad(const ShapeOptions& options, Shape& shape) const 
     const PointF& b = poly_[i];
     const PointF& c = poly_[(i + 1) % 4];
     const double ux = a.x - b.x, uy = a.y - b.y, vx = c.x - b.x, vy = c.y - b.y;
-    const double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / 3.14159265358979323846;
-    worst = std::max(worst, std::abs(ang - 90.0));
+    const double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / std::numbers::pi;
+    worst = std::max(worst, std::abs(ang - kRightAngleDeg));
     shape.quad[i] = b;
   }
   shape.max_angle_error_deg = worst;

@@ -10,6 +10,14 @@ const char* shape_filter_name(ShapeFilter f) { return f == ShapeFilter::Cylinder
 
 namespace {
 
+constexpr double kWidthNearestM = 0.01;     // [m] the width distance's bracket: nearer than any target seen…
+constexpr double kWidthFarthestM = 100.0;   // [m] …and farther than any arena reaches
+constexpr int kBisectionSteps = 32;         // ratio error 10⁴^(2^-32): far below a pixel
+constexpr double kBoundAgreement = 0.5;     // a distance that only bounds the target counts half
+constexpr double kAgreementDrop = 0.5;      // agreement falls by this from equal distances to distance_tol's edge
+constexpr double kDarkTopAgreement = 0.5;   // a top lost in the dark: the height's distance not confirmed
+constexpr double kWorstAngleErrorDeg = 90.0;  // [deg] the largest |angle − 90°|: confidence 0 there
+
 // Which borders of the image cut the blob.
 struct BorderCuts {
   bool top, bottom, side;
@@ -50,9 +58,9 @@ void describe(const Blob& blob, const Shape& shape, const CameraModel& camera, T
 
 // Inverts width_rows_at() by bisection (it decreases with distance).
 std::optional<double> distance_from_width(const CameraModel& camera, int width_px) {
-  double lo = 0.01, hi = 100.0;
+  double lo = kWidthNearestM, hi = kWidthFarthestM;
   if (!(camera.width_rows_at(hi) < width_px && camera.width_rows_at(lo) > width_px)) return std::nullopt;
-  for (int i = 0; i < 32; ++i) {
+  for (int i = 0; i < kBisectionSteps; ++i) {
     const double mid = std::sqrt(lo * hi);
     (camera.width_rows_at(mid) > width_px ? lo : hi) = mid;
   }
@@ -127,7 +135,7 @@ void take_floor_distance(Judgement& j) {
 // the distance in use and the agreement.
 const char* check_distances(Judgement& j) {
   const Blob& blob = j.blob;
-  j.agreement = j.out.distance_source == DistanceSource::Bound ? 0.5 : 1.0;
+  j.agreement = j.out.distance_source == DistanceSource::Bound ? kBoundAgreement : 1.0;
   if (j.cut.side && j.d.floor) {
     // A leaning cylinder cut by the side border loses its upper part through
     // that border.
@@ -138,14 +146,14 @@ const char* check_distances(Judgement& j) {
     const double err = std::abs(std::log(*j.d.height / *j.d.floor));
     const double tol = std::log(1.0 + j.options.distance_tol);
     if (err <= tol) {
-      j.agreement = 1.0 - 0.5 * err / tol;
+      j.agreement = 1.0 - kAgreementDrop * err / tol;
       j.heights_agree = true;
     } else if (j.around.top_in_dark && *j.d.height > *j.d.floor &&
                blob.h >= j.options.cut_min_height_frac * j.camera.height_rows_at(*j.d.floor)) {
       // Shorter than a cylinder at its floor distance, with its top lost in
       // the dark.
       take_floor_distance(j);
-      j.agreement = 0.5;
+      j.agreement = kDarkTopAgreement;
     } else {
       return "height does not match the floor distance";
     }
@@ -161,7 +169,7 @@ const char* check_size(const Judgement& j) {
   const TargetOptions& options = j.options;
   if (j.out.distance_source == DistanceSource::None) return "no way to tell its size (cut on every side)";
   const double expected_w = j.camera.box_width_at(j.near, blob.x + blob.w / 2.0, blob.h);
-  if (blob.w > expected_w * (1.0 + options.width_tol) + 2.0) return "wider than a target at its distance";
+  if (blob.w > expected_w * (1.0 + options.width_tol) + options.size_slack_px) return "wider than a target at its distance";
   // A strip of a cylinder standing behind a nearer one, seen whole from foot
   // to top at the distance both give, may be narrower than any other part.
   const double min_width_frac =
@@ -171,7 +179,8 @@ const char* check_size(const Judgement& j) {
   // must still fit a cylinder standing at the floor distance.
   if (!j.cut.bottom) {
     const double expected_h = j.camera.height_rows_at(j.near);
-    if (blob.h > expected_h * (1.0 + options.distance_tol) + 2.0) return "taller than a target at its distance";
+    if (blob.h > expected_h * (1.0 + options.distance_tol) + options.size_slack_px)
+      return "taller than a target at its distance";
   }
   return nullptr;
 }
@@ -201,7 +210,7 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
   if (!why) why = check_distances(j);
   if (!why) why = check_size(j);
   if (why) return reject(why);
-  const double fit = std::clamp(shape.solidity, 0.0, 1.0) * (1.0 - shape.max_angle_error_deg / 90.0);
+  const double fit = std::clamp(shape.solidity, 0.0, 1.0) * (1.0 - shape.max_angle_error_deg / kWorstAngleErrorDeg);
   out.confidence = std::clamp(fit * j.agreement, 0.0, 1.0);
   return true;
 }

@@ -52,7 +52,7 @@ struct TargetOptions {
   ShapeFilter filter = ShapeFilter::Cylinder;
   int min_area = 60;          // [px] (at 640×480; scale with the frame)
   double distance_tol = 0.30; // allowed |ln(d_height / d_floor)| is ln(1 + this)
-  double width_tol = 0.25;    // width may exceed the expected one by this fraction (+2 px)
+  double width_tol = 0.25;    // width may exceed the expected one by this fraction (+ size_slack_px)
   double min_width_frac = 0.06; // and must reach this fraction of it (rejects slivers)…
   double part_min_width_frac = 0.15;  // …a split part (Perception) this fraction…
   double hidden_min_width_frac = 0.04;  // …and one behind its neighbour (BlobSurroundings) this
@@ -64,18 +64,26 @@ struct TargetOptions {
                                        // the splitter's, not silhouettes, and a strip cut from a wide flat
                                        // patch has nothing else to show it is not a cylinder
   double floor_contrast = 0.50;  // Perception's floor test (perception.h)
+  double size_slack_px = 2.0;    // [px] added to every expected width and height a blob or part must not
+                                 // exceed: the pixel grid rounds each of its two edges by up to 1 px
   // Merged-blob cuts (blob_split.h):
-  double edge_step_frac = 0.15;  // occlusion edge: step > this × brightness + 6 levels…
+  double edge_step_frac = 0.15;  // occlusion edge: step > this × brightness + edge_step_levels…
+  int edge_step_levels = 6;      // [8-bit levels] a floor for dim pixels, where the fraction alone lets noise vote…
   double edge_rows_frac = 0.5;   // …on at least this fraction of the rows
   double same_distance_tol = 0.06;  // neighbouring parts within this |ln(d1/d2)| that fit one cylinder are joined
-  double split_width_tol = 0.0;     // a part wider than a cylinder by this (+2 px) is cut at a notch or peeled
+  double split_width_tol = 0.0;     // a part wider than a cylinder by this (+ size_slack_px) is cut at a
+                                    // notch or peeled
   double cut_min_height_frac = 0.15;  // side-cut: height ≥ this × expected at its floor distance
   // Top in the dark (Perception): the mean brightest channel of the blob's top
-  // 3 rows below dark_top_fade × the colours' min_value, and 2 rows above
-  // them, at least 3/4 of its columns below dark_top_above × min_value (as
-  // dim as the top or dimmer: no lit background for a silhouette).
+  // dark_top_rows rows below dark_top_fade × the colours' min_value, and on
+  // the row dark_top_above_rows above its top, at least dark_top_above_frac
+  // of its columns below dark_top_above × min_value (as dim as the top or
+  // dimmer: no lit background for a silhouette).
   double dark_top_fade = 2.5;
   double dark_top_above = 2.0;
+  int dark_top_rows = 3;              // [rows] a mean over a few rows, all of them the top's own
+  int dark_top_above_rows = 2;        // [rows] skipping the row right above, which may hold the top's dim edge
+  double dark_top_above_frac = 0.75;  // [of the blob's columns] most, not all: a few lit pixels are no lit background
   ShapeOptions shape;
 };
 

@@ -1,5 +1,6 @@
 // The pinhole model's inverses agree with its forward projection.
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -9,7 +10,7 @@ using namespace robocop::vision;
 
 TEST(CameraModel, FloorAndHeightDistancesInvertProjection) {
   CameraModel cam;
-  EXPECT_NEAR(cam.focal_px(), 320.0 / std::tan(30.0 * 3.14159265358979323846 / 180.0), 1e-9);
+  EXPECT_NEAR(cam.focal_px(), 320.0 / std::tan(30.0 * std::numbers::pi / 180.0), 1e-9);
   for (double d : {0.3, 0.5, 1.0, 2.0, 3.5}) {
     const auto bottom = cam.row_of(d, 0.0);
     ASSERT_TRUE(bottom);
@@ -23,7 +24,7 @@ TEST(CameraModel, FloorAndHeightDistancesInvertProjection) {
   EXPECT_LT(*cam.distance_from_top(40.0), *cam.distance_from_top(60.0));
   EXPECT_FALSE(cam.distance_from_top(*cam.row_of(1e6, cam.target_height_m) + 1.0));
   // The horizon row (tilt 15° above the centre) has no floor distance.
-  EXPECT_FALSE(cam.distance_from_floor(cam.cy() - cam.focal_px() * std::tan(15.0 * 3.14159265358979323846 / 180.0) - 1.0));
+  EXPECT_FALSE(cam.distance_from_floor(cam.cy() - cam.focal_px() * std::tan(15.0 * std::numbers::pi / 180.0) - 1.0));
   EXPECT_NEAR(cam.bearing(cam.cx()), 0.0, 1e-12);
   EXPECT_GT(cam.bearing(0.0), 0.0);  // left is positive
 }
@@ -38,7 +39,7 @@ TEST(CameraModel, WidthShrinksWithDistance) {
 
 TEST(CameraModel, UprightColumnsFollowLeaningVerticals) {
   CameraModel cam;
-  const double f = cam.focal_px(), th = 15.0 * 3.14159265358979323846 / 180.0;
+  const double f = cam.focal_px(), th = 15.0 * std::numbers::pi / 180.0;
   // Pinhole projection of a world point `d` ahead, `l` to the left, `z` up.
   auto project = [&](double d, double l, double z) {
     const double zc = d * std::cos(th) - (z - cam.height_m) * std::sin(th);
@@ -68,7 +69,7 @@ TEST(CameraModel, BoxWidthMatchesTheSilhouetteOffAxis) {
   // cylinder at one forward distance is farther away but seen on a stretched
   // part of the image: the net growth is √(1 + tan² bearing), not 1 + u².)
   CameraModel cam;
-  const double f = cam.focal_px(), th = 15.0 * 3.14159265358979323846 / 180.0;
+  const double f = cam.focal_px(), th = 15.0 * std::numbers::pi / 180.0;
   const double r = cam.target_diameter_m / 2.0, z = cam.target_height_m / 2.0;
   auto column = [&](double ahead, double left) {
     const double zc = ahead * std::cos(th) - (z - cam.height_m) * std::sin(th);
@@ -76,7 +77,7 @@ TEST(CameraModel, BoxWidthMatchesTheSilhouetteOffAxis) {
   };
   for (double near : {0.5, 1.0, 2.8})
     for (double bearing_deg : {0.0, 10.0, 20.0, 28.0}) {
-      const double axis = near + r, left = axis * std::tan(bearing_deg * 3.14159265358979323846 / 180.0);
+      const double axis = near + r, left = axis * std::tan(bearing_deg * std::numbers::pi / 180.0);
       const double range = std::hypot(axis, left), centre = std::atan2(left, axis), half = std::asin(r / range);
       const double tangent = std::sqrt(range * range - r * r);
       const double x0 = column(tangent * std::cos(centre + half), tangent * std::sin(centre + half));
