@@ -77,8 +77,9 @@ TEST(ColourLut, QuantisationRarelyChangesTheAnswer) {
     const int b = rng.uniform_int(0, 255), g = rng.uniform_int(0, 255), r = rng.uniform_int(0, 255);
     differ += lut.lookup(b, g, r) != classify_reference(set, b, g, r);
   }
-  // Measured: see docs/vision.md; a cell boundary moves a bound by < 2 levels.
-  EXPECT_LT(differ, n / 100);
+  // A cell boundary moves a bound by < 2 levels. Measured 17 023 of these
+  // 2 000 000 colours (0.851 %); margin 0.049 points.
+  EXPECT_LE(differ, 18000);
   RecordProperty("quantisation_differences_per_million", differ / 2);
 }
 

@@ -77,11 +77,13 @@ TEST(Perception, FindsDrawnCylindersWithTheirDistance) {
     EXPECT_EQ(targets[0].number, 1);
     EXPECT_EQ(targets[1].kind, ColourClass::Hostage);
     EXPECT_EQ(targets[0].distance_source, DistanceSource::Height);
-    EXPECT_NEAR(targets[0].distance_m, near + 0.05, 0.04 * near);
-    EXPECT_NEAR(targets[1].distance_m, near + 0.35, 0.04 * near);
+    // Measured off by at most 0.83 % of `near` (criminal, 0.0125 m at 1.5 m)
+    // and 1.72 % (hostage, 0.0378 m at 2.2 m); margins 1.2 and 1.3 points.
+    EXPECT_NEAR(targets[0].distance_m, near + 0.05, 0.02 * near);
+    EXPECT_NEAR(targets[1].distance_m, near + 0.35, 0.03 * near);
     EXPECT_GT(targets[0].bearing_rad, 0.0);
     EXPECT_LT(targets[1].bearing_rad, 0.0);
-    EXPECT_GT(targets[0].confidence, 0.5);
+    EXPECT_GT(targets[0].confidence, 0.9);  // measured 0.923 at the least; margin 2.3 points
   }
 }
 
@@ -140,7 +142,7 @@ TEST(Perception, ACylinderWithACornerCutOffIsATargetAWallPatchIsNot) {
     }
     ASSERT_EQ(targets.size(), 1u);
     EXPECT_EQ(targets[0].shape.corners, 5);
-    EXPECT_NEAR(targets[0].distance_m, 1.25, 0.05);
+    EXPECT_NEAR(targets[0].distance_m, 1.25, 0.015);  // measured 0.0048 m off; margin 1 cm
   }
 }
 
@@ -170,7 +172,7 @@ TEST(Perception, ACylinderWhoseTopFadesIntoTheDarkTakesItsFloorDistance) {
     }
     ASSERT_EQ(targets.size(), 1u);
     EXPECT_EQ(targets[0].distance_source, DistanceSource::Floor);
-    EXPECT_NEAR(targets[0].distance_m, near_m + cam.target_diameter_m / 2.0, 0.08);
+    EXPECT_NEAR(targets[0].distance_m, near_m + cam.target_diameter_m / 2.0, 0.02);  // measured 0.0077 m off; margin 1.2 cm
   }
 }
 
@@ -214,7 +216,8 @@ TEST(Perception, ANearCylindersClippedMiddleLeavesNoSlivers) {
   ASSERT_GE(targets.size(), 1u);
   for (const Target& t : targets) {
     EXPECT_EQ(t.kind, ColourClass::Criminal);
-    EXPECT_LT(t.distance_m, 1.5) << "a strip at x " << t.x << ", " << t.w << " px wide";
+    // Measured 0.225 m; margin 7.5 cm (the strips came back at 3-14 m).
+    EXPECT_LT(t.distance_m, 0.3) << "a strip at x " << t.x << ", " << t.w << " px wide";
   }
 }
 
@@ -280,9 +283,11 @@ TEST(Perception, SplitsSameColouredCylindersThatTouchOrOverlap) {
     add_noise(img, rng, 3.0);
     const auto targets = perception.process(img);
     ASSERT_EQ(targets.size(), 2u) << "side by side at " << near;
-    for (const auto& t : targets) EXPECT_NEAR(t.distance_m, near + 0.05, 0.06 * near);
-    EXPECT_NEAR(targets[0].cx, 300, 0.15 * w);
-    EXPECT_NEAR(targets[1].cx, 300 + w, 0.15 * w);
+    // Measured off by at most 2.93 % of `near` (0.0587 m at 2.0 m; margin 1.1
+    // points) and 3.8 % of w in the centre (1.50 px at w = 39; margin 2.2 points).
+    for (const auto& t : targets) EXPECT_NEAR(t.distance_m, near + 0.05, 0.04 * near);
+    EXPECT_NEAR(targets[0].cx, 300, 0.06 * w);
+    EXPECT_NEAR(targets[1].cx, 300 + w, 0.06 * w);
   }
   // One half hidden behind a nearer one: the nearer is whole, the farther
   // shows its left part, and the two feet differ by a few rows only.
@@ -295,8 +300,10 @@ TEST(Perception, SplitsSameColouredCylindersThatTouchOrOverlap) {
     add_noise(img, rng, 3.0);
     const auto targets = perception.process(img);
     ASSERT_EQ(targets.size(), 2u) << "overlapping at " << near;
-    EXPECT_NEAR(targets[0].distance_m, far + 0.05, 0.06 * far);
-    EXPECT_NEAR(targets[1].distance_m, near + 0.05, 0.06 * near);
+    // Measured off by at most 1.22 % of `far` (0.0281 m at 2.3 m) and 1.64 %
+    // of `near` (0.0327 m at 2.0 m); margins 1.3 and 1.4 points.
+    EXPECT_NEAR(targets[0].distance_m, far + 0.05, 0.025 * far);
+    EXPECT_NEAR(targets[1].distance_m, near + 0.05, 0.03 * near);
   }
 }
 
@@ -328,7 +335,8 @@ TEST(Perception, CutsAlongTheLeanFarOffCentre) {
       for (const vision::Run& r : perception.runs_of(t))
         for (int x = r.x0; x < r.x1; ++x) ++counts[labels.at<std::uint8_t>(r.y, x)];
       const int own = std::max(counts[1], counts[2]);
-      EXPECT_GE(own, 0.95 * t.area) << "side " << side << ": a part mixes the two cylinders";
+      // Measured 0.987 of the part at the least; margin 0.7 points.
+      EXPECT_GE(own, 0.98 * t.area) << "side " << side << ": a part mixes the two cylinders";
     }
   }
 }
@@ -355,8 +363,8 @@ TEST(Perception, StrayEdgePixelsOfTheNearerCylinderDoNotJoinTheHiddenOnesPart) {
   const auto targets = perception.process(img);
   ASSERT_EQ(targets.size(), 2u);
   const Target& hidden = targets[0];
-  EXPECT_NEAR(hidden.y, far_box.y, 2);
-  EXPECT_NEAR(hidden.distance_m, far + 0.05, 0.05 * far);
+  EXPECT_NEAR(hidden.y, far_box.y, 1);  // measured 0 rows off; margin 1 row
+  EXPECT_NEAR(hidden.distance_m, far + 0.05, 0.015 * far);  // measured 0.30 % off; margin 1.2 points
 }
 
 TEST(Perception, ANarrowLeaningStripBesideAnotherColourIsATarget) {
@@ -378,7 +386,7 @@ TEST(Perception, ANarrowLeaningStripBesideAnotherColourIsATarget) {
   EXPECT_EQ(targets[0].kind, ColourClass::Hostage);
   EXPECT_LT(targets[0].area, 3 * targets[0].h);  // under 3 px wide on average
   EXPECT_LT(targets[0].shape.solidity, 0.75);
-  EXPECT_NEAR(targets[0].distance_m, far + 0.05, 0.06 * far);
+  EXPECT_NEAR(targets[0].distance_m, far + 0.05, 0.015 * far);  // measured 0.40 % off; margin 1.1 points
 }
 
 TEST(Perception, AStripOfANearCylinderEndingOnItsFootsArcIsATarget) {
@@ -404,7 +412,7 @@ TEST(Perception, AStripOfANearCylinderEndingOnItsFootsArcIsATarget) {
   const auto targets = perception.process(img);
   ASSERT_EQ(targets.size(), 1u);
   EXPECT_GT(targets[0].shape.max_angle_error_deg, ShapeOptions{}.angle_tol_deg);
-  EXPECT_NEAR(targets[0].distance_m, near_m + cam.target_diameter_m / 2.0, 0.1);
+  EXPECT_NEAR(targets[0].distance_m, near_m + cam.target_diameter_m / 2.0, 0.02);  // measured 0.0056 m off; margin 1.4 cm
 }
 
 TEST(Perception, AThinStripOfAHiddenCylinderIsATargetAThinPartIsNot) {
@@ -430,9 +438,11 @@ TEST(Perception, AThinStripOfAHiddenCylinderIsATargetAThinPartIsNot) {
     const auto targets = perception.process(img);
     ASSERT_EQ(targets.size(), 2u) << (other_colour ? "a strip of another colour" : "a strip of the same colour");
     EXPECT_EQ(targets[0].kind, other_colour ? ColourClass::Hostage : ColourClass::Criminal);
-    EXPECT_LT(targets[0].w, 0.15 * w_far);
-    EXPECT_NEAR(targets[0].distance_m, far + 0.05, 0.05 * far);
-    EXPECT_NEAR(targets[1].distance_m, near + 0.05, 0.05 * near);
+    // Measured: the strip 0.131 / 0.110 of w_far wide (a tenth shows; margin
+    // 1.4 points), the distances 0.43 % and 0.12 % off (margins 1.1 and 1.4 points).
+    EXPECT_LT(targets[0].w, 0.145 * w_far);
+    EXPECT_NEAR(targets[0].distance_m, far + 0.05, 0.015 * far);
+    EXPECT_NEAR(targets[1].distance_m, near + 0.05, 0.015 * near);
   }
   cv::Mat img(480, 640, CV_8UC3, cv::Scalar(8, 8, 8));
   const cv::Rect body = draw_cylinder(img, cam, near, near_x, cv::Scalar(20, 22, 160));
@@ -441,7 +451,7 @@ TEST(Perception, AThinStripOfAHiddenCylinderIsATargetAThinPartIsNot) {
   add_noise(img, rng, 3.0);
   const auto targets = perception.process(img);
   ASSERT_EQ(targets.size(), 1u) << "a thin part its neighbour does not hide";
-  EXPECT_GT(targets[0].w, 0.8 * body.width);
+  EXPECT_GT(targets[0].w, 0.98 * body.width);  // measured 1.016 of its width; margin 3.6 points
 }
 
 TEST(Perception, FloorTestIgnoresTheLineButNotALighterWall) {
@@ -455,7 +465,7 @@ TEST(Perception, FloorTestIgnoresTheLineButNotALighterWall) {
     cv::rectangle(img, cv::Rect(r.x - 5, r.y + r.height, r.width / 2 + 5, 6), cv::Scalar(200, 200, 200), -1);
     const auto targets = perception.process(img);
     ASSERT_EQ(targets.size(), 1u);
-    EXPECT_NEAR(targets[0].distance_m, near + 0.05, 0.05 * near);
+    EXPECT_NEAR(targets[0].distance_m, near + 0.05, 0.015 * near);  // measured 0.13 % off; margin 1.4 points
   }
   // A cylinder far off-centre, all but a tenth hidden behind a nearer grey post that
   // reaches the floor: what lies below its foot is the dark floor, though its
@@ -476,7 +486,7 @@ TEST(Perception, FloorTestIgnoresTheLineButNotALighterWall) {
     }
     const auto targets = perception.process(img);
     ASSERT_EQ(targets.size(), 1u) << "behind a post at " << x;
-    EXPECT_NEAR(targets[0].distance_m, 1.05, 0.06);
+    EXPECT_NEAR(targets[0].distance_m, 1.05, 0.015);  // measured 0.0020 m off; margin 1.3 cm
   }
   // A cylinder seen as a strip beside a nearer door post whose lit foot hides
   // its own: below the strip lies the post (a door frame's colour, standing
@@ -515,7 +525,7 @@ TEST(Perception, AStepInOneCylindersOutlineDoesNotSplitIt) {
     add_noise(img, rng, 3.0);
     const auto targets = perception.process(img);
     ASSERT_EQ(targets.size(), 1u) << "near " << near;
-    EXPECT_NEAR(targets[0].w, r.width, 2);
+    EXPECT_NEAR(targets[0].w, r.width, 1);  // measured 0 px off; margin 1 px
   }
 }
 
@@ -543,8 +553,10 @@ TEST(Perception, APairAtNearlyOneDistanceIsCutWhereBothEndsStep) {
     for (const auto& t : targets)
       if (t.kind == ColourClass::Criminal) criminals.push_back(t);
     ASSERT_EQ(criminals.size(), 2u) << far << " and " << near << " m";
-    EXPECT_NEAR(criminals[0].w, shown_far, 2);
-    EXPECT_NEAR(criminals[0].distance_m, far + 0.05, 0.05 * far);
-    EXPECT_NEAR(criminals[1].distance_m, near + 0.05, 0.05 * near);
+    // Measured: the width 0 px off (margin 1 px), the distances at most 0.48 %
+    // and 0.59 % off (margins 1.0 and 0.9 points).
+    EXPECT_NEAR(criminals[0].w, shown_far, 1);
+    EXPECT_NEAR(criminals[0].distance_m, far + 0.05, 0.015 * far);
+    EXPECT_NEAR(criminals[1].distance_m, near + 0.05, 0.015 * near);
   }
 }

@@ -54,10 +54,11 @@ TEST(RealPhotos, SmartiesRedAndGreenAfterTwoClicks) {
       {ColourClass::Criminal, 32, 230}, {ColourClass::Criminal, 98, 261}, {ColourClass::Criminal, 218, 306},
       {ColourClass::Hostage, 269, 117}, {ColourClass::Criminal, 285, 214}, {ColourClass::Hostage, 387, 170}};
   ASSERT_EQ(found.size(), std::size(want));
+  // Measured at most 0.44 px from the centres read by hand; margin 1.06 px.
   for (std::size_t i = 0; i < found.size(); ++i) {
     EXPECT_EQ(found[i].kind, want[i].kind) << i;
-    EXPECT_NEAR(found[i].cx, want[i].x, 5.0) << i;
-    EXPECT_NEAR(found[i].cy, want[i].y, 5.0) << i;
+    EXPECT_NEAR(found[i].cx, want[i].x, 1.5) << i;
+    EXPECT_NEAR(found[i].cy, want[i].y, 1.5) << i;
   }
   // The tutorial's BGR ± 10 box from the same clicks: the shaded and
   // highlighted parts of each sweet fall outside it, so it finds far less of
@@ -70,7 +71,7 @@ TEST(RealPhotos, SmartiesRedAndGreenAfterTwoClicks) {
   int chroma_px = 0, box_px = 0;
   for (const auto& b : perception.blobs_of(ColourClass::Criminal)) chroma_px += b.area;
   for (const auto& b : tutorial.blobs_of(ColourClass::Criminal)) box_px += b.area;
-  EXPECT_LT(box_px, chroma_px);
+  EXPECT_LE(box_px, 0.65 * chroma_px);  // measured 0.614 (5362 of 8736 px); margin 3.6 points
   RecordProperty("criminal_px_chroma", chroma_px);
   RecordProperty("criminal_px_tutorial", box_px);
 }
@@ -102,10 +103,12 @@ TEST(RealPhotos, SmartiesStillFoundWhenTheLightDims) {
     const cv::Mat dark = dimmed(img, light, 2.0);
     const auto found = perception.process(dark);
     ASSERT_EQ(found.size(), std::size(want)) << "light " << light;
+    // Measured at most 2.11 px (cx) and 1.06 px (cy) from the centres read
+    // by hand, at both lights; margins 0.9 px.
     for (std::size_t i = 0; i < found.size(); ++i) {
       EXPECT_EQ(found[i].kind, want[i].kind) << i << " at light " << light;
-      EXPECT_NEAR(found[i].cx, want[i].x, 6.0) << i << " at light " << light;
-      EXPECT_NEAR(found[i].cy, want[i].y, 6.0) << i << " at light " << light;
+      EXPECT_NEAR(found[i].cx, want[i].x, 3.0) << i << " at light " << light;
+      EXPECT_NEAR(found[i].cy, want[i].y, 2.0) << i << " at light " << light;
     }
     EXPECT_EQ(tutorial.process(dark).size(), 0u) << "light " << light;
   }

@@ -39,7 +39,7 @@ TEST(Shapes, RotatedRectangleIsARectangle) {
   const Shape s = shape_of(m, sa);
   EXPECT_EQ(s.corners, 4);
   EXPECT_TRUE(s.rectangle);
-  EXPECT_LT(s.max_angle_error_deg, 5.0);
+  EXPECT_LT(s.max_angle_error_deg, 2.0);  // measured 1.46°; margin 0.54°
 }
 
 TEST(Shapes, DiscTriangleAndNotchAreNotRectangles) {

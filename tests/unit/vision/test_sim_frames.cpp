@@ -39,11 +39,14 @@ vision::Score run(vision::ModelKind model, double ambient, int frames, std::uint
 TEST(SimFrames, ChromaFindsTargetsAcrossDarknessWithoutConfusions) {
   vision::Score s;
   for (double ambient : {1.0, 0.5, 0.1, 0.0}) s += run(vision::ModelKind::Chroma, ambient, 15, 77);
-  ASSERT_GT(s.visible, 40);
+  // Measured on these 60 frames: 80 visible targets (margin 10), 79 found
+  // (recall 0.9875; margin 1.25 points: one more miss), 82 correct of 82
+  // counted detections (precision 1.000; margin 1.5 points: one false
+  // detection is 1.2), no confusion. docs/vision.md has the 2200-frame table.
+  ASSERT_GE(s.visible, 70);
   EXPECT_EQ(s.confusions, 0);
-  EXPECT_GE(s.precision(), 0.98) << s.correct << " correct of " << s.detections;
-  // Measured 86 % over 2200 frames (docs/vision.md); the issue asks 99 %.
-  EXPECT_GE(s.recall(), 0.75) << s.found << " of " << s.visible;
+  EXPECT_GE(s.precision(), 0.985) << s.correct << " correct of " << s.detections;
+  EXPECT_GE(s.recall(), 0.975) << s.found << " of " << s.visible;
   RecordProperty("recall_permille", static_cast<int>(1000 * s.recall()));
 }
 
@@ -53,6 +56,10 @@ TEST(SimFrames, TutorialBoxFailsOnTheSameFrames) {
     chroma += run(vision::ModelKind::Chroma, ambient, 10, 78);
     box += run(vision::ModelKind::Tutorial, ambient, 10, 78);
   }
+  // Measured on these 20 frames: 14 visible targets, the chroma model finds
+  // all 14 (margin one miss: 13/14 = 0.929), the tutorial's box none (margin
+  // one found: 1/14 = 0.071).
   EXPECT_EQ(chroma.visible, box.visible);
-  EXPECT_LT(box.recall(), chroma.recall() / 2);
+  EXPECT_GE(chroma.recall(), 0.92) << chroma.found << " of " << chroma.visible;
+  EXPECT_LE(box.recall(), 0.08) << box.found << " of " << box.visible;
 }
