@@ -1,6 +1,7 @@
 // `robocop detect`: criminals and hostages in still images, as a table, JSON
 // or an annotated image.
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -79,7 +80,7 @@ void run(const DetectArgs& a) {
                           {"x", t.x}, {"y", t.y}, {"w", t.w}, {"h", t.h}, {"area", t.area},
                           {"confidence", std::round(t.confidence * 1000) / 1000},
                           {"distance_m", std::round(t.distance_m * 1000) / 1000},
-                          {"bearing_deg", std::round(t.bearing_rad * 180.0 / 3.14159265358979323846 * 10) / 10}};
+                          {"bearing_deg", std::round(t.bearing_rad * 180.0 / std::numbers::pi * 10) / 10}};
       list.push_back(j);
     }
     if (a.json) {
@@ -89,7 +90,7 @@ void run(const DetectArgs& a) {
       for (const auto& t : targets)
         std::printf("  %d %-8s centre (%.1f, %.1f) box %d,%d %dx%d area %d confidence %.2f distance %.2f m bearing %.1f deg\n",
                     t.number, vision::class_name(t.kind), t.cx, t.cy, t.x, t.y, t.w, t.h, t.area, t.confidence,
-                    t.distance_m, t.bearing_rad * 180.0 / 3.14159265358979323846);
+                    t.distance_m, t.bearing_rad * 180.0 / std::numbers::pi);
     }
     if (!a.out.empty()) {
       cv::Mat shot = img.clone();

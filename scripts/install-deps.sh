@@ -11,7 +11,7 @@ packages=(
   libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev avrdude
   clang libclang-rt-14-dev
-  socat xvfb xdotool imagemagick
+  socat xvfb xdotool imagemagick universal-ctags
 )
 
 missing=()

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <numbers>
 #include <cstdint>
 
 namespace robocop {
@@ -50,7 +51,7 @@ public:
     while (u1 <= 0.0) u1 = uniform();
     const double u2 = uniform();
     const double r = std::sqrt(-2.0 * std::log(u1));
-    constexpr double two_pi = 6.283185307179586;
+    constexpr double two_pi = 2.0 * std::numbers::pi;
     spare_ = r * std::sin(two_pi * u2);
     has_spare_ = true;
     return r * std::cos(two_pi * u2);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <numbers>
 
 namespace robocop {
 
@@ -27,7 +28,7 @@ inline Vec2 rotate(Vec2 v, double angle_rad) {
 }
 // Angle wrapped to (-pi, pi].
 inline double wrap_angle(double a) {
-  constexpr double pi = 3.14159265358979323846;
+  constexpr double pi = std::numbers::pi;
   a = std::fmod(a + pi, 2.0 * pi);
   if (a <= 0.0) a += 2.0 * pi;
   return a - pi;

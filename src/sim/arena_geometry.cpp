@@ -1,6 +1,7 @@
 #include "sim/arena_geometry.h"
 
 #include <algorithm>
+#include <numbers>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -9,7 +10,7 @@
 namespace robocop::sim {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 double side_length(const Room& room, WallSide side) {
   return (side == WallSide::South || side == WallSide::North) ? room.size_m.x : room.size_m.y;

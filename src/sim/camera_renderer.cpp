@@ -1,6 +1,7 @@
 #include "sim/camera_renderer.h"
 
 #include <algorithm>
+#include <numbers>
 #include <cmath>
 #include <limits>
 
@@ -18,7 +19,7 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr int kNoiseTableSize = 1 << 16;
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kDegToRad = kPi / 180.0;
 
 // Headlight cone: full out to 70 % of the half-angle, smooth fade to zero at it.

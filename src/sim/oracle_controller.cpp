@@ -1,6 +1,7 @@
 #include "sim/oracle_controller.h"
 
 #include <algorithm>
+#include <numbers>
 #include <cmath>
 
 namespace robocop::sim {
@@ -8,8 +9,8 @@ namespace robocop::sim {
 namespace {
 constexpr double kCruise_mps = 0.32;
 constexpr double kLookahead_m = 0.14;
-constexpr double kAimTolerance_rad = 0.15 * 3.14159265358979323846 / 180.0;
-constexpr double kRealignTolerance_rad = 1.5 * 3.14159265358979323846 / 180.0;
+constexpr double kAimTolerance_rad = 0.15 * std::numbers::pi / 180.0;
+constexpr double kRealignTolerance_rad = 1.5 * std::numbers::pi / 180.0;
 constexpr double kTurnGain = 6.0;          // [1/s]
 constexpr double kMaxTurn_radps = 3.0;
 }  // namespace

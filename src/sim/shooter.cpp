@@ -1,11 +1,12 @@
 #include "sim/shooter.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace robocop::sim {
 
 double draw_aim_error_rad(const robot::ShooterParams& gun, Rng& rng) {
-  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+  constexpr double kDegToRad = std::numbers::pi / 180.0;
   double z = rng.normal();
   while (std::fabs(z) > 3.0) z = rng.normal();
   return z * gun.dispersion_deg * kDegToRad;

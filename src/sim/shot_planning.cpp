@@ -1,12 +1,13 @@
 #include "sim/shot_planning.h"
 
 #include <algorithm>
+#include <numbers>
 #include <cmath>
 
 namespace robocop::sim {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr double kHostageMargin_m = 0.04;
 constexpr double kTargetMargin_m = 0.02;
 constexpr double kWallClearance_m = 0.16;   // to turn in place: half-diagonal 0.141 m
