@@ -34,6 +34,9 @@ std::optional<Issue> find_robot_issue(const robot::RobotDescription& r) {
 }
 
 robot::RobotDescription parse_robot_yaml(const std::string& text, const std::string& source_name) {
+  if (text.size() > kMaxRobotFileBytes)
+    throw InputError(source_name + ": " + std::to_string(text.size()) + " bytes, expected a robot file of at most " +
+                     std::to_string(kMaxRobotFileBytes));
   Document d = load_document(text, source_name, "robot", kHint);
   robot::RobotDescription r;
   try {
@@ -47,7 +50,7 @@ robot::RobotDescription parse_robot_yaml(const std::string& text, const std::str
 }
 
 robot::RobotDescription load_robot_file(const std::string& path) {
-  return parse_robot_yaml(read_text_file(path, "robot"), path);
+  return parse_robot_yaml(read_text_file(path, "robot", kMaxRobotFileBytes), path);
 }
 
 std::string robot_to_yaml(const robot::RobotDescription& r) {

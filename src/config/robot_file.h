@@ -11,6 +11,7 @@
 // gives back the same description; save_robot_file() writes atomically.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -20,6 +21,8 @@
 namespace robocop::config {
 
 inline constexpr int kRobotFormatVersion = 1;
+// The built-in robot's file is about 1 KB; a larger one is refused unread.
+inline constexpr std::uintmax_t kMaxRobotFileBytes = 64 * 1024;
 
 robot::RobotDescription parse_robot_yaml(const std::string& text, const std::string& source_name);
 robot::RobotDescription load_robot_file(const std::string& path);

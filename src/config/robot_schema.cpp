@@ -10,10 +10,19 @@ using robot::LineSensorParams;
 using robot::RobotDescription;
 using robot::ShooterParams;
 
+// The largest image the simulator renders and vision reads: full HD, which
+// bounds the work per frame (a 4096 x 4096 camera took minutes a run).
+constexpr int kMaxWidth_px = 1920;
+constexpr int kMaxHeight_px = 1080;
+// 1 rad/s drives the default wheels at 3.5 cm/s; slower robots cannot finish
+// a room within any time limit the rules allow.
+constexpr double kMinWheelSpeed_radps = 1.0;
+
 const Field<RobotDescription> kBody[] = {
     {"wheel_radius_m", &RobotDescription::wheel_radius_m, positive(1.0), "m", "drive wheel radius"},
     {"wheel_separation_m", &RobotDescription::wheel_separation_m, positive(2.0), "m", "distance between the wheels' contact points"},
-    {"max_wheel_speed_radps", &RobotDescription::max_wheel_speed_radps, positive(1000.0), "rad/s", "wheel speed at full duty"},
+    {"max_wheel_speed_radps", &RobotDescription::max_wheel_speed_radps, closed(kMinWheelSpeed_radps, 1000.0), "rad/s",
+     "wheel speed at full duty"},
     {"motor_time_constant_s", &RobotDescription::motor_time_constant_s, positive(10.0), "s", "first-order lag of wheel speed"},
     {"slip_noise", &RobotDescription::slip_noise, closed(0.0, 1.0), "", "simulator: relative sigma of wheel slip per tick"},
     {"length_m", &RobotDescription::length_m, positive(2.0), "m", "footprint along the heading"},
@@ -22,8 +31,8 @@ const Field<RobotDescription> kBody[] = {
 };
 
 const Field<CameraParams> kCamera[] = {
-    {"width_px", &CameraParams::width_px, closed(1, 4096), "px", "image width"},
-    {"height_px", &CameraParams::height_px, closed(1, 4096), "px", "image height"},
+    {"width_px", &CameraParams::width_px, closed(1, kMaxWidth_px), "px", "image width"},
+    {"height_px", &CameraParams::height_px, closed(1, kMaxHeight_px), "px", "image height"},
     {"hfov_deg", &CameraParams::hfov_deg, open(0.0, 180.0), "deg", "horizontal field of view"},
     {"height_m", &CameraParams::height_m, positive(2.0), "m", "optical centre above the floor"},
     {"tilt_deg", &CameraParams::tilt_deg, open(-90.0, 90.0), "deg", "pitched down from horizontal"},

@@ -24,7 +24,8 @@ std::string Range::describe(bool integer) const {
 }
 
 std::string range_message(double got, const Range& range, bool integer, const char* unit, const char* meaning) {
-  std::string msg = concat({"got ", num9(got), ", expected ", range.describe(integer)});
+  const std::string value = integer ? std::to_string(static_cast<long long>(got)) : num9(got);
+  std::string msg = concat({"got ", value, ", expected ", range.describe(integer)});
   if (*unit) msg += concat({" [", unit, "]"});
   if (range.lo == range.hi) msg += concat({" (", meaning, ")"});
   return msg;

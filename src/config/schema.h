@@ -73,26 +73,41 @@ std::vector<std::string> keys_of(std::span<const Field<S>> fields, std::vector<s
   return keys;
 }
 
+std::string range_message(double got, const Range& range, bool integer, const char* unit, const char* meaning);
+
+// Reads the keys of `fields` that map `m` gives into `out`; a value out of its
+// field's range fails at once, at the value's line and column.
 template <class S>
 void read_fields(const MapView& m, S& out, std::span<const Field<S>> fields) {
   for (const Field<S>& f : fields) {
     const YAML::Node* n = m.find(f.key);
     if (!n) continue;
     const std::string path = m.path(f.key);
+    Ctx& c = m.ctx();
+    const auto in_range = [&](double v, bool integer, const std::string& at) {
+      if (!f.range.contains(v)) fail(c, c.marks.at(at), at, range_message(v, f.range, integer, f.unit, f.meaning));
+    };
     std::visit(
         [&](auto member) {
           using T = std::remove_cvref_t<decltype(out.*member)>;
-          if constexpr (std::is_same_v<T, double>) out.*member = read_double(m.ctx(), *n, path);
-          if constexpr (std::is_same_v<T, int>) out.*member = read_int(m.ctx(), *n, path);
-          if constexpr (std::is_same_v<T, bool>) out.*member = read_bool(m.ctx(), *n, path);
-          if constexpr (std::is_same_v<T, std::array<double, 3>>)
-            out.*member = read_triple(m.ctx(), *n, path, "a list of 3 numbers");
+          if constexpr (std::is_same_v<T, double>) {
+            out.*member = read_double(c, *n, path);
+            in_range(out.*member, false, path);
+          } else if constexpr (std::is_same_v<T, int>) {
+            const long long v = read_integer(c, *n, path, std::numeric_limits<long long>::min(),
+                                             std::numeric_limits<long long>::max());
+            in_range(static_cast<double>(v), true, path);
+            out.*member = static_cast<int>(v);  // every int field's range lies inside int
+          } else if constexpr (std::is_same_v<T, bool>) {
+            out.*member = read_bool(c, *n, path);
+          } else {
+            out.*member = read_triple(c, *n, path, "a list of 3 numbers");
+            for (size_t i = 0; i < 3; ++i) in_range((out.*member)[i], false, index(path, i));
+          }
         },
         f.member);
   }
 }
-
-std::string range_message(double got, const Range& range, bool integer, const char* unit, const char* meaning);
 
 template <class S>
 std::optional<Issue> check_fields(const std::string& section, const S& v, std::span<const Field<S>> fields) {

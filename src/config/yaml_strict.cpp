@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -17,11 +18,22 @@ namespace robocop::config {
 
 namespace {
 
+// YAML's line breaks are LF, CR LF and a lone CR; the checks below split on LF.
+std::string with_lf_breaks(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\r') out += text[i];
+    else if (i + 1 >= text.size() || text[i + 1] != '\n') out += '\n';
+  }
+  return out;
+}
+
 bool is_blank(const std::string& text) {
   std::istringstream in(text);
   std::string line;
   while (std::getline(in, line)) {
-    const size_t first = line.find_first_not_of(" \t\r");
+    const size_t first = line.find_first_not_of(" \t");
     if (first != std::string::npos && line[first] != '#') return false;
   }
   return true;
@@ -41,7 +53,6 @@ int second_document_line(const std::string& text) {
     std::string line = text.substr(pos, end - pos);
     pos = end + 1;
     ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     auto is_marker = [&line](const char* m) {
       return line.rfind(m, 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
     };
@@ -60,10 +71,16 @@ int second_document_line(const std::string& text) {
   return 0;
 }
 
-// A plain (unquoted) scalar, or a failure naming what was expected.
-const std::string& plain_scalar(Ctx& c, const YAML::Node& n, const std::string& path, const std::string& expected) {
+constexpr const char* kCoreTag = "tag:yaml.org,2002:";
+
+// A plain (unquoted) scalar, untagged or with one of the YAML core schema's
+// tags in `tags` ("float", "int", "bool"), or a failure naming what was expected.
+const std::string& plain_scalar(Ctx& c, const YAML::Node& n, const std::string& path, const std::string& expected,
+                                std::initializer_list<const char*> tags = {}) {
   c.marks.emplace(path, n.Mark());
-  if (!n.IsScalar() || n.Tag() != "?") fail(c, n.Mark(), path, "expected " + expected + ", got " + describe(n));
+  bool tag_ok = n.Tag() == "?";
+  for (const char* t : tags) tag_ok = tag_ok || n.Tag() == std::string(kCoreTag) + t;
+  if (!n.IsScalar() || !tag_ok) fail(c, n.Mark(), path, "expected " + expected + ", got " + describe(n));
   return n.Scalar();
 }
 
@@ -84,25 +101,35 @@ const char* skip_plus(const char* first, const char* last) {
 
 Document load_document(const std::string& text, const std::string& source, const std::string& kind,
                        const std::string& hint) {
-  Document d{Ctx{source, {}, is_blank(text)}, {}};
-  if (const int line = second_document_line(text))
+  const std::string lf = with_lf_breaks(text);
+  Document d{Ctx{source, {}, is_blank(lf)}, {}};
+  if (const int line = second_document_line(lf))
     throw InputError(source + ":" + std::to_string(line) + ":1: a second YAML document, expected one " + kind + " per file");
   try {
-    d.root = YAML::Load(text);
+    d.root = YAML::Load(lf);
   } catch (const YAML::Exception& e) {
     throw InputError(where(source, e.mark) + ": YAML syntax error: " + e.msg + ", expected " + hint);
   }
   return d;
 }
 
-std::string read_text_file(const std::string& path, const std::string& kind) {
+std::string read_text_file(const std::string& path, const std::string& kind, std::uintmax_t max_bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, expected the " + kind + " file itself");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw InputError(path + ": cannot open the " + kind + " file (" + std::generic_category().message(errno) + ")");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes)
+    throw InputError(path + ": the " + kind + " file is " + std::to_string(size) + " bytes, expected at most " +
+                     std::to_string(max_bytes));
+  std::string text(static_cast<size_t>(std::min<std::uintmax_t>(max_bytes, ec ? max_bytes : size)) + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw InputError(path + ": cannot read the " + kind + " file");
-  return text.str();
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > max_bytes)
+    throw InputError(path + ": the " + kind + " file is over " + std::to_string(max_bytes) + " bytes");
+  return text;
 }
 
 std::string where(const std::string& source, const YAML::Mark& m) {
@@ -120,8 +147,13 @@ std::string describe(const YAML::Node& n) {
     case YAML::NodeType::Map: return "a map";
     case YAML::NodeType::Sequence:
       return "a list of " + std::to_string(n.size()) + (n.size() == 1 ? " element" : " elements");
-    case YAML::NodeType::Scalar:
-      return (n.Tag() == "!" ? "the quoted string \"" : "'") + n.Scalar() + (n.Tag() == "!" ? "\"" : "'");
+    case YAML::NodeType::Scalar: {
+      if (n.Tag() == "!") return "the quoted string \"" + n.Scalar() + "\"";
+      std::string tag;
+      if (n.Tag() != "?")
+        tag = " tagged " + (n.Tag().rfind(kCoreTag, 0) == 0 ? "!!" + n.Tag().substr(std::string(kCoreTag).size()) : n.Tag());
+      return "'" + n.Scalar() + "'" + tag;
+    }
     case YAML::NodeType::Undefined: break;
   }
   return "nothing";
@@ -142,7 +174,7 @@ YAML::Mark mark_for(const Ctx& c, std::string path) {
 }
 
 double read_double(Ctx& c, const YAML::Node& n, const std::string& path) {
-  const std::string& s = plain_scalar(c, n, path, "a number");
+  const std::string& s = plain_scalar(c, n, path, "a number", {"float", "int"});
   if (looks_non_finite(s)) fail(c, n.Mark(), path, "expected a finite number, got '" + s + "'");
   const char* last = s.data() + s.size();
   const char* first = skip_plus(s.data(), last);
@@ -155,13 +187,14 @@ double read_double(Ctx& c, const YAML::Node& n, const std::string& path) {
 }
 
 long long read_integer(Ctx& c, const YAML::Node& n, const std::string& path, long long lo, long long hi) {
-  const std::string& s = plain_scalar(c, n, path, "an integer");
+  const std::string& s = plain_scalar(c, n, path, "an integer", {"int"});
   const char* last = s.data() + s.size();
   const char* first = skip_plus(s.data(), last);
   long long v = 0;
   const auto [ptr, ec] = std::from_chars(first, last, v);
   if (ec != std::errc() || ptr != last || first == last || v < lo || v > hi) {
-    const bool any_int = lo == std::numeric_limits<int>::min() && hi == std::numeric_limits<int>::max();
+    const bool any_int = (lo == std::numeric_limits<int>::min() && hi == std::numeric_limits<int>::max()) ||
+                         (lo == std::numeric_limits<long long>::min() && hi == std::numeric_limits<long long>::max());
     fail(c, n.Mark(), path,
          (any_int ? std::string("expected an integer")
                   : "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]") +
@@ -176,7 +209,7 @@ int read_int(Ctx& c, const YAML::Node& n, const std::string& path) {
 }
 
 std::uint64_t read_u64(Ctx& c, const YAML::Node& n, const std::string& path) {
-  const std::string& s = plain_scalar(c, n, path, "a non-negative integer");
+  const std::string& s = plain_scalar(c, n, path, "a non-negative integer", {"int"});
   std::uint64_t v = 0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || ptr != s.data() + s.size() || s.empty())
@@ -185,7 +218,7 @@ std::uint64_t read_u64(Ctx& c, const YAML::Node& n, const std::string& path) {
 }
 
 bool read_bool(Ctx& c, const YAML::Node& n, const std::string& path) {
-  const std::string& s = plain_scalar(c, n, path, "true or false");
+  const std::string& s = plain_scalar(c, n, path, "true or false", {"bool"});
   if (s == "true") return true;
   if (s == "false") return false;
   fail(c, n.Mark(), path, "expected true or false, got '" + s + "'");

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <utility>
@@ -43,8 +44,9 @@ struct Document {
 // top level should be ("a YAML map (docs/arena.md)").
 Document load_document(const std::string& text, const std::string& source, const std::string& kind,
                        const std::string& hint);
-// Reads a whole file (an InputError naming it if it cannot be opened).
-std::string read_text_file(const std::string& path, const std::string& kind);
+// Reads a whole file; an InputError names it if it is a folder, cannot be
+// read, or is larger than `max_bytes` (checked before reading it whole).
+std::string read_text_file(const std::string& path, const std::string& kind, std::uintmax_t max_bytes);
 
 std::string where(const std::string& source, const YAML::Mark& m);
 [[noreturn]] void fail(const Ctx& c, const YAML::Mark& m, const std::string& path, const std::string& what);

@@ -12,10 +12,16 @@ using config::Field;
 using config::open;
 using config::positive;
 
-// Scores are bounded so that no run's total can overflow (at most 32
-// cylinders, 86400 s and one collision per physics tick are far inside).
+// Scores are bounded so that no run's total can overflow an int: at most 32
+// cylinders at kMaxPoints, kMaxTimeLimit_s at kMaxPointsPerSecond, and a
+// collision at most every other physics tick (72,000 in 1200 s at 120 Hz) at
+// kMaxPointsPerCollision stay below 10^8.
 constexpr double kMaxPoints = 100000.0;
 constexpr double kMaxPointsPerSecond = 1000.0;
+constexpr double kMaxPointsPerCollision = 1000.0;
+// 20 minutes: four times the default run, and a bound on the work a valid
+// file can ask of the simulator (144,000 physics ticks).
+constexpr double kMaxTimeLimit_s = 1200.0;
 constexpr double kMaxRoomSize_m = 10.0;
 
 const Field<Arena> kGeometry[] = {
@@ -41,10 +47,11 @@ const Field<Rules> kRules[] = {
     {"criminal_down", &Rules::criminal_down, closed(-kMaxPoints, kMaxPoints), "points", "per criminal knocked down"},
     {"hostage_safe", &Rules::hostage_safe, closed(-kMaxPoints, kMaxPoints), "points", "per hostage unharmed at the end"},
     {"hostage_harmed", &Rules::hostage_harmed, closed(-kMaxPoints, kMaxPoints), "points", "per hostage hit or tackled"},
-    {"wall_collision", &Rules::wall_collision, closed(-kMaxPoints, kMaxPoints), "points", "per wall collision"},
+    {"wall_collision", &Rules::wall_collision, closed(-kMaxPointsPerCollision, kMaxPointsPerCollision), "points",
+     "per wall collision"},
     {"per_second_left", &Rules::per_second_left, closed(-kMaxPointsPerSecond, kMaxPointsPerSecond), "points",
      "per whole second left, if the run finished"},
-    {"time_limit_s", &Rules::time_limit_s, positive(86400.0), "s", "the run ends after this"},
+    {"time_limit_s", &Rules::time_limit_s, positive(kMaxTimeLimit_s), "s", "the run ends after this"},
 };
 
 const Field<Door> kDoor[] = {

@@ -171,6 +171,9 @@ void write_room(std::ostringstream& o, const Room& room, size_t i) {
 }  // namespace
 
 Arena parse_arena_yaml(const std::string& text, const std::string& source_name, const ArenaReadOptions& options) {
+  if (text.size() > kMaxArenaFileBytes)
+    throw InputError(source_name + ": " + std::to_string(text.size()) + " bytes, expected an arena file of at most " +
+                     std::to_string(kMaxArenaFileBytes));
   config::Document d = config::load_document(text, source_name, "arena", kHint);
   Arena arena;
   try {
@@ -188,7 +191,7 @@ Arena load_arena_file(const std::string& path, const robot::RobotDescription* ro
   ArenaReadOptions options;
   options.robot_override = robot_override;
   options.base_dir = std::filesystem::path(path).parent_path().string();
-  return parse_arena_yaml(config::read_text_file(path, "arena"), path, options);
+  return parse_arena_yaml(config::read_text_file(path, "arena", kMaxArenaFileBytes), path, options);
 }
 
 std::string arena_to_yaml(const Arena& a) {

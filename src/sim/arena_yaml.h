@@ -24,6 +24,7 @@
 // it over the target: a reader never sees a half-written file.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "sim/arena.h"
@@ -31,6 +32,9 @@
 namespace robocop::sim {
 
 inline constexpr int kArenaFormatVersion = 1;
+// A generated 8-room arena is about 12 KB; a larger file is refused unread
+// (8 rooms of 64 line points and 16 patches each fit in a tenth of this).
+inline constexpr std::uintmax_t kMaxArenaFileBytes = 1024 * 1024;
 
 struct ArenaReadOptions {
   const robot::RobotDescription* robot_override = nullptr;  // run this robot instead of the arena's

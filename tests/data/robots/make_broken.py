@@ -29,7 +29,7 @@ cases = {
     "quoted_number": (edit("wheel_radius_m: 0.035", 'wheel_radius_m: "0.035"'), "wheel_radius_m: expected a number, got the quoted string"),
     "nan": (edit("  range_m: 2.5", "  range_m: .nan"), "shooter.range_m: expected a finite number"),
     "float_for_integer": (edit("  width_px: 320", "  width_px: 320.5"), "camera.width_px: expected an integer"),
-    "zero_width": (edit("  width_px: 320", "  width_px: 0"), "camera.width_px: got 0, expected an integer in [1, 4096]"),
+    "zero_width": (edit("  width_px: 320", "  width_px: 0"), "camera.width_px: got 0, expected an integer in [1, 1920]"),
     "hfov_180": (edit("  hfov_deg: 60", "  hfov_deg: 180"), "camera.hfov_deg: got 180, expected a number in (0, 180)"),
     "negative_wheel": (edit("wheel_radius_m: 0.035", "wheel_radius_m: -0.035"), "wheel_radius_m: got -0.035, expected a positive number up to 1"),
     "sensor_count": (edit("  count: 5", "  count: 4"), "line_sensors.count: got 4, expected exactly 5"),

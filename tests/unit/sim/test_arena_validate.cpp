@@ -58,8 +58,8 @@ TEST(ArenaValidate, ScalarParameters) {
   expect_issue([](Arena& a) { a.lighting.shot_noise_gain = -1; }, "lighting.shot_noise_gain", ">= 0");
   expect_issue([](Arena& a) { a.lighting.colour_cast[1] = -1; }, "lighting.colour_cast[1]", "[0, 4]");
   expect_issue([](Arena& a) { a.lighting.headlight_half_angle_deg = 90; }, "lighting.headlight_half_angle_deg", "(0, 90)");
-  expect_issue([](Arena& a) { a.robot.camera.width_px = 0; }, "camera.width_px", "[1, 4096]");
-  expect_issue([](Arena& a) { a.robot.camera.height_px = -240; }, "camera.height_px", "[1, 4096]");
+  expect_issue([](Arena& a) { a.robot.camera.width_px = 0; }, "camera.width_px", "[1, 1920]");
+  expect_issue([](Arena& a) { a.robot.camera.height_px = -240; }, "camera.height_px", "[1, 1080]");
   expect_issue([](Arena& a) { a.robot.camera.hfov_deg = 0; }, "camera.hfov_deg", "(0, 180)");
   expect_issue([](Arena& a) { a.robot.camera.rate_hz = 0; }, "camera.rate_hz", "positive");
   expect_issue([](Arena& a) { a.robot.wheel_radius_m = 0; }, "robot.wheel_radius_m", "positive");

@@ -145,6 +145,61 @@ TEST(ArenaYaml, RejectsStrangeScalars) {
   EXPECT_EQ(with("  hfov_deg: 60", "  hfov_deg: +60"), "(no error)");
 }
 
+TEST(ArenaYaml, LimitsAndMessagesForHostileButPlausibleFiles) {
+  std::string base = arena_to_yaml(generate_arena(1));
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = base;
+    t.replace(t.find(from), from.size(), to);
+    return error_of(t);
+  };
+  // Integers beyond int are named with their range, not "expected an integer".
+  EXPECT_NE(with("  criminal_down: 100", "  criminal_down: 2147483648")
+                .find("rules.criminal_down: got 2147483648, expected an integer in [-100000, 100000] [points]"),
+            std::string::npos);
+  EXPECT_NE(with("  per_second_left: 1", "  per_second_left: -2147483648").find("rules.per_second_left: got -2147483648"),
+            std::string::npos);
+  // Work a valid file can ask for is bounded.
+  EXPECT_NE(with("  time_limit_s: 300", "  time_limit_s: 86400").find("rules.time_limit_s: got 86400, expected a positive number up to 1200"),
+            std::string::npos);
+  base.replace(base.find("rules:\n"), 7, "camera:\n  width_px: 320\nrobot:\n  max_wheel_speed_radps: 12\nrules:\n");
+  EXPECT_NE(with("  width_px: 320", "  width_px: 4096").find("camera.width_px: got 4096, expected an integer in [1, 1920]"),
+            std::string::npos);
+  EXPECT_NE(with("  max_wheel_speed_radps: 12", "  max_wheel_speed_radps: 1e-9").find("robot.max_wheel_speed_radps: got 1e-09"),
+            std::string::npos);
+  // The YAML core schema's number tags are numbers; other tags are named.
+  EXPECT_EQ(with("  ambient: 0.1", "  ambient: !!float 0.1"), "(no error)");
+  EXPECT_EQ(with("  criminal_down: 100", "  criminal_down: !!int 100"), "(no error)");
+  EXPECT_NE(with("  ambient: 0.1", "  ambient: !!str 0.1").find("lighting.ambient: expected a number, got '0.1' tagged !!str"),
+            std::string::npos);
+  // A lone CR is a line break (old Mac line ends), not one long comment line.
+  std::string cr = base;
+  for (char& ch : cr)
+    if (ch == '\n') ch = '\r';
+  EXPECT_EQ(error_of(cr), "(no error)");
+}
+
+TEST(ArenaYaml, FoldersAndHugeFilesAreRefusedUnread) {
+  const auto dir = std::filesystem::temp_directory_path() / ("robocop_yaml_big_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  try {
+    load_arena_file(dir.string());
+    ADD_FAILURE() << "a folder was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder, expected the arena file itself"), std::string::npos) << e.what();
+  }
+  const auto big = dir / "big.yaml";
+  std::filesystem::resize_file((std::ofstream(big) << "robocop_arena: 1\n", big), 64 * 1024 * 1024);  // sparse
+  try {
+    load_arena_file(big.string());
+    ADD_FAILURE() << "a 64 MB file was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.yaml: the arena file is 67108864 bytes, expected at most 1048576"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ArenaYaml, SaveIsAtomicAndLoadReadsItBack) {
   const auto dir = std::filesystem::temp_directory_path() / ("robocop_yaml_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
