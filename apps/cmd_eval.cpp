@@ -1,6 +1,13 @@
 // `robocop eval`: evaluation at scale — N seeded arenas over a darkness range,
 // run on all cores, aggregated overall and by darkness bin; shards of a sweep
 // can run on different machines and be merged (docs/eval.md).
+#include <signal.h>
+
+#include <csignal>
+#include <cstdlib>
+
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +24,7 @@
 #include "apps/commands.h"
 #include "apps/controller_factory.h"
 #include "apps/eval_runner.h"
+#include "apps/output_paths.h"
 #include "common/errors.h"
 #include "eval/merge.h"
 #include "eval/progress.h"
@@ -28,6 +36,9 @@
 namespace robocop::cli {
 
 namespace {
+
+// 128 + SIGINT, as shells report a command stopped by Ctrl-C.
+constexpr int kExitInterrupted = 130;
 
 struct EvalArgs {
   int arenas = 0;
@@ -43,6 +54,7 @@ struct EvalArgs {
   int bins = eval::kDefaultDarknessBins;
   std::string progress = "auto";
   std::vector<std::string> merge;
+  std::string resume;
   bool allow_missing = false;
   CLI::Option* arenas_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
@@ -55,85 +67,145 @@ eval::Progress::Mode progress_mode(const std::string& m) {
   return eval::Progress::detect(stderr);
 }
 
-void emit(const EvalArgs& a, const eval::SweepReport& report) {
+// The report to `out` (if any, atomically) and to stdout as JSON or a table.
+void emit(const EvalArgs& a, const eval::SweepReport& report, const std::string& out) {
   const std::string json = eval::report_to_json(report, a.bins).dump(2) + "\n";
-  if (!a.out.empty()) {
-    try {
-      config::write_file_atomically(a.out, json);
-    } catch (const std::runtime_error& e) {
-      throw InputError(std::string("--out: ") + e.what());
-    }
-  }
+  if (!out.empty()) config::write_file_atomically(out, json);
   const std::string text = a.json ? json : eval::format_table(report, a.bins);
   std::fwrite(text.data(), 1, text.size(), stdout);
   std::fflush(stdout);
 }
 
-eval::SweepReport read_report(const std::string& path) {
+eval::SweepReport read_report(const std::string& path, const char* flag) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("--merge: cannot read " + path);
+  if (!in) throw InputError(std::string(flag) + ": cannot read " + path);
   std::ostringstream bytes;
   bytes << in.rdbuf();
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(bytes.str());
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError("--merge: " + path + ": not valid JSON (" + e.what() + ")");
+    throw InputError(std::string(flag) + ": " + path + ": not valid JSON (" + e.what() + ")");
   }
   return eval::report_from_json(j, path);
 }
 
 int run_merge(const EvalArgs& a) {
   std::vector<eval::MergeInput> inputs;
-  for (const auto& path : a.merge) inputs.push_back({path, read_report(path)});
+  for (const auto& path : a.merge) inputs.push_back({path, read_report(path, "--merge")});
   std::vector<std::string> warnings;
   const eval::SweepReport report = eval::merge_reports(inputs, a.allow_missing, warnings);
   for (const auto& w : warnings) std::fprintf(stderr, "robocop: warning: %s\n", w.c_str());
-  emit(a, report);
+  emit(a, report, a.out);
   return 0;
 }
 
-// Fails before a long sweep rather than after it.
-void check_out_folder(const std::string& out) {
-  if (out.empty()) return;
-  const std::filesystem::path folder = std::filesystem::path(out).parent_path();
-  if (!folder.empty() && !std::filesystem::is_directory(folder))
-    throw InputError("--out: folder '" + folder.string() + "' does not exist (for " + out + ")");
+// SIGINT/SIGTERM during a sweep: no new run starts, the running ones finish,
+// and the finished runs are written as a partial shard (`--resume` completes
+// it). The handler is one-shot (SA_RESETHAND): a second signal kills at once.
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+
+class InterruptGuard {
+public:
+  InterruptGuard() {
+    struct sigaction sa {};
+    sa.sa_handler = on_interrupt;
+    sa.sa_flags = SA_RESETHAND;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+// For tests: ROBOCOP_TEST_INTERRUPT_AFTER=N raises SIGINT once N runs have
+// finished, so that an interruption lands at a known point (tests/unit/eval).
+std::size_t interrupt_after() {
+  const char* v = std::getenv("ROBOCOP_TEST_INTERRUPT_AFTER");
+  return v ? static_cast<std::size_t>(std::strtoull(v, nullptr, 10)) : 0;
+}
+
+int jobs_of(const EvalArgs& a) {
+  if (a.jobs && *a.jobs < 1) throw InputError("--jobs: expected at least 1 worker, got " + std::to_string(*a.jobs));
+  return a.jobs ? *a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+// Runs `indices` of the report's sweep into it (beside the rows it has) and
+// emits it; an interruption leaves it partial. Returns the exit code.
+int run_into(const EvalArgs& a, eval::SweepReport report, const std::vector<int>& indices, const std::string& out) {
+  const int jobs = jobs_of(a);
+  check_eval_controller(report.sweep.controller);
+  cv::setNumThreads(1);  // the workers are the parallelism; no nested OpenCV threads
+  eval::Progress progress(stderr, progress_mode(a.progress), indices.size());
+  const auto start = std::chrono::steady_clock::now();
+  eval::SweepRun run;
+  {
+    const InterruptGuard guard;
+    const std::size_t raise_at = interrupt_after();
+    run = eval::run_sweep_indices(
+        report.sweep, indices, jobs, run_eval_arena,
+        [&](std::size_t done, std::size_t) {
+          progress.update(done);
+          if (done == raise_at) std::raise(SIGINT);
+        },
+        &g_interrupted);
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.runs.insert(report.runs.end(), run.rows.begin(), run.rows.end());
+  std::sort(report.runs.begin(), report.runs.end(), [](const auto& x, const auto& y) { return x.index < y.index; });
+  report.partial = run.interrupted;
+  if (a.progress != "off")
+    std::fprintf(stderr, "eval: %zu runs in %.1f s wall on %d workers (%.1f runs/s)\n", run.rows.size(), wall_s,
+                 std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(indices.size(), 1))),
+                 static_cast<double>(run.rows.size()) / std::max(wall_s, 1e-9));
+  emit(a, report, out);
+  if (!run.interrupted) return 0;
+  std::fprintf(stderr, "eval: interrupted with %zu of %zu runs not done; %s\n", indices.size() - run.rows.size(),
+               indices.size(),
+               out.empty() ? "give --out FILE to keep a partial shard that --resume completes"
+                           : ("wrote the finished runs to " + out + "; complete it with: robocop eval --resume " + out).c_str());
+  return kExitInterrupted;
+}
+
+int run_resume(const EvalArgs& a) {
+  eval::SweepReport report = read_report(a.resume, "--resume");
+  const std::string out = a.out.empty() ? a.resume : a.out;
+  std::vector<int> todo;
+  std::size_t have = 0;
+  for (const int i : eval::shard_indices(report.sweep.arenas, report.shard)) {
+    while (have < report.runs.size() && report.runs[have].index < i) ++have;
+    if (have >= report.runs.size() || report.runs[have].index != i) todo.push_back(i);
+  }
+  if (!report.partial && todo.empty()) std::fprintf(stderr, "eval: %s is complete; nothing to resume\n", a.resume.c_str());
+  return run_into(a, std::move(report), todo, out);
 }
 
 int run_eval(const EvalArgs& a) {
-  check_out_folder(a.out);
+  if (!a.out.empty()) require_writable_target(a.out, "sweep's JSON file");
   if (!a.merge.empty()) return run_merge(a);
+  if (!a.resume.empty()) return run_resume(a);
   if (a.arenas_opt->count() == 0 || a.seed_opt->count() == 0)
-    throw InputError("eval: --arenas N and --seed S are required (or --merge FILES to combine shards)");
-  eval::SweepSpec sweep;
-  sweep.arenas = a.arenas;
-  sweep.seed = a.seed;
-  eval::parse_darkness(a.darkness, sweep.darkness_lo, sweep.darkness_hi);
-  sweep.rooms = a.rooms;
-  sweep.controller = {a.controller, a.mission};
-  eval::validate(sweep);
-  const eval::Shard shard = a.shard.empty() ? eval::Shard{} : eval::parse_shard(a.shard);
-  if (a.jobs && *a.jobs < 1) throw InputError("--jobs: expected at least 1 worker, got " + std::to_string(*a.jobs));
-  const int jobs = a.jobs ? *a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  check_eval_controller(sweep.controller);
-  cv::setNumThreads(1);  // the workers are the parallelism; no nested OpenCV threads
-
-  const auto total = eval::shard_indices(sweep.arenas, shard).size();
-  eval::Progress progress(stderr, progress_mode(a.progress), total);
-  const auto start = std::chrono::steady_clock::now();
+    throw InputError("eval: --arenas N and --seed S are required (or --merge FILES to combine shards, "
+                     "or --resume FILE to complete an interrupted one)");
   eval::SweepReport report;
-  report.sweep = sweep;
-  report.shard = shard;
-  report.runs = eval::run_sweep(sweep, shard, jobs, run_eval_arena,
-                                [&](std::size_t done, std::size_t) { progress.update(done); });
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (a.progress != "off")
-    std::fprintf(stderr, "eval: %zu runs in %.1f s wall on %d workers (%.1f runs/s)\n", total, wall_s,
-                 std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(total, 1))),
-                 static_cast<double>(total) / std::max(wall_s, 1e-9));
-  emit(a, report);
-  return 0;
+  report.sweep.arenas = a.arenas;
+  report.sweep.seed = a.seed;
+  eval::parse_darkness(a.darkness, report.sweep.darkness_lo, report.sweep.darkness_hi);
+  report.sweep.rooms = a.rooms;
+  report.sweep.controller = {a.controller, a.mission};
+  eval::validate(report.sweep);
+  report.shard = a.shard.empty() ? eval::Shard{} : eval::parse_shard(a.shard);
+  const std::vector<int> indices = eval::shard_indices(report.sweep.arenas, report.shard);
+  return run_into(a, std::move(report), indices, a.out);
 }
 
 }  // namespace
@@ -151,6 +223,9 @@ void add_eval_command(CLI::App& root, int& exit_code) {
       "  robocop eval --arenas 200 --seed 1 --darkness 0.8:1 --json\n"
       "  robocop eval --arenas 1000 --seed 1 --shard 0/4 --out s0.json   # one machine's share\n"
       "  robocop eval --merge s0.json s1.json s2.json s3.json    # = the unsharded result\n"
+      "Ctrl-C or SIGTERM stops a sweep: the runs in progress finish, the finished ones are written to\n"
+      "--out marked partial (exit code 130), and `robocop eval --resume FILE` completes them; a second\n"
+      "Ctrl-C stops at once.\n"
       "See docs/eval.md.");
   a->arenas_opt = cmd->add_option("--arenas", a->arenas, "Number of arenas N in the sweep (runs 0..N-1)");
   a->seed_opt = cmd->add_option("--seed", a->seed, "Sweep seed S: every run's arena and darkness derive from (S, i)");
@@ -179,8 +254,17 @@ void add_eval_command(CLI::App& root, int& exit_code) {
                                 "are of the same sweep, do not overlap, and none is missing)")
                     ->check(CLI::ExistingFile);
   cmd->add_flag("--allow-missing", a->allow_missing, "With --merge: accept missing runs (warns, lists them)");
-  for (CLI::Option* o : {a->arenas_opt, a->seed_opt, darkness, jobs, shard, controller, mission.line, mission.model, mission.tackle, rooms})
+  auto* resume = cmd->add_option("--resume", a->resume,
+                                 "Complete the partial shard FILE that an interrupted sweep (Ctrl-C, SIGTERM) wrote "
+                                 "with --out: runs what is missing, writes the whole shard back to FILE (or to --out)")
+                     ->check(CLI::ExistingFile);
+  for (CLI::Option* o : {a->arenas_opt, a->seed_opt, darkness, shard, controller, mission.line, mission.model,
+                         mission.tackle, rooms}) {
     merge->excludes(o);
+    resume->excludes(o);
+  }
+  merge->excludes(jobs);
+  merge->excludes(resume);
   cmd->callback([a, &exit_code] { exit_code = run_eval(*a); });
 }
 

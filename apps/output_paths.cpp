@@ -1,5 +1,10 @@
 #include "apps/output_paths.h"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -15,6 +20,13 @@ void require_writable_target(const std::string& out, const char* what) {
   if (!std::filesystem::is_directory(dir, ec))
     throw InputError("--out " + out + ": the folder " + dir.string() + " does not exist, expected an existing folder");
   if (std::filesystem::is_directory(p, ec)) throw InputError("--out " + out + ": is a folder, expected a file name");
+  // Writable: a temporary file can be made there (what the atomic write will do).
+  std::string probe = (dir / ".robocop-probe-XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0)
+    throw InputError("--out " + out + ": cannot write in the folder " + dir.string() + " (" + std::strerror(errno) + ")");
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 }  // namespace robocop::cli

@@ -6,7 +6,8 @@
 
 namespace robocop::cli {
 
-// `out` must be given, its folder must exist, and it must not be a folder.
+// `out` must be given, its folder must exist and take a new file (probed with
+// a temporary file, removed at once), and `out` must not be a folder.
 // `what` names the file in the message ("arena file", "PNG image").
 void require_writable_target(const std::string& out, const char* what);
 

@@ -1,6 +1,8 @@
 #include "eval/sweep.h"
 
 #include <cctype>
+#include <charconv>
+#include <system_error>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -12,13 +14,14 @@ namespace robocop::eval {
 
 namespace {
 
-// Whole-string decimal number; false on anything else (empty, junk, trailing text).
+// Whole-string decimal number (no hex, no inf/nan); false on anything else
+// (empty, junk, trailing text).
 bool parse_double(const std::string& s, double& out) {
-  if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) return false;
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(s.c_str(), &end);
-  return errno == 0 && end == s.c_str() + s.size() && std::isfinite(out);
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  if (first != last && *first == '+') ++first;
+  const auto [ptr, ec] = std::from_chars(first, last, out, std::chars_format::general);
+  return first != last && ec == std::errc() && ptr == last && std::isfinite(out);
 }
 
 bool parse_int(const std::string& s, int& out) {
@@ -53,12 +56,14 @@ RunSpec run_spec(const SweepSpec& sweep, int index) {
 
 std::vector<int> shard_indices(int arenas, const Shard& shard) {
   std::vector<int> out;
-  for (int i = shard.index; i < arenas; i += shard.count) out.push_back(i);
+  for (long long i = shard.index; i < arenas; i += shard.count) out.push_back(static_cast<int>(i));
   return out;
 }
 
 void validate(const SweepSpec& s) {
-  if (s.arenas < 1) throw InputError("--arenas: expected at least 1 arena, got " + std::to_string(s.arenas));
+  if (s.arenas < 1 || s.arenas > kMaxArenas)
+    throw InputError("--arenas: expected 1 to " + std::to_string(kMaxArenas) + " arenas, got " +
+                     std::to_string(s.arenas));
   if (!(s.darkness_lo >= 0.0 && s.darkness_hi <= 1.0 && s.darkness_lo <= s.darkness_hi))
     throw InputError("--darkness: expected 0 <= LO <= HI <= 1, got " + std::to_string(s.darkness_lo) + ":" +
                      std::to_string(s.darkness_hi));
@@ -86,6 +91,9 @@ Shard parse_shard(const std::string& text) {
     throw InputError("--shard: expected I/K (shard I of K, 0 <= I < K, e.g. 0/4), got '" + text + "'");
   if (s.count < 1 || s.index >= s.count)
     throw InputError("--shard: expected 0 <= I < K, got '" + text + "' (shards are numbered from 0)");
+  if (s.count > kMaxArenas)
+    throw InputError("--shard: expected K at most " + std::to_string(kMaxArenas) + " (the most arenas a sweep has), got '" +
+                     text + "'");
   return s;
 }
 

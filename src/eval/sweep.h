@@ -30,6 +30,10 @@ struct ControllerChoice {
   bool operator==(const ControllerChoice&) const = default;
 };
 
+// The most arenas one sweep may have: about 14 hours on 2 cores at the
+// mission's ~1 s of CPU an arena; larger studies are several sweeps.
+inline constexpr int kMaxArenas = 100000;
+
 struct SweepSpec {
   int arenas = 1;              // N, >= 1
   std::uint64_t seed = 1;      // S

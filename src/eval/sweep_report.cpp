@@ -1,10 +1,17 @@
 #include "eval/sweep_report.h"
 
+#include "eval/row_check.h"
+
 #include "common/errors.h"
 
 namespace robocop::eval {
 
 namespace {
+
+// A row's score is read as a 64-bit integer and must fit an int (row_problem
+// then checks it against the rules).
+constexpr long long kMinScore = -1000000000LL;
+constexpr long long kMaxScore = 1000000000LL;
 
 using ojson = nlohmann::ordered_json;
 using json = nlohmann::json;
@@ -114,6 +121,7 @@ nlohmann::ordered_json report_to_json(const SweepReport& r, int bins) {
                   {"model", s.controller.mission.model},
                   {"tackle", s.controller.mission.tackle}}}};
   j["shard"] = {{"index", r.shard.index}, {"count", r.shard.count}};
+  if (r.partial) j["partial"] = true;
   j["aggregate"] = aggregate_fields(aggregate(r.runs));
   j["by_darkness"] = ojson::array();
   for (const DarknessBin& b : aggregate_by_darkness(r.runs, bins)) {
@@ -163,6 +171,11 @@ SweepReport report_from_json(const nlohmann::json& j, const std::string& source)
     rd.fail("shard", "expected 0 <= index < count, got " + std::to_string(r.shard.index) + "/" +
                          std::to_string(r.shard.count));
 
+  if (const auto it = j.find("partial"); it != j.end()) {
+    if (!it->is_boolean()) rd.fail("partial", "expected true or false");
+    r.partial = it->get<bool>();
+  }
+
   const json& runs = rd.field(j, "", "runs");
   if (!runs.is_array()) rd.fail("runs", "expected an array");
   for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -183,8 +196,9 @@ SweepReport report_from_json(const nlohmann::json& j, const std::string& source)
     row.rooms_completed = rd.integer(o, p, "rooms_completed");
     row.rooms_total = rd.integer(o, p, "rooms_total");
     const json& score = rd.field(o, p, "score");
-    if (!score.is_number_integer()) rd.fail(p + ".score", "expected an integer");
-    row.score = score.get<int>();
+    if (!score.is_number_integer() || score.get<long long>() < kMinScore || score.get<long long>() > kMaxScore)
+      rd.fail(p + ".score", "expected an integer in [" + std::to_string(kMinScore) + ", " + std::to_string(kMaxScore) + "]");
+    row.score = static_cast<int>(score.get<long long>());
     row.sim_time_s = rd.number(o, p, "sim_time_s");
     row.end_reason = rd.str(o, p, "end_reason");
     if (row.index >= r.sweep.arenas)
@@ -195,6 +209,7 @@ SweepReport report_from_json(const nlohmann::json& j, const std::string& source)
                                 std::to_string(r.shard.index) + "/" + std::to_string(r.shard.count));
     if (!r.runs.empty() && row.index <= r.runs.back().index)
       rd.fail(p + ".index", "runs must be in ascending index order without repeats");
+    if (const std::string problem = row_problem(row, r.sweep); !problem.empty()) rd.fail(p + "." + problem, "not what robocop writes (edited?)");
     r.runs.push_back(std::move(row));
   }
   if (const auto it = j.find("missing"); it != j.end()) {

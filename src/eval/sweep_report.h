@@ -7,7 +7,8 @@
 //   aggregate {...}, by_darkness [{lo, hi, ...aggregate}], runs [{index,
 //   arena_seed, noise_seed, darkness, ambient (= 1 - darkness, exactly the
 //   arena's light, for replays), finished, criminals_total, ...}],
-//   and "missing" [indices] only for a merge that was allowed to be partial.
+//   and "missing" [indices] only for a merge that was allowed to be partial,
+//   "partial": true (after "shard") only for a sweep that was interrupted.
 // Keys keep this order; doubles are written in shortest round-trip form, so
 // reading a file back gives the same doubles bit for bit and re-printing gives
 // the same bytes. Nothing wall-clock is in it: equal rows, equal bytes.
@@ -31,6 +32,7 @@ struct SweepReport {
   Shard shard;                 // {0, 1} for a whole sweep or a complete merge
   std::vector<RunRow> runs;    // ascending index
   std::vector<int> missing;    // indices absent from a partial merge
+  bool partial = false;        // an interrupted sweep: some of the shard's runs are not in `runs`
 };
 
 nlohmann::ordered_json report_to_json(const SweepReport& report, int bins = kDefaultDarknessBins);

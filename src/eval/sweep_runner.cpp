@@ -1,24 +1,36 @@
 #include "eval/sweep_runner.h"
 
+#include <optional>
+
 #include "eval/worker_pool.h"
 
 namespace robocop::eval {
 
-std::vector<RunRow> run_sweep(const SweepSpec& sweep, const Shard& shard, int jobs, const RunFn& run,
-                              const ProgressFn& progress) {
+SweepRun run_sweep_indices(const SweepSpec& sweep, const std::vector<int>& indices, int jobs, const RunFn& run,
+                           const ProgressFn& progress, const std::atomic<bool>* stop) {
   validate(sweep);
-  const std::vector<int> indices = shard_indices(sweep.arenas, shard);
-  std::vector<RunRow> rows(indices.size());
+  std::vector<std::optional<RunRow>> slots(indices.size());
   run_indexed(
       indices.size(), jobs,
       [&](std::size_t k) {
         const RunSpec spec = run_spec(sweep, indices[k]);
-        rows[k] = make_run_row(spec, run(spec));
+        slots[k] = make_run_row(spec, run(spec));
       },
       [&](std::size_t done) {
         if (progress) progress(done, indices.size());
-      });
-  return rows;
+      },
+      stop);
+  SweepRun out;
+  for (auto& s : slots) {
+    if (s) out.rows.push_back(std::move(*s));
+    else out.interrupted = true;
+  }
+  return out;
+}
+
+std::vector<RunRow> run_sweep(const SweepSpec& sweep, const Shard& shard, int jobs, const RunFn& run,
+                              const ProgressFn& progress) {
+  return run_sweep_indices(sweep, shard_indices(sweep.arenas, shard), jobs, run, progress, nullptr).rows;
 }
 
 }  // namespace robocop::eval

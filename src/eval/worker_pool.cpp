@@ -10,7 +10,7 @@
 namespace robocop::eval {
 
 void run_indexed(std::size_t count, int jobs, const std::function<void(std::size_t)>& task,
-                 const std::function<void(std::size_t)>& on_done) {
+                 const std::function<void(std::size_t)>& on_done, const std::atomic<bool>* stop) {
   if (count == 0) return;
   const std::size_t workers = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(jobs, 1)), 1, count);
   std::atomic<std::size_t> next{0};
@@ -21,7 +21,7 @@ void run_indexed(std::size_t count, int jobs, const std::function<void(std::size
 
   auto work = [&] {
     for (;;) {
-      if (failed.load()) return;
+      if (failed.load() || (stop && stop->load())) return;
       const std::size_t i = next.fetch_add(1);
       if (i >= count) return;
       try {

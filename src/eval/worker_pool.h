@@ -10,13 +10,18 @@
 // reported error does not depend on scheduling when the same task always fails).
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 
 namespace robocop::eval {
 
 // jobs >= 1 (clamped to count); jobs == 1 runs on one worker thread all the same.
+// Once `*stop` is true (set from a signal handler, say) no worker starts a new
+// task; tasks already running finish. The caller tells which ran by what
+// their slots hold.
 void run_indexed(std::size_t count, int jobs, const std::function<void(std::size_t)>& task,
-                 const std::function<void(std::size_t done)>& on_done = {});
+                 const std::function<void(std::size_t done)>& on_done = {},
+                 const std::atomic<bool>* stop = nullptr);
 
 }  // namespace robocop::eval

@@ -46,10 +46,12 @@ protected:
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CliRun run(const std::string& args) {
+  CliRun run(const std::string& args) { return run_env("", args); }
+  // `env` ("NAME=value") is set for the command only.
+  CliRun run_env(const std::string& env, const std::string& args) {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = std::string("'") + ROBOCOP_EXE + "' eval " + args + " >'" + out.string() + "' 2>'" +
-                            err.string() + "'";
+    const std::string cmd = env + (env.empty() ? "" : " ") + "'" + ROBOCOP_EXE + "' eval " + args + " >'" +
+                            out.string() + "' 2>'" + err.string() + "'";
     const int status = std::system(cmd.c_str());
     CliRun r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -170,7 +172,12 @@ TEST_F(EvalCli, BadFlagsExitTwoWithAClearMessage) {
     const char* args;
     const char* message;
   } cases[] = {
-      {"--arenas 0 --seed 1", "--arenas: expected at least 1 arena, got 0"},
+      {"--arenas 0 --seed 1", "--arenas: expected 1 to 100000 arenas, got 0"},
+      {"--arenas 2147483647 --seed 1", "--arenas: expected 1 to 100000 arenas, got 2147483647"},
+      {"--arenas 5 --seed 1 --shard 0/1000000000", "--shard: expected K at most 100000"},
+      {"--arenas 5 --seed 1 --darkness 0x1:1", "--darkness: expected LO:HI"},
+      {"--arenas 5 --seed 1 --darkness nan:1", "--darkness: expected LO:HI"},
+      {"--arenas 5 --seed 1 --out /proc/robocop-eval.json", "cannot write in the folder /proc"},
       {"--arenas -3 --seed 1", "--arenas"},
       {"--arenas 5 --seed 1 --darkness 0.8:0.2", "--darkness: expected 0 <= LO <= HI <= 1"},
       {"--arenas 5 --seed 1 --darkness 2:3", "--darkness: expected 0 <= LO <= HI <= 1"},
@@ -184,13 +191,80 @@ TEST_F(EvalCli, BadFlagsExitTwoWithAClearMessage) {
       {"--seed 1", "--arenas N and --seed S are required"},
       {"--arenas 5", "--arenas N and --seed S are required"},
       {"--arenas 5 --seed 1 --jobs 0", "--jobs: expected at least 1 worker, got 0"},
-      {"--arenas 5 --seed 1 --out /nonexistent-robocop-dir/x.json", "--out: folder '/nonexistent-robocop-dir'"},
+      {"--arenas 5 --seed 1 --out /nonexistent-robocop-dir/x.json", "the folder /nonexistent-robocop-dir does not exist"},
   };
   for (const auto& c : cases) {
     const CliRun r = run(std::string(c.args) + " --progress off");
     EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << c.args << ": " << r.out;
+  }
+}
+
+TEST_F(EvalCli, AnInterruptedSweepKeepsItsRunsAndResumeCompletesIt) {
+  // SIGINT after 20 of 40 runs (raised by the sweep itself at that point, so
+  // the test does not race the machine): exit 130, a partial shard on disk.
+  const std::string sweep = "--arenas 40 --seed 5 --rooms 2 --controller oracle --progress off";
+  const CliRun cut = run_env("ROBOCOP_TEST_INTERRUPT_AFTER=20", sweep + " --jobs 2 --out '" + path("p.json") + "'");
+  EXPECT_EQ(cut.exit_code, 130) << cut.err;
+  EXPECT_NE(cut.err.find("complete it with: robocop eval --resume"), std::string::npos) << cut.err;
+  const auto partial = nlohmann::json::parse(read(path("p.json")));
+  EXPECT_TRUE(partial.value("partial", false));
+  EXPECT_GE(partial["runs"].size(), 20u);  // the running ones finish too (2 workers: at most 21)
+  EXPECT_LE(partial["runs"].size(), 21u);
+  // --resume runs the rest; the merge equals the uninterrupted sweep byte for byte.
+  const CliRun resumed = run("--resume '" + path("p.json") + "' --progress off");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_FALSE(nlohmann::json::parse(read(path("p.json"))).contains("partial"));
+  const CliRun whole = run(sweep + " --jobs 1 --json");
+  const CliRun merged = run("--merge '" + path("p.json") + "' --json");
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(merged.out, whole.out);
+  // Resuming a complete file runs nothing and changes nothing.
+  const std::string before = read(path("p.json"));
+  EXPECT_EQ(run("--resume '" + path("p.json") + "' --progress off").exit_code, 0);
+  EXPECT_EQ(read(path("p.json")), before);
+}
+
+TEST_F(EvalCli, ARealSigintDuringAMissionSweepWritesAPartialShard) {
+  const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+  const std::string cmd = std::string("'") + ROBOCOP_EXE + "' eval --arenas 12 --seed 2 --rooms 1 --jobs 1 " +
+                          "--progress lines --out '" + path("m.json") + "' >'" + out.string() + "' 2>'" +
+                          err.string() + "' & pid=$!; " +
+                          "for i in $(seq 1200); do grep -q '/12 runs' '" + err.string() +
+                          "' 2>/dev/null && break; sleep 0.1; done; " +
+                          "kill -INT $pid; wait $pid";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 130) << read(err);
+  const auto j = nlohmann::json::parse(read(path("m.json")));
+  EXPECT_TRUE(j.value("partial", false));
+  EXPECT_GE(j["runs"].size(), 1u);
+  EXPECT_LT(j["runs"].size(), 12u);
+}
+
+TEST_F(EvalCli, MergeRefusesRowsRobocopCouldNotHaveWritten) {
+  ASSERT_EQ(run(kSweep + " --out '" + path("good.json") + "'").exit_code, 0);
+  const auto good = nlohmann::json::parse(read(path("good.json")));
+  const struct {
+    const char* field;
+    nlohmann::json value;
+    const char* message;
+  } edits[] = {
+      {"criminals_neutralised", 105, "criminals_neutralised: 105 is more than criminals_total"},
+      {"end_reason", "bogus", "end_reason: 'bogus', expected finished, time limit or controller halted"},
+      {"sim_time_s", -1.0, "sim_time_s: -1"},
+      {"score", 3000000000LL, "score: expected an integer in [-1000000000, 1000000000]"},
+      {"score", 1, "score: 1, expected "},
+      {"collisions", -2, "collisions: expected 0..2000000000, got -2"},
+  };
+  for (const auto& e : edits) {
+    auto bad = good;
+    bad["runs"][2][e.field] = e.value;
+    std::ofstream(path("bad.json")) << bad.dump(2);
+    const CliRun r = run("--merge '" + path("bad.json") + "'");
+    EXPECT_EQ(r.exit_code, 2) << e.field << ": " << r.err;
+    EXPECT_NE(r.err.find("bad.json: runs[2]."), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(e.message), std::string::npos) << e.field << ": " << r.err;
   }
 }
 
