@@ -4,6 +4,7 @@
 #include "common/errors.h"
 #include "eval/merge.h"
 #include "eval/sweep_report.h"
+#include "sim/scoring.h"
 
 namespace robocop::eval {
 namespace {
@@ -19,17 +20,19 @@ SweepReport make_report(const SweepSpec& s, const Shard& shard) {
     row.noise_seed = spec.noise_seed;
     row.darkness = spec.darkness;
     row.finished = i % 3 != 0;
-    row.criminals_total = 3;
+    row.criminals_total = 5;  // 4 rooms: 4 to 16 of each kind
     row.criminals_neutralised = 2 + i % 2;
-    row.hostages_total = 2;
+    row.hostages_total = 4;
     row.hostages_harmed = i == 4 ? 1 : 0;
     row.shots_fired = 4;
     row.collisions = i % 2;
     row.rooms_completed = 4;
     row.rooms_total = 4;
-    row.score = 100 - i;
     row.sim_time_s = 30.0 + spec.darkness * 7.123456789;
     row.end_reason = row.finished ? "finished" : "time limit";
+    sim::Outcome o{row.criminals_total, row.criminals_neutralised, row.hostages_total, row.hostages_harmed,
+                   row.collisions, row.finished, row.sim_time_s};
+    row.score = sim::score_run(sim::Rules{}, o).total();  // what the rules give: the reader checks it
     r.runs.push_back(row);
   }
   return r;

@@ -15,16 +15,20 @@ namespace robocop::eval {
 namespace {
 
 // A stand-in for the simulator: outcome is a function of the spec only.
+// A run result as the simulator could give one for s.rooms rooms (1 to 4
+// cylinders of each kind per room, the rules' score), without simulating.
 sim::RunResult fake_run(const RunSpec& s) {
   sim::RunResult r;
-  r.outcome.criminals_total = 1 + static_cast<int>(s.arena_seed % 4);
+  r.rooms_total = s.rooms;
+  r.outcome.criminals_total = s.rooms + static_cast<int>(s.arena_seed % 4);
   r.outcome.criminals_down = s.darkness < 0.5 ? r.outcome.criminals_total : 0;
-  r.outcome.hostages_total = static_cast<int>(s.arena_seed % 3);
+  r.outcome.hostages_total = s.rooms + static_cast<int>(s.arena_seed % 3);
   r.outcome.hostages_harmed = s.darkness > 0.9 ? 1 : 0;
   r.outcome.finished = s.darkness < 0.8;
   r.outcome.sim_time_s = 30.0 + 100.0 * s.darkness;
   r.shots_fired = r.outcome.criminals_down + 1;
   r.end_reason = r.outcome.finished ? "finished" : "time limit";
+  r.score = sim::score_run(sim::Rules{}, r.outcome);
   return r;
 }
 
