@@ -19,8 +19,10 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/output_paths.h"
+#include "apps/printable.h"
 #include "common/errors.h"
 #include "sim/arena_generator.h"
 #include "sim/arena_schema.h"
@@ -58,7 +60,7 @@ std::string summary(const sim::Arena& a) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "\"%s\", %zu room%s, %d criminals, %d hostages, %d wall patches, line %.2f m, ambient %.2f",
-                a.name.c_str(), a.rooms.size(), a.rooms.size() == 1 ? "" : "s", criminals, hostages, patches, line.length_m(),
+                printable(a.name).c_str(), a.rooms.size(), a.rooms.size() == 1 ? "" : "s", criminals, hostages, patches, line.length_m(),
                 a.lighting.ambient);
   return buf;
 }
@@ -125,7 +127,7 @@ void add_arena_command(CLI::App& root, int& exit_code) {
       "  robocop arena --check a.yaml                 validate a file: 'ok: ...' or the error, exit 2\n"
       "  robocop arena --map a.yaml --out map.png     draw the top-down map ('--map default' for the built-in)\n"
       "  robocop arena --keys                         every key with its default, range and meaning");
-  auto* seed = cmd->add_option("--seed", args->seed, "Generate an arena from this seed (0 .. 2^64-1)");
+  auto* seed = cmd->add_option("--seed", args->seed, "Generate an arena from this seed (0 .. 2^64-1)")->check(u64_decimal());
   auto* def = cmd->add_flag("--default", args->make_default, "Write the built-in default arena");
   auto* check = cmd->add_option("--check", args->check, "Validate this arena file");
   auto* map = cmd->add_option("--map", args->map, "Draw the top-down map of this arena file, or 'default'");

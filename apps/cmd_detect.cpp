@@ -144,10 +144,17 @@ void add_detect_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--classes-out", args->classes_out, "Image of the per-pixel colour classes");
   cmd->add_flag("--json", args->json, "Print JSON: {\"targets\":[{kind,cx,cy,x,y,w,h,area,confidence,distance_m}]}");
   cmd->add_flag("--open", args->open, "3x3 opening of the class image before labelling (noise removal)");
-  cmd->add_option("--min-area", args->min_area, "Smallest target [px] (default 60 at 640x480, scaled with the image)");
-  cmd->add_option("--hfov", args->hfov_deg, "Camera horizontal field of view [deg]")->capture_default_str();
-  cmd->add_option("--camera-height", args->height_m, "Camera height above the floor [m]")->capture_default_str();
-  cmd->add_option("--tilt", args->tilt_deg, "Camera pitch below horizontal [deg]")->capture_default_str();
+  cmd->add_option("--min-area", args->min_area, "Smallest target [px] (default 60 at 640x480, scaled with the image)")
+      ->check(CLI::Range(1, 100000000));
+  cmd->add_option("--hfov", args->hfov_deg, "Camera horizontal field of view [deg], 1..179")
+      ->check(CLI::Range(1.0, 179.0))
+      ->capture_default_str();
+  cmd->add_option("--camera-height", args->height_m, "Camera height above the floor [m], up to 2")
+      ->check(CLI::Range(0.001, 2.0))
+      ->capture_default_str();
+  cmd->add_option("--tilt", args->tilt_deg, "Camera pitch below horizontal [deg], -89..89")
+      ->check(CLI::Range(-89.0, 89.0))
+      ->capture_default_str();
   cmd->callback([args, &exit_code] {
     run(*args);
     exit_code = 0;

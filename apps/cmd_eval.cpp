@@ -21,6 +21,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/controller_factory.h"
 #include "apps/eval_runner.h"
@@ -228,7 +229,7 @@ void add_eval_command(CLI::App& root, int& exit_code) {
       "Ctrl-C stops at once.\n"
       "See docs/eval.md.");
   a->arenas_opt = cmd->add_option("--arenas", a->arenas, "Number of arenas N in the sweep (runs 0..N-1)");
-  a->seed_opt = cmd->add_option("--seed", a->seed, "Sweep seed S: every run's arena and darkness derive from (S, i)");
+  a->seed_opt = cmd->add_option("--seed", a->seed, "Sweep seed S: every run's arena and darkness derive from (S, i)")->check(u64_decimal());
   auto* darkness = cmd->add_option("--darkness", a->darkness,
                                    "LO:HI, darkness drawn uniformly in [LO, HI], 0 <= LO <= HI <= 1 (1: pitch dark)")
                        ->capture_default_str();

@@ -13,6 +13,7 @@
 
 #include "apps/commands.h"
 #include "apps/output_paths.h"
+#include "apps/printable.h"
 #include "common/errors.h"
 #include "config/robot_file.h"
 
@@ -25,7 +26,7 @@ std::string summary(const robot::RobotDescription& r) {
   std::snprintf(buf, sizeof buf,
                 "\"%s\": wheels r %.3f m, %.3f m apart, %.2f m/s top speed; camera %dx%d, %.0f deg wide, "
                 "%.2f m up, tilted %.0f deg, %.0f Hz%s; gun range %.2f m, %d rounds",
-                r.name.c_str(), r.wheel_radius_m, r.wheel_separation_m, r.max_wheel_speed_radps * r.wheel_radius_m,
+                printable(r.name).c_str(), r.wheel_radius_m, r.wheel_separation_m, r.max_wheel_speed_radps * r.wheel_radius_m,
                 r.camera.width_px, r.camera.height_px, r.camera.hfov_deg, r.camera.height_m, r.camera.tilt_deg,
                 r.camera.rate_hz, r.camera.stereo ? ", stereo" : "", r.shooter.range_m, r.shooter.magazine);
   return buf;

@@ -146,7 +146,19 @@ void add_serial_command(CLI::App& root, int& exit_code) {
       "  robocop serial --port /dev/pts/5 console      type to the board, see its answers (Ctrl-] quits)");
   cmd->add_option("--port", args->port, "Serial device or pty path, e.g. /dev/ttyUSB0")->required();
   cmd->add_option("--baud", args->baud,
-                  "Bit rate, a standard termios rate (default 19200 for send/console, 115200 for ping)");
+                  "Bit rate, a standard termios rate (default 19200 for send/console, 115200 for ping)")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            int baud = 0;
+            try {
+              baud = std::stoi(v);
+            } catch (const std::exception&) {
+            }
+            return io::SerialPort::is_standard_baud(baud) ? std::string()
+                                                          : "got '" + v + "', expected a standard rate such as 9600, "
+                                                                          "19200, 57600 or 115200";
+          },
+          "BAUD"));
   cmd->require_subcommand(1);
   CLI::App* send = cmd->add_subcommand("send", "Send one character and print what comes back");
   send->add_option("CHAR", args->character, "The character to send, e.g. 1, 0, a, b")->required();

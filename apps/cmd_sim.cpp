@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/controller_factory.h"
 #include "common/errors.h"
@@ -150,14 +151,14 @@ void add_sim_command(CLI::App& root, int& exit_code) {
       "  robocop sim --record out/            # default arena; map, frames and tick log in out/\n"
       "  robocop sim --seed 42 --json         # a random arena, results as one JSON object");
   auto* arena = cmd->add_option("--arena", args->arena_file, "Arena YAML file (see docs/arena.md)")->check(CLI::ExistingFile);
-  auto* seed = cmd->add_option("--seed", args->seed, "Generate a random arena from this seed instead");
+  auto* seed = cmd->add_option("--seed", args->seed, "Generate a random arena from this seed instead")->check(u64_decimal());
   arena->excludes(seed);
   cmd->add_option("--robot", args->robot_file,
                   "Robot description file (docs/robot.md) to run instead of the arena's robot "
                   "(the built-in one, or the arena's robot_file with its overrides)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--ambient", args->ambient, "Override the arena's ambient light, 0 (pitch dark) .. 1 (lit)");
-  cmd->add_option("--noise-seed", args->noise_seed, "Seed of the camera/sensor/aim noise (default: arena seed + 1)");
+  cmd->add_option("--noise-seed", args->noise_seed, "Seed of the camera/sensor/aim noise (default: arena seed + 1)")->check(u64_decimal());
   cmd->add_option("--record", args->record_dir, "Write map.png, camera frames, contact_sheet.png and ticks.jsonl here");
   cmd->add_option("--frame-every", args->frame_every, "With --record: save every Nth camera frame as PNG (0: none)")
       ->check(CLI::Range(0, 1000000))->capture_default_str();

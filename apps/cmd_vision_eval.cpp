@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "common/errors.h"
 #include "sim/arena_generator.h"
@@ -270,7 +271,7 @@ void add_vision_eval_command(CLI::App& root, int& exit_code) {
       "  robocop vision-eval --frames 110 --json      quick check, machine-readable");
   cmd->add_option("--frames", args->frames, "Number of frames in all")->capture_default_str();
   cmd->add_option("--levels", args->levels, "Darkness levels, evenly spaced from 0 to 1")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Base seed of arenas and poses")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Base seed of arenas and poses")->check(u64_decimal())->capture_default_str();
   cmd->add_option("--width", args->width, "Frame width [px]")->capture_default_str();
   cmd->add_option("--height", args->height, "Frame height [px]")->capture_default_str();
   cmd->add_option("--min-px", args->min_px, "A target is visible with at least this many pixels")->capture_default_str();

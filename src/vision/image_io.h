@@ -5,7 +5,10 @@
 // undecodable or empty image, another channel count or depth — is an
 // InputError naming the file and what was found versus expected. No silent
 // conversion: a grey or 16-bit image is rejected, not reinterpreted.
-// load_grey_or_bgr_image() also accepts 8-bit single-channel images.
+// load_grey_or_bgr_image() also accepts 8-bit single-channel images. A JPEG
+// without its end-of-image marker, a PNG with a chunk cut short, a wrong CRC
+// or no IEND chunk (truncated or corrupt files, which decoders turn into grey
+// pictures with a warning), and a file over 64 MiB are InputErrors too.
 #pragma once
 
 #include <string>

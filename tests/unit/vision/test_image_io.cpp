@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -43,6 +44,38 @@ TEST(ImageIo, RejectsMissingEmptyCorruptAndWrongKinds) {
   EXPECT_EQ(ok.cols, 5);
   EXPECT_EQ(load_grey_or_bgr_image(tmp("grey.png")).channels(), 1);
   EXPECT_THROW(save_image(ok, tmp("x.unknownext")), InputError);
+}
+
+// Decoders turn a cut JPEG into a picture that is grey below the cut, and say
+// so only in a warning; every cut and a flipped byte in a PNG must be errors.
+TEST(ImageIo, TruncatedOrCorruptFilesAreErrorsNotGreyPictures) {
+  cv::Mat img(120, 160, CV_8UC3);
+  cv::randu(img, 0, 255);
+  for (const std::string ext : {".jpg", ".png"}) {
+    const std::string good = tmp("whole" + ext);
+    ASSERT_TRUE(cv::imwrite(good, img));
+    std::ifstream in(good, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(load_bgr_image(good).size(), img.size());
+    for (const double frac : {0.01, 0.1, 0.5, 0.9, 0.999}) {
+      const std::string cut = tmp("cut" + ext);
+      std::ofstream(cut, std::ios::binary) << bytes.substr(0, static_cast<size_t>(frac * static_cast<double>(bytes.size())));
+      try {
+        load_bgr_image(cut);
+        ADD_FAILURE() << ext << " cut at " << frac << " was decoded";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(cut + ": "), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << ext << " " << frac << ": " << e.what();
+      }
+    }
+    std::remove(good.c_str());
+  }
+  cv::imwrite(tmp("flip.png"), img);
+  std::fstream f(tmp("flip.png"), std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(200);
+  f.put('\x55');
+  f.close();
+  EXPECT_THROW(load_bgr_image(tmp("flip.png")), InputError);
 }
 
 TEST(Calibration, MeanAndModeOfTheNeighbourhood) {
