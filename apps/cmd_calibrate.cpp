@@ -2,6 +2,7 @@
 // the mean (or modal) B, G, R of its neighbourhood, assign it to a class with a
 // key, adjust the tolerance, save a colours file. Headless with --at/--class.
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "apps/commands.h"
+#include "apps/output_paths.h"
 #include "common/errors.h"
 #include "vision/calibration.h"
 #include "vision/colour_lut.h"
@@ -95,6 +97,16 @@ void run_headless(const CalibrateArgs& a, const cv::Mat& img, vision::SampleStat
   vision::save_colours_file(set, a.out);
   std::printf("wrote %s: %zu sample(s), model %s, tolerance %g\n", a.out.c_str(), set.samples.size(),
               vision::model_name(set.model), set.tolerance);
+}
+
+// Qt aborts the process (SIGABRT) when it finds no display; say so first.
+void require_display() {
+  const char* x11 = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((x11 && *x11) || (wayland && *wayland)) return;
+  throw InputError(
+      "calibrate: no display (DISPLAY is not set), and the click window needs one; without a display, sample "
+      "headless: robocop calibrate IMAGE --at X,Y --class NAME [--at X,Y --class NAME ...] --out colours.yaml");
 }
 
 // The interactive window.
@@ -201,9 +213,13 @@ void run_gui(const CalibrateArgs& a, const cv::Mat& img, vision::SampleStat stat
       if (g.set.samples.empty()) {
         std::printf("nothing to save: no samples yet\n");
       } else {
-        vision::save_colours_file(g.set, a.out);
-        std::printf("wrote %s: %zu sample(s)\n", a.out.c_str(), g.set.samples.size());
-        g.changed = false;
+        try {
+          vision::save_colours_file(g.set, a.out);
+          std::printf("wrote %s: %zu sample(s)\n", a.out.c_str(), g.set.samples.size());
+          g.changed = false;
+        } catch (const std::runtime_error& e) {  // keep the session: the samples are still here
+          std::printf("not saved: %s\n", e.what());
+        }
       }
     }
     std::fflush(stdout);
@@ -243,8 +259,13 @@ void add_calibrate_command(CLI::App& root, int& exit_code) {
     if (args->radius < 0 || args->radius > 50)
       throw InputError("calibrate: --radius " + std::to_string(args->radius) + " is out of range (expected 0..50)");
     const cv::Mat img = vision::load_bgr_image(args->image);
-    if (!args->at.empty() || !args->cls.empty()) run_headless(*args, img, stat);
-    else run_gui(*args, img, stat);
+    require_writable_target(args->out, "colours file");
+    if (!args->at.empty() || !args->cls.empty()) {
+      run_headless(*args, img, stat);
+    } else {
+      require_display();
+      run_gui(*args, img, stat);
+    }
     exit_code = 0;
   });
 }

@@ -17,6 +17,7 @@
 #include "common/errors.h"
 #include "sim/arena_generator.h"
 #include "sim/frame_sampler.h"
+#include "vision/image_io.h"
 #include "vision/camera_model.h"
 #include "vision/colours_file.h"
 #include "vision/evaluation.h"
@@ -154,10 +155,10 @@ void dump_frame(const std::string& dir, const cv::Mat& bgr, std::span<const visi
   char name[256];
   std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_raw.png", dir.c_str(), at.ambient,
                 static_cast<unsigned long long>(at.arena_seed), at.frame);
-  cv::imwrite(name, bgr);
+  vision::save_image(bgr, name);
   std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_miss%ld_fp%ld.png", dir.c_str(), at.ambient,
                 static_cast<unsigned long long>(at.arena_seed), at.frame, s.visible - s.found, s.false_positives);
-  cv::imwrite(name, shot);
+  vision::save_image(shot, name);
 }
 
 // Scores one frame with every model into its level's row; the first model's

@@ -1,163 +1,148 @@
 #include "vision/colours_file.h"
 
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <set>
-#include <sstream>
-
-#include <yaml-cpp/yaml.h>
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <string>
+#include <utility>
 
 #include "common/errors.h"
+#include "config/atomic_file.h"
+#include "config/format.h"
+#include "config/schema.h"
+#include "config/yaml_strict.h"
 
 namespace robocop::vision {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& src, const YAML::Node& at, const std::string& key, const std::string& msg) {
-  std::string pos;
-  if (at.IsDefined() && at.Mark().line >= 0)
-    pos = ":" + std::to_string(at.Mark().line + 1) + ":" + std::to_string(at.Mark().column + 1);
-  throw InputError(src + pos + ": " + key + ": " + msg);
+using config::Ctx;
+using config::MapView;
+
+constexpr const char* kHint = "a YAML map with 'model' and 'samples' (docs/vision.md)";
+
+// Levels are 8-bit: 0..255. The black level must leave headroom under the
+// clipping level for any colour to be measured.
+const config::Field<ColourSet> kSetFields[] = {
+    {"noise_margin", &ColourSet::noise_margin, config::closed(0.0, 255.0), "levels", "chroma: bound widening"},
+    {"min_value", &ColourSet::min_value, config::closed(0.0, 255.0), "levels", "chroma: darkest max(B,G,R) given a class"},
+    {"black_level", &ColourSet::black_level, config::closed(0.0, 254.0), "levels", "chroma: sensor offset"},
+    {"saturation", &ColourSet::saturation, config::closed(1.0, 255.0), "levels", "chroma: clipped from this level"},
+};
+
+// A tolerance (the set's or a sample's) in the model's range.
+double read_tolerance(Ctx& c, const YAML::Node& n, const std::string& path, ModelKind model) {
+  const double t = config::read_double(c, n, path);
+  const double max_tol = model == ModelKind::Chroma ? 1.0 : 255.0;
+  if (!(t >= 0.0 && t <= max_tol))
+    config::fail(c, n.Mark(), path,
+                 "got " + config::num9(t) + ", expected 0 to " + config::num9(max_tol) + " for the " +
+                     model_name(model) + " model");
+  return t;
 }
 
-double number(const std::string& src, const YAML::Node& n, const std::string& key) {
-  if (!n.IsScalar()) fail(src, n, key, "expected a number");
-  if (n.Tag() == "!") fail(src, n, key, "got a quoted string '" + n.Scalar() + "', expected a number");
-  double v = 0.0;
-  try {
-    v = n.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(src, n, key, "got '" + n.Scalar() + "', expected a number");
+ColourSample read_sample(Ctx& c, const YAML::Node& n, const std::string& path, const ColourSet& set) {
+  const MapView m(c, n, path, {"class", "bgr", "tolerance", "min_value"});
+  const YAML::Node& cls_node = m.require("class", "criminal, hostage, line or door");
+  const auto cls = parse_class(config::read_string(c, cls_node, m.path("class")));
+  if (!cls) config::fail(c, cls_node.Mark(), m.path("class"), "got '" + cls_node.Scalar() + "', expected criminal, hostage, line or door");
+  ColourSample s;
+  s.cls = *cls;
+  const YAML::Node& bgr = m.require("bgr", "[B, G, R]");
+  s.bgr = config::read_triple(c, bgr, m.path("bgr"), "a list of three levels [B, G, R]");
+  for (size_t k = 0; k < 3; ++k)
+    if (!(s.bgr[k] >= 0.0 && s.bgr[k] <= 255.0))
+      config::fail(c, bgr[k].Mark(), config::index(m.path("bgr"), k), "got " + config::num9(s.bgr[k]) + ", expected a level 0..255");
+  // A chroma sample needs a colour above the black level: black has none.
+  if (set.model == ModelKind::Chroma && std::max({s.bgr[0], s.bgr[1], s.bgr[2]}) <= set.black_level)
+    config::fail(c, bgr.Mark(), m.path("bgr"),
+                 "[" + config::num9(s.bgr[0]) + ", " + config::num9(s.bgr[1]) + ", " + config::num9(s.bgr[2]) +
+                     "] has no channel above black_level (" + config::num9(set.black_level) +
+                     "), expected the colour of a lit surface");
+  if (const YAML::Node* t = m.find("tolerance")) s.tolerance = read_tolerance(c, *t, m.path("tolerance"), set.model);
+  if (const YAML::Node* v = m.find("min_value")) {
+    s.min_value = config::read_double(c, *v, m.path("min_value"));
+    if (!(*s.min_value >= 0.0 && *s.min_value <= 255.0))
+      config::fail(c, v->Mark(), m.path("min_value"), "got " + config::num9(*s.min_value) + ", expected a level 0..255");
   }
-  if (!std::isfinite(v)) fail(src, n, key, "got '" + n.Scalar() + "', expected a finite number");
-  return v;
+  return s;
 }
 
-std::string text(const std::string& src, const YAML::Node& n, const std::string& key) {
-  if (!n.IsScalar()) fail(src, n, key, "expected a string");
-  return n.Scalar();
-}
-
-void check_keys(const std::string& src, const YAML::Node& map, const std::set<std::string>& allowed,
-                const std::string& where) {
-  std::set<std::string> seen;
-  for (const auto& kv : map) {
-    if (!kv.first.IsScalar()) fail(src, kv.first, where, "keys must be plain strings");
-    const std::string k = kv.first.Scalar();
-    const std::string path = where.empty() ? k : where + "." + k;
-    if (!allowed.count(k)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(src, kv.first, path, "unknown key, expected one of: " + list);
-    }
-    if (!seen.insert(k).second) fail(src, kv.first, path, "duplicate key");
+void read_header(Ctx& c, const MapView& m, ColourSet& set) {
+  if (const YAML::Node* f = m.find("format"); f && config::read_string(c, *f, "format") != "robocop-colours")
+    config::fail(c, f->Mark(), "format", "got '" + f->Scalar() + "', expected 'robocop-colours'");
+  if (const YAML::Node* v = m.find("version"); v && config::read_integer(c, *v, "version", 0, 1000000) != 1)
+    config::fail(c, v->Mark(), "version", "got " + v->Scalar() + ", expected 1");
+  const YAML::Node& model_node = m.require("model", "chroma or tutorial");
+  const auto model = parse_model(config::read_string(c, model_node, "model"));
+  if (!model) config::fail(c, model_node.Mark(), "model", "got '" + model_node.Scalar() + "', expected chroma or tutorial");
+  set.model = *model;
+  set.tolerance = default_tolerance(*model);
+  if (const YAML::Node* t = m.find("tolerance")) set.tolerance = read_tolerance(c, *t, "tolerance", set.model);
+  config::read_fields(m, set, std::span<const config::Field<ColourSet>>(kSetFields));
+  if (!(set.black_level < set.saturation)) {
+    const YAML::Node* b = m.find("black_level");
+    config::fail(c, b ? b->Mark() : YAML::Mark::null_mark(), "black_level",
+                 "got " + config::num9(set.black_level) + ", expected less than saturation (" + config::num9(set.saturation) + ")");
   }
+}
+
+ColourSet read_colours(Ctx& c, const YAML::Node& root) {
+  if (!root.IsDefined() || root.IsNull())
+    throw InputError(c.source + (c.blank ? ": the file is empty" : ": the file holds no YAML value") + ", expected " + kHint);
+  if (!root.IsMap()) config::fail(c, root.Mark(), "", std::string("expected ") + kHint + ", got " + config::describe(root));
+  const MapView m(c, root, "", {"format", "version", "model", "tolerance", "noise_margin", "min_value", "black_level",
+                                "saturation", "samples"});
+  ColourSet set;
+  read_header(c, m, set);
+  const YAML::Node& samples =
+      config::require_list(c, m.require("samples", "a list of {class, bgr}"), "samples", "a list of {class, bgr}");
+  if (samples.size() > kMaxColourSamples)
+    config::fail(c, samples.Mark(), "samples",
+                 std::to_string(samples.size()) + " samples, expected at most " + std::to_string(kMaxColourSamples));
+  for (size_t i = 0; i < samples.size(); ++i) set.samples.push_back(read_sample(c, samples[i], config::index("samples", i), set));
+  if (set.samples.empty()) config::fail(c, samples.Mark(), "samples", "no colour samples, expected at least one");
+  return set;
 }
 
 }  // namespace
 
 ColourSet parse_colours_yaml(const std::string& content, const std::string& src) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(content);
-  } catch (const YAML::Exception& e) {
-    throw InputError(src + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": not valid YAML: " + e.msg);
-  }
-  if (!root.IsMap()) throw InputError(src + ": expected a YAML mapping with 'model' and 'samples'");
-  check_keys(src, root, {"format", "version", "model", "tolerance", "noise_margin", "min_value", "black_level", "saturation", "samples"}, "");
-  if (root["format"] && text(src, root["format"], "format") != "robocop-colours")
-    fail(src, root["format"], "format", "got '" + root["format"].Scalar() + "', expected 'robocop-colours'");
-  if (root["version"] && number(src, root["version"], "version") != 1.0)
-    fail(src, root["version"], "version", "got " + root["version"].Scalar() + ", expected 1");
-  if (!root["model"]) throw InputError(src + ": model: missing, expected 'chroma' or 'tutorial'");
-  const auto model = parse_model(text(src, root["model"], "model"));
-  if (!model) fail(src, root["model"], "model", "got '" + root["model"].Scalar() + "', expected 'chroma' or 'tutorial'");
+  if (content.size() > kMaxColoursFileBytes)
+    throw InputError(src + ": " + std::to_string(content.size()) + " bytes, expected a colours file of at most " +
+                     std::to_string(kMaxColoursFileBytes));
+  config::Document d = config::load_document(content, src, "colour set", kHint);
   ColourSet set;
-  set.model = *model;
-  set.tolerance = default_tolerance(*model);
-  if (root["tolerance"]) set.tolerance = number(src, root["tolerance"], "tolerance");
-  if (root["noise_margin"]) set.noise_margin = number(src, root["noise_margin"], "noise_margin");
-  if (root["min_value"]) set.min_value = number(src, root["min_value"], "min_value");
-  if (root["black_level"]) set.black_level = number(src, root["black_level"], "black_level");
-  if (root["saturation"]) set.saturation = number(src, root["saturation"], "saturation");
-  const YAML::Node samples = root["samples"];
-  if (!samples) throw InputError(src + ": samples: missing, expected a list of {class, bgr}");
-  if (!samples.IsSequence()) fail(src, samples, "samples", "expected a list of {class, bgr}");
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const YAML::Node s = samples[i];
-    const std::string where = "samples[" + std::to_string(i) + "]";
-    if (!s.IsMap()) fail(src, s, where, "expected a mapping with 'class' and 'bgr'");
-    check_keys(src, s, {"class", "bgr", "tolerance", "min_value"}, where);
-    if (!s["class"]) fail(src, s, where + ".class", "missing, expected criminal, hostage, line or door");
-    const auto cls = parse_class(text(src, s["class"], where + ".class"));
-    if (!cls) fail(src, s["class"], where + ".class", "got '" + s["class"].Scalar() + "', expected criminal, hostage, line or door");
-    if (!s["bgr"]) fail(src, s, where + ".bgr", "missing, expected [B, G, R]");
-    const YAML::Node bgr = s["bgr"];
-    if (!bgr.IsSequence() || bgr.size() != 3) fail(src, bgr, where + ".bgr", "expected a list of three numbers [B, G, R]");
-    ColourSample sample;
-    sample.cls = *cls;
-    for (std::size_t k = 0; k < 3; ++k) sample.bgr[k] = number(src, bgr[k], where + ".bgr[" + std::to_string(k) + "]");
-    if (s["tolerance"]) sample.tolerance = number(src, s["tolerance"], where + ".tolerance");
-    if (s["min_value"]) sample.min_value = number(src, s["min_value"], where + ".min_value");
-    set.samples.push_back(sample);
+  try {
+    set = read_colours(d.ctx, d.root);
+  } catch (const YAML::Exception& e) {  // should not happen; keep it an input error with a position
+    throw InputError(config::where(src, e.mark) + ": " + e.msg);
   }
   validate_colours(set, src);
   return set;
 }
 
 ColourSet load_colours_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the colours file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read the colours file");
-  return parse_colours_yaml(ss.str(), path);
+  return parse_colours_yaml(config::read_text_file(path, "colours", kMaxColoursFileBytes), path);
 }
-
-namespace {
-std::string num(double v) {
-  char buf[40];
-  for (int prec = 6; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
-}  // namespace
 
 std::string colours_to_yaml(const ColourSet& set) {
-  std::ostringstream o;
-  o << "format: robocop-colours\nversion: 1\nmodel: " << model_name(set.model) << "\n"
-    << "tolerance: " << num(set.tolerance) << "\n"
-    << "noise_margin: " << num(set.noise_margin) << "\n"
-    << "min_value: " << num(set.min_value) << "\n"
-    << "black_level: " << num(set.black_level) << "\n"
-    << "saturation: " << num(set.saturation) << "\n"
-    << "samples:\n";
+  using config::num;
+  std::string o = std::string("format: robocop-colours\nversion: 1\nmodel: ") + model_name(set.model) + "\n";
+  o += "tolerance: " + num(set.tolerance) + "\n";
+  o += config::write_fields(0, set, std::span<const config::Field<ColourSet>>(kSetFields));
+  o += "samples:\n";
   for (const auto& s : set.samples) {
-    o << "  - class: " << class_name(s.cls) << "\n    bgr: [" << num(s.bgr[0]) << ", " << num(s.bgr[1]) << ", "
-      << num(s.bgr[2]) << "]\n";
-    if (s.tolerance) o << "    tolerance: " << num(*s.tolerance) << "\n";
-    if (s.min_value) o << "    min_value: " << num(*s.min_value) << "\n";
+    o += std::string("  - class: ") + class_name(s.cls) + "\n    bgr: [" + num(s.bgr[0]) + ", " + num(s.bgr[1]) + ", " +
+         num(s.bgr[2]) + "]\n";
+    if (s.tolerance) o += "    tolerance: " + num(*s.tolerance) + "\n";
+    if (s.min_value) o += "    min_value: " + num(*s.min_value) + "\n";
   }
-  return o.str();
+  return o;
 }
 
 void save_colours_file(const ColourSet& set, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write the colours file");
-    out << colours_to_yaml(set);
-    if (!out) throw InputError(path + ": cannot write the colours file");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write the colours file");
-  }
+  config::write_file_atomically(path, colours_to_yaml(set));
 }
 
 }  // namespace robocop::vision

@@ -14,23 +14,35 @@
 //       tolerance: 0.05      # optional, overrides the set's
 //       min_value: 90        # optional (chroma), overrides the set's
 //
-// The reader is strict: unknown or duplicate keys, wrong types, missing
-// `samples` or `model`, values out of range (validate_colours()) are
-// InputErrors whose message starts "<source>:<line>:<column>: <key>:" and says
-// what was expected. Keys other than `samples` and `model` default to the
-// model's defaults. parse_colours_yaml(colours_to_yaml(s)) == s.
+// The reader is as strict as the arena reader (config/yaml_strict.h): unknown
+// or duplicate keys, wrong types, quoted or non-finite numbers, a second YAML
+// document, missing `samples` or `model`, values out of range, a black_level
+// not below saturation, a chroma sample with no channel above black_level
+// (black has no chromaticity), more than kMaxColourSamples samples or a file
+// over kMaxColoursFileBytes are InputErrors whose message starts
+// "<source>:<line>:<column>: <key>:" and says what was expected. Keys other
+// than `samples` and `model` default to the model's defaults.
+// parse_colours_yaml(colours_to_yaml(s)) == s; save_colours_file() writes
+// atomically and throws std::runtime_error (naming the file and the reason)
+// when it cannot, leaving any old file as it was.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "vision/colour_model.h"
 
 namespace robocop::vision {
 
+// Calibration adds a sample a click; 256 is far beyond any arena's needs and
+// bounds the LUT build (its cost grows with the sample count).
+inline constexpr std::size_t kMaxColourSamples = 256;
+inline constexpr std::uintmax_t kMaxColoursFileBytes = 256 * 1024;
+
 ColourSet parse_colours_yaml(const std::string& text, const std::string& source_name);
 ColourSet load_colours_file(const std::string& path);
 std::string colours_to_yaml(const ColourSet& set);
-// Throws InputError when the file cannot be written.
 void save_colours_file(const ColourSet& set, const std::string& path);
 
 }  // namespace robocop::vision

@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/errors.h"
+#include "config/atomic_file.h"
 
 namespace robocop::vision {
 
@@ -139,13 +140,16 @@ cv::Mat load_grey_or_bgr_image(const std::string& path) {
 }
 
 void save_image(const cv::Mat& image, const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  std::vector<unsigned char> bytes;
   bool ok = false;
   try {
-    ok = cv::imwrite(path, image);
+    ok = !ext.empty() && cv::imencode(ext, image, bytes);
   } catch (const cv::Exception& e) {
-    throw InputError(path + ": cannot write the image (" + e.msg + ")");
+    throw InputError(path + ": cannot encode the image (" + e.msg + ")");
   }
-  if (!ok) throw InputError(path + ": cannot write the image (unknown extension or unwritable path)");
+  if (!ok) throw InputError(path + ": cannot encode the image (expected a name ending in .png, .jpg, .bmp, ...)");
+  config::write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace robocop::vision

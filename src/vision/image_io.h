@@ -21,7 +21,9 @@ cv::Mat load_bgr_image(const std::string& path);
 cv::Mat load_grey_or_bgr_image(const std::string& path);
 // Checks an in-memory frame the same way; `what` names it in the message.
 void check_bgr_image(const cv::Mat& image, const std::string& what);
-// Writes an image, InputError when the extension is unknown or writing fails.
+// Writes an image whole or not at all (encoded in memory, then written
+// atomically): InputError when the extension is unknown, std::runtime_error
+// naming the file when writing fails (the old file, if any, stays).
 void save_image(const cv::Mat& image, const std::string& path);
 
 }  // namespace robocop::vision

@@ -37,6 +37,13 @@ expect 2 "detect: bad --shape" -- "$robocop" detect "$work/frame.png" --shape ro
 echo "model: chroma" > "$work/bad.yaml"
 expect 2 "detect: malformed colours file" -- "$robocop" detect "$work/frame.png" --colours "$work/bad.yaml"
 expect 2 "detect: missing colours file" -- "$robocop" detect "$work/frame.png" --colours "$work/none.yaml"
+expect 2 "calibrate without a display names the headless form" -- env -u DISPLAY -u WAYLAND_DISPLAY "$robocop" calibrate "$work/frame.png" --out "$work/nd.yaml"
+grep -q "no display" "$work/err" && grep -q -- "--at X,Y --class NAME" "$work/err" || { echo "FAIL: no-display message: $(cat "$work/err")"; fail=1; }
+[ ! -e "$work/nd.yaml" ] || { echo "FAIL: calibrate without a display wrote a file"; fail=1; }
+expect 2 "detect: --min-area -5" -- "$robocop" detect "$work/frame.png" --min-area -5
+head -c 2000 "$work/ann.png" > "$work/cut.png"
+expect 2 "detect: a truncated PNG" -- "$robocop" detect "$work/cut.png"
+grep -q "truncated" "$work/err" || { echo "FAIL: truncated PNG message: $(cat "$work/err")"; fail=1; }
 expect 0 "calibrate headless" -- "$robocop" calibrate "$work/frame.png" --at 200,100 --class criminal --at 5,5 --class line --out "$work/c.yaml"
 grep -q "bgr: \[20, 22, 160\]" "$work/c.yaml" || { echo "FAIL: calibrated colour"; cat "$work/c.yaml"; fail=1; }
 expect 0 "detect with the calibrated file" -- "$robocop" detect "$work/frame.png" --colours "$work/c.yaml" --json
