@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The shape of the code (docs/architecture.md): no function in src/ or apps/
-# longer than 80 lines, no source file there longer than 500 lines (generated
+# longer than 80 lines, no source file there longer than 400 lines (generated
 # tables excepted: none today). Function extents come from universal-ctags.
 # Exits 1 listing every offender; 0 with "code shape: ok".
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 max_function=80
-max_file=500
+max_file=400
 status=0
 if ! ctags --version 2>/dev/null | grep -q "Universal Ctags"; then
   echo "code shape: universal-ctags is missing (scripts/install-deps.sh installs it)"; exit 1

@@ -138,6 +138,71 @@ nlohmann::ordered_json report_to_json(const SweepReport& r, int bins) {
   return j;
 }
 
+namespace {
+
+SweepSpec sweep_from_json(const Reader& rd, const json& j) {
+  SweepSpec sweep;
+  const json& s = rd.field(j, "", "sweep");
+  sweep.arenas = rd.integer(s, "sweep", "arenas");
+  sweep.seed = rd.u64(s, "sweep", "seed");
+  const json& d = rd.field(s, "sweep", "darkness");
+  sweep.darkness_lo = rd.number(d, "sweep.darkness", "lo");
+  sweep.darkness_hi = rd.number(d, "sweep.darkness", "hi");
+  sweep.rooms = rd.integer(s, "sweep", "rooms");
+  sweep.distractors = rd.boolean(s, "sweep", "distractors");
+  const json& c = rd.field(s, "sweep", "controller");
+  sweep.controller.name = rd.str(c, "sweep.controller", "name");
+  sweep.controller.mission.line = rd.str(c, "sweep.controller", "line");
+  sweep.controller.mission.model = rd.str(c, "sweep.controller", "model");
+  sweep.controller.mission.tackle = rd.boolean(c, "sweep.controller", "tackle");
+  try {
+    validate(sweep);
+  } catch (const InputError& e) {
+    rd.fail("sweep", e.what());
+  }
+  return sweep;
+}
+
+RunRow row_from_json(const Reader& rd, const json& o, const std::string& p) {
+  RunRow row;
+  row.index = rd.integer(o, p, "index");
+  row.arena_seed = rd.u64(o, p, "arena_seed");
+  row.noise_seed = rd.u64(o, p, "noise_seed");
+  row.darkness = rd.number(o, p, "darkness");
+  row.finished = rd.boolean(o, p, "finished");
+  row.criminals_total = rd.integer(o, p, "criminals_total");
+  row.criminals_neutralised = rd.integer(o, p, "criminals_neutralised");
+  row.hostages_total = rd.integer(o, p, "hostages_total");
+  row.hostages_harmed = rd.integer(o, p, "hostages_harmed");
+  row.shots_fired = rd.integer(o, p, "shots_fired");
+  row.collisions = rd.integer(o, p, "collisions");
+  row.rooms_completed = rd.integer(o, p, "rooms_completed");
+  row.rooms_total = rd.integer(o, p, "rooms_total");
+  const json& score = rd.field(o, p, "score");
+  if (!score.is_number_integer() || score.get<long long>() < kMinScore || score.get<long long>() > kMaxScore)
+    rd.fail(p + ".score", "expected an integer in [" + std::to_string(kMinScore) + ", " + std::to_string(kMaxScore) + "]");
+  row.score = static_cast<int>(score.get<long long>());
+  row.sim_time_s = rd.number(o, p, "sim_time_s");
+  row.end_reason = rd.str(o, p, "end_reason");
+  return row;
+}
+
+// A row's place in its shard: inside the sweep, of this shard, after the last.
+void check_row_place(const Reader& rd, const SweepReport& r, const RunRow& row, const std::string& p) {
+  if (row.index >= r.sweep.arenas)
+    rd.fail(p + ".index", "run " + std::to_string(row.index) + " is outside the sweep of " +
+                              std::to_string(r.sweep.arenas) + " arenas");
+  if (row.index % r.shard.count != r.shard.index)
+    rd.fail(p + ".index", "run " + std::to_string(row.index) + " does not belong to shard " +
+                              std::to_string(r.shard.index) + "/" + std::to_string(r.shard.count));
+  if (!r.runs.empty() && row.index <= r.runs.back().index)
+    rd.fail(p + ".index", "runs must be in ascending index order without repeats");
+  if (const std::string problem = row_problem(row, r.sweep); !problem.empty())
+    rd.fail(p + "." + problem, "not what robocop writes (edited?)");
+}
+
+}  // namespace
+
 SweepReport report_from_json(const nlohmann::json& j, const std::string& source) {
   const Reader rd(source);
   if (!j.is_object()) rd.fail("top level", "expected a JSON object written by robocop eval --json/--out");
@@ -145,25 +210,7 @@ SweepReport report_from_json(const nlohmann::json& j, const std::string& source)
   if (format != kReportFormat) rd.fail("format", "expected '" + std::string(kReportFormat) + "', got '" + format + "'");
 
   SweepReport r;
-  const json& s = rd.field(j, "", "sweep");
-  r.sweep.arenas = rd.integer(s, "sweep", "arenas");
-  r.sweep.seed = rd.u64(s, "sweep", "seed");
-  const json& d = rd.field(s, "sweep", "darkness");
-  r.sweep.darkness_lo = rd.number(d, "sweep.darkness", "lo");
-  r.sweep.darkness_hi = rd.number(d, "sweep.darkness", "hi");
-  r.sweep.rooms = rd.integer(s, "sweep", "rooms");
-  r.sweep.distractors = rd.boolean(s, "sweep", "distractors");
-  const json& c = rd.field(s, "sweep", "controller");
-  r.sweep.controller.name = rd.str(c, "sweep.controller", "name");
-  r.sweep.controller.mission.line = rd.str(c, "sweep.controller", "line");
-  r.sweep.controller.mission.model = rd.str(c, "sweep.controller", "model");
-  r.sweep.controller.mission.tackle = rd.boolean(c, "sweep.controller", "tackle");
-  try {
-    validate(r.sweep);
-  } catch (const InputError& e) {
-    rd.fail("sweep", e.what());
-  }
-
+  r.sweep = sweep_from_json(rd, j);
   const json& sh = rd.field(j, "", "shard");
   r.shard.index = rd.integer(sh, "shard", "index");
   r.shard.count = rd.integer(sh, "shard", "count");
@@ -179,37 +226,9 @@ SweepReport report_from_json(const nlohmann::json& j, const std::string& source)
   const json& runs = rd.field(j, "", "runs");
   if (!runs.is_array()) rd.fail("runs", "expected an array");
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    const json& o = runs[k];
     const std::string p = "runs[" + std::to_string(k) + "]";
-    RunRow row;
-    row.index = rd.integer(o, p, "index");
-    row.arena_seed = rd.u64(o, p, "arena_seed");
-    row.noise_seed = rd.u64(o, p, "noise_seed");
-    row.darkness = rd.number(o, p, "darkness");
-    row.finished = rd.boolean(o, p, "finished");
-    row.criminals_total = rd.integer(o, p, "criminals_total");
-    row.criminals_neutralised = rd.integer(o, p, "criminals_neutralised");
-    row.hostages_total = rd.integer(o, p, "hostages_total");
-    row.hostages_harmed = rd.integer(o, p, "hostages_harmed");
-    row.shots_fired = rd.integer(o, p, "shots_fired");
-    row.collisions = rd.integer(o, p, "collisions");
-    row.rooms_completed = rd.integer(o, p, "rooms_completed");
-    row.rooms_total = rd.integer(o, p, "rooms_total");
-    const json& score = rd.field(o, p, "score");
-    if (!score.is_number_integer() || score.get<long long>() < kMinScore || score.get<long long>() > kMaxScore)
-      rd.fail(p + ".score", "expected an integer in [" + std::to_string(kMinScore) + ", " + std::to_string(kMaxScore) + "]");
-    row.score = static_cast<int>(score.get<long long>());
-    row.sim_time_s = rd.number(o, p, "sim_time_s");
-    row.end_reason = rd.str(o, p, "end_reason");
-    if (row.index >= r.sweep.arenas)
-      rd.fail(p + ".index", "run " + std::to_string(row.index) + " is outside the sweep of " +
-                                std::to_string(r.sweep.arenas) + " arenas");
-    if (row.index % r.shard.count != r.shard.index)
-      rd.fail(p + ".index", "run " + std::to_string(row.index) + " does not belong to shard " +
-                                std::to_string(r.shard.index) + "/" + std::to_string(r.shard.count));
-    if (!r.runs.empty() && row.index <= r.runs.back().index)
-      rd.fail(p + ".index", "runs must be in ascending index order without repeats");
-    if (const std::string problem = row_problem(row, r.sweep); !problem.empty()) rd.fail(p + "." + problem, "not what robocop writes (edited?)");
+    RunRow row = row_from_json(rd, runs[k], p);
+    check_row_place(rd, r, row, p);
     r.runs.push_back(std::move(row));
   }
   if (const auto it = j.find("missing"); it != j.end()) {

@@ -30,11 +30,14 @@ void check_elf_header(const std::string& path) {
   if (in.gcount() < static_cast<std::streamsize>(sizeof h) || std::memcmp(h, "\x7f" "ELF", 4) != 0) {
     throw InputError("firmware ELF '" + path + "': not an ELF file");
   }
+  const std::string what = "firmware ELF '" + path + "': ";
+  if (h[4] != 1)
+    throw InputError(what + "class byte " + std::to_string(h[4]) + ", expected 1 (a 32-bit ELF, as avr-gcc writes)");
+  if (h[5] != 1)
+    throw InputError(what + "data byte " + std::to_string(h[5]) + ", expected 1 (little-endian, as avr-gcc writes)");
   const std::uint16_t machine = static_cast<std::uint16_t>(h[18] | (h[19] << 8));
-  if (h[4] != 1 || h[5] != 1 || machine != kEmAvr) {
-    throw InputError("firmware ELF '" + path + "': not a 32-bit little-endian AVR ELF (e_machine " +
-                     std::to_string(machine) + ", expected 83)");
-  }
+  if (machine != kEmAvr)
+    throw InputError(what + "e_machine " + std::to_string(machine) + ", expected 83 (Atmel AVR): built for another CPU?");
 }
 
 void free_firmware(elf_firmware_t& f) {

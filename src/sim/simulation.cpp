@@ -139,6 +139,14 @@ void Simulation::check_doors(const Pose& before, TickInfo& info) {
   }
 }
 
+// Frame k of the camera is due at the first tick at or after k / rate_hz
+// (ticks rounded to nearest): at 30 Hz and 120 Hz physics, every 4th tick
+// from tick 0; a camera faster than the physics renders every tick.
+bool Simulation::frame_due() const {
+  const double ticks_per_frame = options_.physics_hz / world_.arena().robot.camera.rate_hz;
+  return tick_ >= std::llround(static_cast<double>(frames_) * ticks_per_frame);
+}
+
 bool Simulation::tick(robot::Controller& controller, Actuation& actuation, TickInfo& info) {
   if (ended_) return false;
   info = TickInfo{};
@@ -150,7 +158,7 @@ bool Simulation::tick(robot::Controller& controller, Actuation& actuation, TickI
   obs.time_s = t;
   const bool stopped = options_.camera_stops_at_s >= 0 && t >= options_.camera_stops_at_s;
   const bool frozen = options_.camera_freezes_at_s >= 0 && t >= options_.camera_freezes_at_s && !frame_.empty();
-  if (options_.render && !stopped && tick_ % options_.camera_every == 0) {
+  if (options_.render && !stopped && frame_due()) {
     if (!frozen) {
       left_eye_->render(pose_, targets_, camera_rng_, frame_);
       if (right_eye_) right_eye_->render(pose_, targets_, camera_rng_, frame_right_);

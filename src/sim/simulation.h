@@ -1,8 +1,8 @@
 // One simulated run: the world, the robot's body, the clock and the referee.
 //
 // The loop advances in fixed physics ticks (default 120 Hz). Each tick:
-//  1. the camera renders (every `camera_every` ticks: 30 Hz by default; both
-//     eyes if the camera is stereo);
+//  1. the camera renders at the robot's camera.rate_hz (every 4th tick for the
+//     default 30 Hz; at most once a tick; both eyes if the camera is stereo);
 //  2. the line sensors are read and the Actuation runs the motor electronics
 //     up to now (direct, or the real firmware under simavr);
 //  3. the controller gets an Observation (frames, line sensors as reported,
@@ -41,7 +41,6 @@ namespace robocop::sim {
 
 struct SimOptions {
   double physics_hz = 120.0;
-  int camera_every = 4;        // render a frame every N physics ticks
   bool render = true;          // false: controllers that need no camera run faster
   std::uint64_t seed = 1;      // noise streams
   // Camera faults, for testing how a controller copes (negative: never).
@@ -117,6 +116,7 @@ public:
 
 private:
   void move_body(const ActuatorOutputs& out, TickInfo& info);
+  bool frame_due() const;
   void check_doors(const Pose& before, TickInfo& info);
 
   World world_;

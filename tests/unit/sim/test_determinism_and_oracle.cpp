@@ -15,7 +15,7 @@ namespace robocop::sim {
 namespace {
 
 std::string tick_log(const Arena& arena, std::uint64_t noise_seed, int max_ticks) {
-  Simulation sim(arena, SimOptions{120, 4, true, noise_seed});
+  Simulation sim(arena, SimOptions{120, true, noise_seed});
   OracleController oracle(sim);
   DirectActuation act;
   std::string log;
@@ -40,7 +40,7 @@ TEST(Determinism, SameSeedGivesAnIdenticalTickLog) {
 
 TEST(Oracle, ScoresFullPointsOnTheDefaultArena) {
   const Arena arena = default_arena();
-  Simulation sim(arena, SimOptions{120, 4, false, 1});
+  Simulation sim(arena, SimOptions{120, false, 1});
   OracleController oracle(sim);
   DirectActuation act;
   const RunResult r = sim.run(oracle, act);
@@ -57,7 +57,7 @@ TEST(Oracle, EveryGeneratedArenaOver200SeedsIsValidAndSolvedWithFullPoints) {
     const Arena arena = generate_arena(seed);
     const auto issue = find_arena_issue(arena);
     EXPECT_FALSE(issue.has_value()) << "seed " << seed << ": " << issue->path << ": " << issue->message;
-    Simulation sim(arena, SimOptions{120, 4, false, seed + 1});
+    Simulation sim(arena, SimOptions{120, false, seed + 1});
     OracleController oracle(sim);
     DirectActuation act;
     const RunResult r = sim.run(oracle, act);

@@ -3,6 +3,9 @@
 // leaving the last exit door finishes the run.
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 #include "sim/footprint.h"
 #include "sim/simulation.h"
 #include "sim_fixtures.h"
@@ -19,7 +22,7 @@ RunResult drive(Arena arena, Pose start, double duty_l, double duty_r, double se
                 Simulation** out = nullptr) {
   arena.rules.time_limit_s = seconds;
   static std::unique_ptr<Simulation> keep;
-  keep = std::make_unique<Simulation>(arena, SimOptions{120, 4, false, 1});
+  keep = std::make_unique<Simulation>(arena, SimOptions{120, false, 1});
   keep->set_pose(start);
   ScriptedController c([&](const robot::Observation&) { return wheels(duty_l, duty_r); });
   DirectActuation act;
@@ -58,7 +61,7 @@ TEST(Physics, BackingOffAndHittingAgainIsASecondCollision) {
   Arena a = empty_room();
   a.rules.time_limit_s = 8.0;
   const Vec2 c = room_centre(a);
-  Simulation sim(a, SimOptions{120, 4, false, 1});
+  Simulation sim(a, SimOptions{120, false, 1});
   sim.set_pose({c.x, c.y - 0.3, 0.0});
   ScriptedController ctl([](const robot::Observation& o) {
     const double phase = std::fmod(o.time_s, 4.0);
@@ -125,6 +128,22 @@ TEST(Physics, TimeLimitEndsTheRun) {
   EXPECT_EQ(r.end_reason, "time limit");
   EXPECT_NEAR(r.outcome.sim_time_s, 1.5, 1.0 / 120);
   EXPECT_EQ(r.score.time_bonus, 0);
+}
+
+// The camera renders at the robot's camera.rate_hz: over 2 s of a 120 Hz
+// physics clock, 15 Hz gives 30 frames, 50 Hz (2.4 ticks a frame) 100, and a
+// camera faster than the physics one frame a tick.
+TEST(Physics, CameraRendersAtItsRate) {
+  for (const auto& [rate_hz, frames] : std::vector<std::pair<double, int>>{{15, 30}, {30, 60}, {50, 100}, {240, 240}}) {
+    Arena a = empty_room();
+    a.rules.time_limit_s = 2.0;
+    a.robot.camera.rate_hz = rate_hz;
+    Simulation sim(a, SimOptions{120, true, 1});
+    sim.set_pose({room_centre(a).x, room_centre(a).y, 0.0});
+    ScriptedController ctl([](const robot::Observation&) { return wheels(0, 0); });
+    DirectActuation act;
+    EXPECT_EQ(sim.run(ctl, act).frames, frames) << rate_hz << " Hz";
+  }
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ TEST_F(ShooterTest, MagazineAndCooldown) {
   // (0.5 s), and the magazine of 2 runs dry.
   arena.robot.shooter.magazine = 2;
   arena.rules.time_limit_s = 3.0;
-  Simulation sim(arena, SimOptions{120, 4, false, 1});
+  Simulation sim(arena, SimOptions{120, false, 1});
   sim.set_pose(pose);
   testing::ScriptedController trigger([](const robot::Observation&) { return testing::wheels(0, 0, true); });
   DirectActuation act;
