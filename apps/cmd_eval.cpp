@@ -82,13 +82,11 @@ eval::SweepReport read_report(const std::string& path, const char* flag) {
   if (!in) throw InputError(std::string(flag) + ": cannot read " + path);
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  nlohmann::json j;
   try {
-    j = nlohmann::json::parse(bytes.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(std::string(flag) + ": " + path + ": not valid JSON (" + e.what() + ")");
+    return eval::report_from_text(bytes.str(), path);
+  } catch (const InputError& e) {
+    throw InputError(std::string(flag) + ": " + e.what());
   }
-  return eval::report_from_json(j, path);
 }
 
 int run_merge(const EvalArgs& a) {

@@ -33,14 +33,17 @@ for src in "$root"/tests/fuzz/fuzz_*.cpp; do
   corpus="$build/corpus/$name"
   mkdir -p "$corpus"
   # A target's "// fuzz-seeds: DIR ..." line (folders under the repository)
-  # seeds a new corpus with the project's own sample files.
+  # seeds a new corpus with the project's own sample files (*.yaml, *.json).
   if [ -z "$(ls -A "$corpus")" ]; then
     for d in $(sed -n 's#^// fuzz-seeds:##p' "$src"); do
-      find "$root/$d" -maxdepth 1 -type f -name '*.yaml' -exec cp {} "$corpus/" \; 2>/dev/null || true
+      find "$root/$d" -maxdepth 1 -type f \( -name '*.yaml' -o -name '*.json' \) -exec cp {} "$corpus/" \; 2>/dev/null || true
     done
   fi
+  # "// fuzz-max-len: N" lets a target whose real inputs are longer than 512
+  # bytes (the eval reports) mutate whole files.
+  max_len="$(sed -n 's#^// fuzz-max-len: *##p' "$src" | head -n 1)"
   echo "== $name: ${seconds}s"
-  if ! (cd "$build" && "$exe" -max_total_time="$seconds" -max_len=512 -print_final_stats=1 \
+  if ! (cd "$build" && "$exe" -max_total_time="$seconds" -max_len="${max_len:-512}" -print_final_stats=1 \
           -artifact_prefix="$build/crash-$name-" "$corpus" 2>&1 | tail -n 12); then
     echo "!! $name FAILED (artifacts: $build/crash-$name-*)" >&2
     status=1

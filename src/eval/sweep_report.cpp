@@ -201,6 +201,25 @@ void check_row_place(const Reader& rd, const SweepReport& r, const RunRow& row, 
     rd.fail(p + "." + problem, "not what robocop writes (edited?)");
 }
 
+// A partial merge's missing indices: inside the sweep, ascending, none of them a run present.
+void read_missing(const Reader& rd, const json& list, SweepReport& r) {
+  const std::string expected = "expected an array of run indices 0.." + std::to_string(r.sweep.arenas - 1);
+  if (!list.is_array()) rd.fail("missing", expected);
+  std::size_t next_run = 0;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const json& m = list[k];
+    const std::string p = "missing[" + std::to_string(k) + "]";
+    if (!m.is_number_unsigned() || m.get<std::uint64_t>() >= static_cast<std::uint64_t>(r.sweep.arenas))
+      rd.fail(p, expected);
+    const int index = m.get<int>();
+    if (!r.missing.empty() && index <= r.missing.back()) rd.fail(p, "expected ascending indices without repeats");
+    while (next_run < r.runs.size() && r.runs[next_run].index < index) ++next_run;
+    if (next_run < r.runs.size() && r.runs[next_run].index == index)
+      rd.fail(p, "run " + std::to_string(index) + " is missing and present");
+    r.missing.push_back(index);
+  }
+}
+
 }  // namespace
 
 SweepReport report_from_json(const nlohmann::json& j, const std::string& source) {
@@ -231,14 +250,18 @@ SweepReport report_from_json(const nlohmann::json& j, const std::string& source)
     check_row_place(rd, r, row, p);
     r.runs.push_back(std::move(row));
   }
-  if (const auto it = j.find("missing"); it != j.end()) {
-    if (!it->is_array()) rd.fail("missing", "expected an array of run indices");
-    for (const json& m : *it) {
-      if (!m.is_number_unsigned()) rd.fail("missing", "expected an array of run indices");
-      r.missing.push_back(m.get<int>());
-    }
-  }
+  if (const auto it = j.find("missing"); it != j.end()) read_missing(rd, *it, r);
   return r;
+}
+
+SweepReport report_from_text(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw InputError(source + ": not valid JSON (" + e.what() + ")");
+  }
+  return report_from_json(j, source);
 }
 
 }  // namespace robocop::eval

@@ -43,4 +43,10 @@ nlohmann::ordered_json report_to_json(const SweepReport& report, int bins = kDef
 // that runs are in ascending index order without repeats.
 SweepReport report_from_json(const nlohmann::json& j, const std::string& source);
 
+// Parses `text` as JSON and reads the report. Every JSON error (bad syntax,
+// a number beyond a double such as 1e400, which nlohmann reports as
+// out_of_range rather than parse_error) is an InputError
+// "<source>: not valid JSON (...)".
+SweepReport report_from_text(const std::string& text, const std::string& source);
+
 }  // namespace robocop::eval

@@ -21,7 +21,15 @@ ShotRecord fly_projectile(const World& world, const std::vector<TargetInstance>&
   double best_t = gun.range_m;
   int hit_target = -1;
   bool hit_wall = false;
+  const Arena& arena = world.arena();
+  // The projectile flies at muzzle height: over the walls and the standing
+  // cylinders when that is at or above their top, into a fallen cylinder (a
+  // stub as high as it is wide) when it is below.
+  const bool walls_block = gun.muzzle_height_m < arena.wall_height_m;
+  const bool standing_block = gun.muzzle_height_m < arena.target_height_m;
+  const bool fallen_block = gun.muzzle_height_m < arena.target_diameter_m;
   for (const WallSegment& w : world.walls()) {
+    if (!walls_block) break;
     const Vec2 e = w.b - w.a;
     const double den = cross(d, e);
     if (std::fabs(den) < 1e-12) continue;
@@ -32,9 +40,9 @@ ShotRecord fly_projectile(const World& world, const std::vector<TargetInstance>&
       hit_wall = true;
     }
   }
-  const double r = world.arena().target_diameter_m / 2;
+  const double r = arena.target_diameter_m / 2;
   for (size_t i = 0; i < targets.size(); ++i) {
-    if (targets[i].fallen) continue;
+    if (!(targets[i].fallen ? fallen_block : standing_block)) continue;
     const Vec2 c = targets[i].position_m - from;
     const double along = dot(c, d);
     const double perp2 = dot(c, c) - along * along;

@@ -3,10 +3,11 @@
 // A shot leaves the muzzle (muzzle_forward_m ahead of the axle) along the
 // robot's heading plus an aim error drawn from a normal distribution of sigma
 // dispersion_deg, truncated at 3 sigma (redrawn beyond). The projectile flies
-// at muzzle height (0.12 m): lower than the walls and the standing cylinders,
-// higher than a fallen one, so the flight is a 2-D ray. It stops at the first
-// standing cylinder or wall segment it meets, or at range_m. Magazine and
-// cooldown are enforced by the simulation (simulation.h), not here.
+// at muzzle_height_m (default 0.12 m: lower than the walls and the standing
+// cylinders, higher than a fallen one, whose stub is as high as the cylinder
+// is wide), so the flight is a 2-D ray. It stops at the first wall segment or
+// cylinder whose top is above the muzzle, or at range_m. Magazine and cooldown
+// are enforced by the simulation (simulation.h), not here.
 #pragma once
 
 #include <vector>

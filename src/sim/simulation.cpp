@@ -54,7 +54,7 @@ int Simulation::fire_now() {
   ++shots_fired_;
   last_shot_s_ = t;
   ShotRecord shot = fly_projectile(world_, targets_, pose_, draw_aim_error_rad(gun, aim_rng_), t);
-  if (shot.hit_target >= 0) {
+  if (shot.hit_target >= 0 && !targets_[static_cast<size_t>(shot.hit_target)].fallen) {  // a fallen one only stops it
     targets_[static_cast<size_t>(shot.hit_target)].fallen = true;
     record_.target_states[static_cast<size_t>(shot.hit_target)] = TargetState::Shot;
   }

@@ -79,7 +79,7 @@ void read_header(Ctx& c, const MapView& m, ColourSet& set) {
   set.model = *model;
   set.tolerance = default_tolerance(*model);
   if (const YAML::Node* t = m.find("tolerance")) set.tolerance = read_tolerance(c, *t, "tolerance", set.model);
-  config::read_fields(m, set, std::span<const config::Field<ColourSet>>(kSetFields));
+  config::read_fields(m, set, colour_set_fields());
   if (!(set.black_level < set.saturation)) {
     const YAML::Node* b = m.find("black_level");
     config::fail(c, b ? b->Mark() : YAML::Mark::null_mark(), "black_level",
@@ -107,6 +107,8 @@ ColourSet read_colours(Ctx& c, const YAML::Node& root) {
 
 }  // namespace
 
+std::span<const config::Field<ColourSet>> colour_set_fields() { return kSetFields; }
+
 ColourSet parse_colours_yaml(const std::string& content, const std::string& src) {
   if (content.size() > kMaxColoursFileBytes)
     throw InputError(src + ": " + std::to_string(content.size()) + " bytes, expected a colours file of at most " +
@@ -130,7 +132,7 @@ std::string colours_to_yaml(const ColourSet& set) {
   using config::num;
   std::string o = std::string("format: robocop-colours\nversion: 1\nmodel: ") + model_name(set.model) + "\n";
   o += "tolerance: " + num(set.tolerance) + "\n";
-  o += config::write_fields(0, set, std::span<const config::Field<ColourSet>>(kSetFields));
+  o += config::write_fields(0, set, colour_set_fields());
   o += "samples:\n";
   for (const auto& s : set.samples) {
     o += std::string("  - class: ") + class_name(s.cls) + "\n    bgr: [" + num(s.bgr[0]) + ", " + num(s.bgr[1]) + ", " +

@@ -29,8 +29,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 
+#include "config/schema.h"
 #include "vision/colour_model.h"
 
 namespace robocop::vision {
@@ -39,6 +41,11 @@ namespace robocop::vision {
 // bounds the LUT build (its cost grows with the sample count).
 inline constexpr std::size_t kMaxColourSamples = 256;
 inline constexpr std::uintmax_t kMaxColoursFileBytes = 256 * 1024;
+
+// The set's numeric keys (noise_margin, min_value, black_level, saturation)
+// as a field table; `model`, `tolerance` (ranged by the model) and the
+// samples are read on their own.
+std::span<const config::Field<ColourSet>> colour_set_fields();
 
 ColourSet parse_colours_yaml(const std::string& text, const std::string& source_name);
 ColourSet load_colours_file(const std::string& path);
