@@ -15,21 +15,21 @@
 # Long work is neutralised by the base invocations: `sim` runs an arena whose
 # time limit is 1 s; `eval` sweeps one 1-room arena with the oracle (--merge
 # and --allow-missing are tried on a two-run report from tests/data/eval,
-# --resume on its own); the
-# `vision-eval` base renders 1 frame; `serial` pings a port that does not
-# exist; `fw-sim` names a firmware that does not exist (a valid one would run
+# --resume on its own); `vision-eval` renders one 160x120 frame of a 1-room
+# arena; `serial` pings a port that does not exist (a real one would wait for
+# the robot); `fw-sim` names a firmware that does not exist (a valid one runs
 # until killed). `calibrate` uses its headless form (--at/--class).
 #
 # Usage: tests/flag_mutation.sh ROBOCOP_EXE   (a ctest). Runs 2 at a time
-# (FLAG_MUTATION_JOBS). By default each flag gets 3 of the values, in
-# rotation over the flags (about 300 runs); ROBOCOP_FLAG_MUTATION_FULL=1 gives
-# every flag every value, adds -0, 0, 1e-320, -2^63-1, a leading space, a
-# backslash escape and a 1,000,000-character string, and gives switches each
-# value too (about 1,700 runs).
+# (FLAG_MUTATION_JOBS); FLAG_MUTATION_PER_RUN_S changes the 5 s limit. By
+# default each flag gets 3 of the values, in rotation over the flags (about
+# 290 runs); ROBOCOP_FLAG_MUTATION_FULL=1 gives every flag every value, adds
+# -0, 0, 1e-320, -2^63-1, a leading space, a backslash escape and a
+# 1,000,000-character string, and gives switches each value too.
 set -uo pipefail
 exe="$(readlink -f "${1:?usage: $0 ROBOCOP_EXE}")"
 root="$(cd "$(dirname "$0")/.." && pwd)"
-PER_RUN_S=5
+PER_RUN_S="${FLAG_MUTATION_PER_RUN_S:-5}"
 jobs="${FLAG_MUTATION_JOBS:-2}"
 full="${ROBOCOP_FLAG_MUTATION_FULL:-0}"
 tmp="$(mktemp -d)"
@@ -52,7 +52,7 @@ declare -A base=(
   [detect]="$image"
   [edges]="$image --threshold 50 --out $tmp/edges.png"
   [line]="$image"
-  [vision-eval]="--frames 1"
+  [vision-eval]="--frames 1 --levels 1 --rooms 1 --width 160 --height 120"
   [serial]="--port $tmp/no-such-port ping"
   [fw-sim]="$tmp/no-such.elf --pty"
 )

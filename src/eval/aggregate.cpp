@@ -37,8 +37,11 @@ Aggregate aggregate(const std::vector<RunRow>& rows) {
 }
 
 int darkness_bin(double darkness, int bins) {
-  const int b = static_cast<int>(std::floor(darkness * bins));
-  return std::clamp(b, 0, bins - 1);
+  // Clamped as a double: a darkness far outside [0, 1] (an edited report)
+  // would overflow the int, and NaN compares false, so it lands in bin 0.
+  const double b = std::floor(darkness * bins);
+  if (!(b >= 0.0)) return 0;
+  return b >= bins ? bins - 1 : static_cast<int>(b);
 }
 
 std::vector<DarknessBin> aggregate_by_darkness(const std::vector<RunRow>& rows, int bins) {

@@ -58,6 +58,9 @@ std::string check_end(const RunRow& r) {
 }  // namespace
 
 std::string row_problem(const RunRow& r, const SweepSpec& sweep) {
+  if (!(r.darkness >= sweep.darkness_lo && r.darkness <= sweep.darkness_hi))
+    return "darkness: " + std::to_string(r.darkness) + ", expected the sweep's range " +
+           std::to_string(sweep.darkness_lo) + " to " + std::to_string(sweep.darkness_hi);
   if (std::string p = check_counts(r, sweep); !p.empty()) return p;
   if (std::string p = check_end(r); !p.empty()) return p;
   sim::Outcome o;

@@ -1,7 +1,8 @@
 // Whether a run row read from a file can be what robocop wrote: `--merge` and
 // `--resume` trust nothing they read.
 //
-// A row passes when its counts are non-negative and within the arena's
+// A row passes when its darkness lies in the sweep's range, its counts are
+// non-negative and within the arena's
 // totals (1 to 4 criminals and hostages per room, the sweep's room count),
 // its end reason is one the simulator gives ("finished", "time limit",
 // "controller halted: ..."), `finished` agrees with it, its simulated time is

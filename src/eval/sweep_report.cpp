@@ -209,8 +209,7 @@ void read_missing(const Reader& rd, const json& list, SweepReport& r) {
   for (std::size_t k = 0; k < list.size(); ++k) {
     const json& m = list[k];
     const std::string p = "missing[" + std::to_string(k) + "]";
-    if (!m.is_number_unsigned() || m.get<std::uint64_t>() >= static_cast<std::uint64_t>(r.sweep.arenas))
-      rd.fail(p, expected);
+    if (!m.is_number_integer() || m.get<long long>() < 0 || m.get<long long>() >= r.sweep.arenas) rd.fail(p, expected);
     const int index = m.get<int>();
     if (!r.missing.empty() && index <= r.missing.back()) rd.fail(p, "expected ascending indices without repeats");
     while (next_run < r.runs.size() && r.runs[next_run].index < index) ++next_run;

@@ -202,13 +202,11 @@ std::uint64_t probe_tour(const Arena& arena) {
 }
 
 constexpr double kMissionSeconds = 4.0;
-std::uint64_t mission_run(const Arena& arena, const robot::RobotDescription& robot, const char* line, double seconds,
-                          const Pose* start = nullptr) {
+std::uint64_t mission_run(const Arena& arena, const robot::RobotDescription& robot, const char* line, double seconds) {
   control::MissionSettings settings;
   settings.line = line;
   auto mission = control::make_mission_controller(robot, settings);
   Simulation sim(arena, {});
-  if (start) sim.set_pose(*start);
   Digest d;
   Watched brain(*mission, d);
   run_for(sim, brain, seconds, d);
@@ -231,15 +229,39 @@ void digest_targets(vision::Perception& p, const std::vector<cv::Mat>& frames, D
   }
 }
 
-// 1.5 m west of room 0's exit door, facing it: the door strips stand in the
-// frame with their tops in view, which the door follower ranges them by.
-constexpr Pose kDoorPose{0.5, 0.904, 0.0};
-constexpr double kDoorSeconds = 3.0;
+// The door follower (`--line door`) fed perception's blobs of frames on a
+// straight approach to room 0's exit door (from 1.7 m to 0.7 m, the door
+// strips' tops in view from the start), with the true pose as odometry.
+constexpr double kApproachY_m = 0.904;
+constexpr double kApproachFrom_m = 0.3, kApproachTo_m = 1.3, kApproachStep_m = 0.1;
+void door_approach(const Arena& arena, vision::Perception& p, Digest& d) {
+  const sim::World world(arena);
+  sim::CameraRenderer camera(world, sim::robot_as_run(arena).camera);
+  std::vector<sim::TargetInstance> targets;
+  for (const sim::FlatTarget& t : world.targets()) targets.push_back({t.target.position_m, t.target.kind, false});
+  auto follower = control::make_line_follower("door", arena.robot, control::MissionParams{});
+  Rng rng(1);
+  cv::Mat frame;
+  double t_s = 0.0;
+  for (double x = kApproachFrom_m; x <= kApproachTo_m + 1e-9; x += kApproachStep_m, t_s += 0.5) {
+    const Pose pose{x, kApproachY_m, 0.0};
+    camera.render(pose, targets, rng, frame);
+    p.process(frame);
+    control::LineInput in;
+    in.time_s = t_s;
+    in.blobs = p.blobs();
+    in.pose = &pose;
+    follower->observe(in);
+    const control::Steer s = follower->update(in);
+    for (double v : {s.forward, s.turn, s.error}) d.num(v);
+  }
+}
+
 std::uint64_t probe_as_given(const Arena& arena) {
   Digest d;
   vision::Perception p(vision::default_colours(), vision::camera_model_of(arena.robot));
   digest_targets(p, tour_frames(arena), d);
-  d.num(static_cast<double>(mission_run(arena, arena.robot, "door", kDoorSeconds, &kDoorPose)));
+  door_approach(arena, p, d);
   return d.h;
 }
 

@@ -18,7 +18,7 @@
 //   as_given    the brain built from the robot as described (not as the
 //               simulator tells it the course, sim::robot_as_run), as on a real
 //               robot: perception's targets on the tour frames, and the door
-//               follower's mission for 3 s facing room 0's exit door.
+//               follower's steering on an approach to room 0's exit door.
 // Colour probe: perception with the set on the default arena's tour frames
 // (per-pixel classes, blobs, targets).
 #pragma once

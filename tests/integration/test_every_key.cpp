@@ -55,7 +55,7 @@ const Mode kModes[] = {
     {"course.target_height_m", "as course.target_diameter_m: the as_given probe (vision's ranging)", nullptr},
     {"course.wall_height_m",
      "as course.target_diameter_m, and only the door follower (--line door) uses it, to range a door strip by its "
-     "top: the as_given probe's door-follower run facing a door",
+     "top: the as_given probe's door-follower approach to a door",
      nullptr},
 };
 

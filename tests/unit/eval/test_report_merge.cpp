@@ -97,6 +97,41 @@ TEST(Report, BadFilesNameFileAndField) {
   EXPECT_NE(message_of([&] { report_from_json(bad, "a.json"); }).find("ascending"), std::string::npos);
 }
 
+// Found by tests/fuzz/fuzz_eval_json.cpp: a darkness far outside the sweep's
+// range overflowed the darkness bin's int; a number beyond a double escaped
+// as nlohmann's out_of_range (not parse_error), so robocop exited 1, not 2.
+TEST(Report, NumbersOutsideTheirRangeAreInputErrors) {
+  auto j = nlohmann::json::parse(report_to_json(make_report(sweep(), {})).dump());
+  auto bad = j;
+  bad["runs"][1]["darkness"] = 1e300;
+  EXPECT_NE(message_of([&] { report_from_json(bad, "a.json"); }).find("a.json: runs[1].darkness: "),
+            std::string::npos)
+      << message_of([&] { report_from_json(bad, "a.json"); });
+  bad = j;
+  bad["runs"][1]["darkness"] = 0.95;  // the sweep's range is 0.1 to 0.9
+  EXPECT_NE(message_of([&] { report_from_json(bad, "a.json"); }).find("expected the sweep's range"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] { report_from_text("{\"format\": 1e400}", "b.json"); }).find("b.json: not valid JSON"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] { report_from_text("{", "c.json"); }).find("c.json: not valid JSON"), std::string::npos);
+}
+
+TEST(Report, MissingIndicesAreInsideTheSweepAscendingAndAbsent) {
+  SweepReport r = make_report(sweep(), {0, 2});  // runs 0, 2, 4, 6
+  auto j = nlohmann::json::parse(report_to_json(r).dump());
+  j["missing"] = {1, 3};
+  EXPECT_EQ(report_from_json(j, "a.json").missing, (std::vector<int>{1, 3}));
+  for (const auto& [list, says] : std::vector<std::pair<nlohmann::json, std::string>>{
+           {{8}, "missing[0]: expected an array of run indices 0..7"},
+           {{3000000000u}, "missing[0]: expected"},
+           {{3, 1}, "missing[1]: expected ascending"},
+           {{2}, "missing[0]: run 2 is missing and present"},
+           {{-1}, "missing[0]: expected"}}) {
+    j["missing"] = list;
+    EXPECT_NE(message_of([&] { report_from_json(j, "a.json"); }).find(says), std::string::npos) << list.dump();
+  }
+}
+
 TEST(Merge, ShardsOfAnySplitEqualTheWhole) {
   const SweepReport whole = make_report(sweep(), {});
   std::vector<std::string> warnings;
