@@ -9,8 +9,8 @@
 #   - end within PER_RUN_S seconds.
 # Hostile values: empty, -1, nan, inf, 1e309, 2^64, a 10,000-character string,
 # a path that does not exist, a folder where a file is expected, and the value
-# missing (the flag last). A switch (a flag without a value) is run alone and
-# followed by an empty argument.
+# missing (the flag last). A switch (a flag without a value) is run alone (in
+# full mode also followed by each value).
 #
 # Long work is neutralised by the base invocations: `sim` runs an arena whose
 # time limit is 1 s; `eval` sweeps one 1-room arena with the oracle (--merge
@@ -22,9 +22,11 @@
 #
 # Usage: tests/flag_mutation.sh ROBOCOP_EXE   (a ctest). Runs 2 at a time
 # (FLAG_MUTATION_JOBS); FLAG_MUTATION_PER_RUN_S changes the 5 s limit. By
-# default each flag gets 3 of the values, in rotation over the flags (about
-# 290 runs); ROBOCOP_FLAG_MUTATION_FULL=1 gives every flag every value, adds
-# -0, 0, 1e-320, -2^63-1, a leading space, a backslash escape and a
+# default each flag gets 2 of the values, in rotation over the flags so that
+# every value meets every kind of flag (about 190 runs: each start of robocop
+# costs ~0.4 s, most of it loading OpenCV's libraries);
+# ROBOCOP_FLAG_MUTATION_FULL=1 gives every flag every value, adds -0, 0,
+# 1e-320, -2^63-1, a leading space, a backslash escape and a
 # 1,000,000-character string, and gives switches each value too.
 set -uo pipefail
 exe="$(readlink -f "${1:?usage: $0 ROBOCOP_EXE}")"
@@ -70,10 +72,9 @@ values=("" "-1" "nan" "inf" "1e309" "18446744073709551616" "$huge" "$tmp/no/such
 if [ "$full" = 1 ]; then
   values+=("-0" "0" "1e-320" "-9223372036854775809" " 1" '\0' "$(head -c 1000000 /dev/zero | tr '\0' y)")
 fi
-# Quick mode: each flag gets PER_FLAG of the values, taken in rotation so
-# that every value meets every kind of flag across the subcommands; full
+# Quick mode: each flag gets PER_FLAG of the values, taken in rotation; full
 # mode: every value.
-PER_FLAG=3
+PER_FLAG=2
 [ "$full" = 1 ] && PER_FLAG=${#values[@]}
 
 # The base invocation of SUB without FLAG (and the values that followed it).
@@ -116,7 +117,6 @@ for sub in $subs; do
       turn=$((turn + PER_FLAG))
     else
       add_case "$sub" "${rest[@]}" "$flag"
-      add_case "$sub" "${rest[@]}" "$flag" ""
       if [ "$full" = 1 ]; then for v in "${values[@]}"; do [ "$v" = "$missing" ] || add_case "$sub" "${rest[@]}" "$flag" "$v"; done; fi
     fi
   done < <(printf '%s\n' "$help" | sed -nE 's/^ +(-[A-Za-z],)?(--[a-z0-9][a-z0-9-]*)( ([A-Z][A-Z:0-9]*))?.*/\2 \4/p')
