@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <system_error>
 
@@ -17,12 +20,33 @@ bool is_non_finite_token(std::string s) {
   return s == "nan" || s == "inf" || s == "infinity";
 }
 
+// A number written out in full that no double holds: "1e309" would read as inf.
+bool overflows_double(const std::string& s) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && errno == ERANGE && !std::isfinite(v);
+}
+
 const CLI::Validator& finite() {
   static const CLI::Validator v(
       [](std::string& value) -> std::string {
-        return is_non_finite_token(value) ? "got '" + value + "', expected a finite number" : std::string();
+        if (is_non_finite_token(value)) return "got '" + value + "', expected a finite number";
+        return std::string();
       },
       "", "FINITE");
+  return v;
+}
+
+// For number options only (a file may be called "1e309").
+const CLI::Validator& in_double_range() {
+  static const CLI::Validator v(
+      [](std::string& value) -> std::string {
+        if (overflows_double(value)) return "got '" + value + "', expected a finite number (it is beyond a double)";
+        return std::string();
+      },
+      "", "IN_DOUBLE_RANGE");
   return v;
 }
 
@@ -46,8 +70,11 @@ const CLI::Validator& u64_decimal() {
 }
 
 void forbid_non_finite(CLI::App& app) {
-  for (CLI::Option* o : app.get_options())
-    if (o->get_expected_min() > 0 || o->get_items_expected_max() > 0) o->check(finite());
+  for (CLI::Option* o : app.get_options()) {
+    if (!(o->get_expected_min() > 0 || o->get_items_expected_max() > 0)) continue;
+    o->check(finite());
+    if (o->get_type_name().rfind("FLOAT", 0) == 0) o->check(in_double_range());
+  }
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) forbid_non_finite(*sub);
 }
 

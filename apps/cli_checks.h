@@ -2,7 +2,8 @@
 // values CLI11 would take silently are bad input (exit 2) with a message
 // naming the flag:
 //  - `nan`, `inf`, `infinity` (any case, any sign) given to any option: no
-//    robocop option takes a non-finite number;
+//    robocop option takes a non-finite number; nor a number beyond a double
+//    (`1e309`, which would read as inf) given to a FLOAT option;
 //  - seeds: decimal digits only, 0 .. 2^64-1 (CLI11 would wrap "-1" and clamp
 //    "18446744073709551616" to the same seed).
 #pragma once

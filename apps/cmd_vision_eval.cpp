@@ -28,6 +28,9 @@ namespace robocop::cli {
 
 namespace {
 
+// The camera faces along the line ± up to this: beyond 180 degrees the yaws repeat.
+constexpr double kMaxYawLimit_deg = 180.0;
+
 struct EvalArgs {
   int frames = 2200;
   int levels = 11;
@@ -281,7 +284,9 @@ void add_vision_eval_command(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--rooms", args->rooms, "Rooms per generated arena")->capture_default_str();
   cmd->add_option("--frames-per-arena", args->frames_per_arena, "Frames rendered in each arena")->capture_default_str();
-  cmd->add_option("--max-yaw", args->max_yaw_deg, "Largest yaw offset from the line's direction [deg]")->capture_default_str();
+  cmd->add_option("--max-yaw", args->max_yaw_deg, "Largest yaw offset from the line's direction [deg]")
+      ->check(CLI::Range(0.0, kMaxYawLimit_deg))
+      ->capture_default_str();
   cmd->add_option("--shape", args->shape, "Shape filter: cylinder or any")->capture_default_str();
   cmd->add_flag("--no-distractors", args->no_distractors, "Arenas without wall patches and the red light");
   cmd->add_option("--colours", args->colours, "Evaluate this colours file instead of the two default models");

@@ -122,6 +122,10 @@ TEST_F(ArenaCli, BadUsageAndUnwritableOutputsExitTwo) {
   EXPECT_EQ(run("arena --map '" + good + "' --out '" + (dir_ / "m.jpg").string() + "'").exit_code, 2);
   EXPECT_EQ(run("arena --seed 1 --rooms 9 --out '" + (dir_ / "a.yaml").string() + "'").exit_code, 2);
   EXPECT_EQ(run("arena --seed 1 --ambient 2 --out '" + (dir_ / "a.yaml").string() + "'").exit_code, 2);
+  // A number beyond a double reads as inf: refused as such (tests/flag_mutation.sh found it).
+  const CliRun huge = run("arena --seed 1 --ambient 1e309 --out '" + (dir_ / "a.yaml").string() + "'");
+  EXPECT_EQ(huge.exit_code, 2);
+  EXPECT_NE(huge.output.find("--ambient: got '1e309', expected a finite number"), std::string::npos) << huge.output;
   EXPECT_EQ(run("arena --seed 1").exit_code, 2);                      // no --out
   EXPECT_EQ(run("arena").exit_code, 2);                               // no mode
   EXPECT_EQ(run("arena --seed 1 --check '" + good + "'").exit_code, 2);  // two modes
