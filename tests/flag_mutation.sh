@@ -13,7 +13,7 @@
 # full mode also followed by each value).
 #
 # Long work is neutralised by the base invocations: `sim` runs an arena whose
-# time limit is 1 s; `eval` sweeps one 1-room arena with the oracle (--merge
+# time limit is 0.1 s (the mission's colour table alone takes ~1 s under ASan); `eval` sweeps one 1-room arena with the oracle (--merge
 # and --allow-missing are tried on a two-run report from tests/data/eval,
 # --resume on its own); `vision-eval` renders one 160x120 frame of a 1-room
 # arena; `serial` pings a port that does not exist (a real one would wait for
@@ -38,9 +38,9 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$tmp/folder" "$tmp/runs"
 
-# Fixtures: a 1-second arena, a robot file, an image, a report.
+# Fixtures: a 0.1-second arena, a robot file, an image, a report.
 "$exe" arena --default --out "$tmp/arena.yaml" >/dev/null || { echo "cannot write the arena fixture"; exit 1; }
-sed -i 's/^  time_limit_s: .*/  time_limit_s: 1/' "$tmp/arena.yaml"
+sed -i 's/^  time_limit_s: .*/  time_limit_s: 0.1/' "$tmp/arena.yaml"
 "$exe" robot --default --out "$tmp/robot.yaml" >/dev/null || { echo "cannot write the robot fixture"; exit 1; }
 image="$root/tests/data/sim_near_criminal_320x240.png"
 report="$root/tests/data/eval/sweep_2_seed_1.json"
