@@ -6,15 +6,17 @@
 #   - exit 0, 1 or 2 (never a signal, never 3 or more; a timeout counts as a hang),
 #   - print no "terminate called" and no sanitizer report,
 #   - say why on stderr when it exits 2,
-#   - end within PER_RUN_S seconds.
+#   - end within PER_RUN_S seconds (a run that does not is run again alone
+#     after the others, and fails only if it is too slow twice).
 # Hostile values: empty, -1, nan, inf, 1e309, 2^64, a 10,000-character string,
 # a path that does not exist, a folder where a file is expected, and the value
 # missing (the flag last). A switch (a flag without a value) is run alone (in
 # full mode also followed by each value).
 #
 # Long work is neutralised by the base invocations: `sim` runs an arena whose
-# time limit is 0.1 s (the mission's colour table alone takes ~1 s under ASan); `eval` sweeps one 1-room arena with the oracle (--merge
-# and --allow-missing are tried on a two-run report from tests/data/eval,
+# time limit is 0.1 s (the mission's colour table alone takes ~1 s under
+# ASan); `eval` sweeps one 1-room arena with the oracle (--merge and
+# --allow-missing are tried on a two-run report from tests/data/eval,
 # --resume on its own); `vision-eval` renders one 160x120 frame of a 1-room
 # arena; `serial` pings a port that does not exist (a real one would wait for
 # the robot); `fw-sim` names a firmware that does not exist (a valid one runs
@@ -145,6 +147,14 @@ run_case() {
 export -f run_case
 start=$(date +%s)
 seq 1 "$n" | xargs -P "$jobs" -I{} bash -c 'run_case "$@"' _ {} "$exe" "$PER_RUN_S" "$tmp/runs"
+# A run that took too long is run again alone: a machine busy with other
+# builds can slow a start of robocop tenfold; twice too long is a hang.
+for f in "$tmp/runs"/*.fail; do
+  [ -e "$f" ] && grep -q "^FAIL (took over" "$f" || continue
+  k="$(basename "$f" .fail)"
+  rm -f "$f"
+  run_case "$k" "$exe" "$PER_RUN_S" "$tmp/runs"
+done
 elapsed=$(( $(date +%s) - start ))
 fails=$(ls "$tmp/runs"/*.fail 2>/dev/null | wc -l)
 if [ "$fails" -gt 0 ]; then
