@@ -16,6 +16,7 @@
 
 #include "apps/commands.h"
 #include "apps/controller_factory.h"
+#include "apps/eval_record.h"
 #include "apps/eval_runner.h"
 #include "common/errors.h"
 #include "eval/merge.h"
@@ -44,6 +45,8 @@ struct EvalArgs {
   std::string progress = "auto";
   std::vector<std::string> merge;
   bool allow_missing = false;
+  std::string record_dir;
+  int record_worst = 0;
   CLI::Option* arenas_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
 };
@@ -120,6 +123,7 @@ int run_eval(const EvalArgs& a) {
   cv::setNumThreads(1);  // the workers are the parallelism; no nested OpenCV threads
 
   const auto total = eval::shard_indices(sweep.arenas, shard).size();
+  check_record_worst(a.record_dir, a.record_worst, total);
   eval::Progress progress(stderr, progress_mode(a.progress), total);
   const auto start = std::chrono::steady_clock::now();
   eval::SweepReport report;
@@ -133,6 +137,7 @@ int run_eval(const EvalArgs& a) {
                  std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(total, 1))),
                  static_cast<double>(total) / std::max(wall_s, 1e-9));
   emit(a, report);
+  if (a.record_worst > 0) record_worst_runs(sweep, report.runs, a.record_worst, a.record_dir, jobs);
   return 0;
 }
 
@@ -151,6 +156,7 @@ void add_eval_command(CLI::App& root, int& exit_code) {
       "  robocop eval --arenas 200 --seed 1 --darkness 0.8:1 --json\n"
       "  robocop eval --arenas 1000 --seed 1 --shard 0/4 --out s0.json   # one machine's share\n"
       "  robocop eval --merge s0.json s1.json s2.json s3.json    # = the unsharded result\n"
+      "  robocop eval --arenas 50 --seed 1 --record worst/ --record-worst 3   # then open worst/index.html\n"
       "See docs/eval.md.");
   a->arenas_opt = cmd->add_option("--arenas", a->arenas, "Number of arenas N in the sweep (runs 0..N-1)");
   a->seed_opt = cmd->add_option("--seed", a->seed, "Sweep seed S: every run's arena and darkness derive from (S, i)");
@@ -179,6 +185,13 @@ void add_eval_command(CLI::App& root, int& exit_code) {
                                 "are of the same sweep, do not overlap, and none is missing)")
                     ->check(CLI::ExistingFile);
   cmd->add_flag("--allow-missing", a->allow_missing, "With --merge: accept missing runs (warns, lists them)");
+  auto* record = cmd->add_option("--record", a->record_dir,
+                                 "With --record-worst K: record the K worst runs again into this folder, each in "
+                                 "run-INDEX/ with its report.html; index.html lists them (docs/recording.md)");
+  auto* worst = cmd->add_option("--record-worst", a->record_worst,
+                                "How many of the sweep's worst runs by score to record (1..N; with --record)");
+  merge->excludes(record);
+  merge->excludes(worst);
   for (CLI::Option* o : {a->arenas_opt, a->seed_opt, darkness, jobs, shard, controller, mission.line, mission.model, mission.tackle, rooms})
     merge->excludes(o);
   cmd->callback([a, &exit_code] { exit_code = run_eval(*a); });

@@ -6,13 +6,13 @@
 
 #include "apps/commands.h"
 #include "apps/controller_factory.h"
+#include "apps/sim_session.h"
 #include "common/errors.h"
 #include "config/robot_file.h"
 #include "sim/arena_generator.h"
 #include "sim/arena_validate.h"
 #include "sim/arena_yaml.h"
 #include "sim/run_json.h"
-#include "sim/run_recorder.h"
 #if defined(ROBOCOP_HAVE_FIL)
 #include "fil/firmware_actuation.h"
 #endif
@@ -27,9 +27,8 @@ struct SimArgs {
   std::optional<std::uint64_t> seed;
   std::optional<double> ambient;
   std::optional<std::uint64_t> noise_seed;
-  std::string record_dir;
-  int frame_every = 15;
-  bool video = false;
+  SessionOptions session;
+  bool no_video = false;
   bool json = false;
   std::string controller = "mission";
   std::string firmware;
@@ -72,15 +71,6 @@ std::unique_ptr<sim::Actuation> make_actuation(const SimArgs& a) {
 #endif
 }
 
-std::unique_ptr<sim::RunRecorder> make_recorder(const SimArgs& a) {
-  if (a.record_dir.empty()) return nullptr;
-  try {
-    return std::make_unique<sim::RunRecorder>(sim::RecordOptions{a.record_dir, a.frame_every, a.video});
-  } catch (const std::runtime_error& e) {
-    throw InputError(std::string("--record: ") + e.what());
-  }
-}
-
 void print_json(const SimArgs& a, const sim::Simulation& simulation, const sim::RunResult& result,
                 const std::string& arena_desc, const std::string& motors) {
   auto j = sim::result_to_json(result);
@@ -93,7 +83,7 @@ void print_json(const SimArgs& a, const sim::Simulation& simulation, const sim::
     j["model"] = a.settings.model;
     j["tackle"] = a.settings.tackle;
   }
-  if (!a.record_dir.empty()) j["record_dir"] = a.record_dir;
+  if (!a.session.record_dir.empty()) j["record_dir"] = a.session.record_dir;
   std::printf("%s\n", j.dump().c_str());
 }
 
@@ -122,18 +112,25 @@ int run_sim(const SimArgs& a) {
   std::string arena_desc;
   const sim::Arena arena = load_arena(a, arena_desc);
   const ControllerInfo& info = controller_info(a.controller);
+  SessionOptions session = a.session;
+  session.video = !a.no_video;
+  check_session(session);  // before the run: bad folders and a missing display are bad input
+  const bool watched = !session.record_dir.empty() || session.view;
   sim::SimOptions options;
   options.seed = a.noise_seed ? *a.noise_seed : arena.seed + 1;
-  options.render = info.needs_camera || !a.record_dir.empty();
+  options.render = info.needs_camera || watched;
   sim::Simulation simulation(arena, options);
   auto controller = make_controller(a.controller, simulation, a.settings);
   const std::unique_ptr<sim::Actuation> actuation = make_actuation(a);
-  const std::unique_ptr<sim::RunRecorder> recorder = make_recorder(a);
-  const sim::RunResult result = simulation.run(*controller, *actuation, [&](const sim::TickInfo& t, const sim::Simulation& s) {
-    if (recorder) recorder->on_tick(t, s);
-  });
   std::vector<std::string> written;
-  if (recorder) written = recorder->finish(simulation, result);
+  sim::RunResult result;
+  if (watched) {
+    SimSession watch(simulation, *controller, session);
+    result = watch.run(*actuation);
+    written = watch.finish(result, {"robocop sim", arena_desc, controller_description(a.controller, a.settings), actuation->name()});
+  } else {
+    result = simulation.run(*controller, *actuation);
+  }
   if (a.json) print_json(a, simulation, result, arena_desc, actuation->name());
   else print_text(a, arena, result, arena_desc, actuation->name(), written);
   return 0;
@@ -147,7 +144,8 @@ void add_sim_command(CLI::App& root, int& exit_code) {
   cmd->footer(
       "Without --arena or --seed the built-in default arena is used (dark, distractors on).\n"
       "Examples:\n"
-      "  robocop sim --record out/            # default arena; map, frames and tick log in out/\n"
+      "  robocop sim --record out/            # default arena; out/report.html, video, map, logs\n"
+      "  robocop sim --view                   # watch it in a window (space, s, q)\n"
       "  robocop sim --seed 42 --json         # a random arena, results as one JSON object");
   auto* arena = cmd->add_option("--arena", args->arena_file, "Arena YAML file (see docs/arena.md)")->check(CLI::ExistingFile);
   auto* seed = cmd->add_option("--seed", args->seed, "Generate a random arena from this seed instead");
@@ -158,10 +156,20 @@ void add_sim_command(CLI::App& root, int& exit_code) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--ambient", args->ambient, "Override the arena's ambient light, 0 (pitch dark) .. 1 (lit)");
   cmd->add_option("--noise-seed", args->noise_seed, "Seed of the camera/sensor/aim noise (default: arena seed + 1)");
-  cmd->add_option("--record", args->record_dir, "Write map.png, camera frames, contact_sheet.png and ticks.jsonl here");
-  cmd->add_option("--frame-every", args->frame_every, "With --record: save every Nth camera frame as PNG (0: none)")
+  cmd->add_option("--record", args->session.record_dir,
+                  "Record the run into this folder: report.html (summary, map, plots, events), video.avi "
+                  "(annotated frames), ticks.jsonl, events.jsonl, map.png, contact_sheet.png, frames/, result.json "
+                  "(docs/recording.md)");
+  cmd->add_option("--frame-every", args->session.frame_png_every,
+                  "With --record: save every Nth raw camera frame as PNG in frames/ (0: none)")
       ->check(CLI::Range(0, 1000000))->capture_default_str();
-  cmd->add_flag("--video", args->video, "With --record: also write every camera frame to frames.avi (MJPG)");
+  cmd->add_flag("--no-video", args->no_video, "With --record: no video.avi (faster)");
+  cmd->add_flag("--view", args->session.view,
+                "Show the annotated camera frames in a window as the run goes (needs a display); keys: space "
+                "pauses, s saves the frame (PNG, into the record folder or here), q quits (the robot stops)");
+  cmd->add_option("--view-speed", args->session.view_speed,
+                  "With --view: the run's pace as a multiple of real time (0: as fast as it goes)")
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print the result as one JSON object");
   cmd->add_option("--controller", args->controller, controllers_help("Who drives the robot."))->capture_default_str();
   add_mission_options(*cmd, args->settings);

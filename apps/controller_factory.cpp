@@ -40,6 +40,11 @@ std::unique_ptr<robot::Controller> make_mission(const sim::Arena& arena, const c
   }
 }
 
+std::string controller_description(const std::string& name, const control::MissionSettings& m) {
+  if (name != "mission") return name;
+  return "mission (line " + m.line + ", colours " + m.model + (m.tackle ? ", tackle" : "") + ")";
+}
+
 std::string controllers_help(const std::string& lead) {
   std::string s = lead + " Available:";
   for (const auto& c : controller_catalogue()) s += std::string("\n  ") + c.name + ": " + c.help;

@@ -30,6 +30,9 @@ const ControllerInfo& controller_info(const std::string& name);
 std::unique_ptr<robot::Controller> make_controller(const std::string& name, const sim::Simulation& sim,
                                                    const control::MissionSettings& settings = {});
 
+// For reports: "mission (line sensors, colours chroma)", or the controller's name.
+std::string controller_description(const std::string& name, const control::MissionSettings& settings);
+
 // `--controller` help text: `lead`, then one line per controller in the catalogue.
 std::string controllers_help(const std::string& lead);
 // `--line` help text: one line per follower in control::line_followers().

@@ -27,7 +27,7 @@ from pathlib import Path
 
 def replay(robocop, run, folder):
     cmd = [robocop, "sim", "--seed", str(run["arena_seed"]), "--ambient", repr(run["ambient"]),
-           "--noise-seed", str(run["noise_seed"]), "--record", str(folder), "--frame-every", "0", "--trace"]
+           "--noise-seed", str(run["noise_seed"]), "--record", str(folder), "--frame-every", "0", "--no-video", "--trace"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         sys.exit(f"explain_misses: {' '.join(cmd)} failed: {proc.stderr[-500:]}")

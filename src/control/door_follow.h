@@ -124,6 +124,7 @@ public:
   // After a station: the map and the leg are in the odometry frame, still valid.
   void reset() override {}
   std::string name() const override { return "door"; }
+  const char* error_unit() const override { return "rad"; }  // the exit door's bearing
   bool station_allowed() const override { return station_ok_; }
   bool line_ends_at_doors() const override { return false; }
 

@@ -47,7 +47,7 @@ struct Steer {
   double forward = 0.0;  // -1..1, fraction of the cruise speed
   double turn = 0.0;     // -1..1, fraction of the maximum turn rate, + = left
   bool line_seen = false;
-  double error = 0.0;    // follower-specific lateral error (for logs and tests)
+  double error = 0.0;    // follower-specific lateral error (for logs and tests), in error_unit()
 };
 
 class LineFollower {
@@ -56,6 +56,8 @@ public:
   virtual Steer update(const LineInput& in) = 0;
   virtual void reset() = 0;
   virtual std::string name() const = 0;
+  // The unit of Steer::error, for logs and plots.
+  virtual const char* error_unit() const { return "m"; }
   // Every new frame, in every mission state (while it scans, aims, ...), not
   // only while following: a follower that maps what it sees listens here.
   virtual void observe(const LineInput&) {}

@@ -93,6 +93,7 @@ public:
   Steer update(const LineInput& in) override;
   void reset() override;
   std::string name() const override { return "tutorial"; }
+  const char* error_unit() const override { return "half-widths"; }  // of the image, + = line to the left
 
   const TutorialLineResult& last_result() const { return last_; }
   Steer steer_for(const TutorialLineResult& r) const;

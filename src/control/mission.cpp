@@ -34,6 +34,22 @@ const char* MissionController::state_name(State s) {
   return "?";
 }
 
+const char* to_string(MissionEventKind kind) {
+  switch (kind) {
+    case MissionEventKind::State: return "state";
+    case MissionEventKind::Engage: return "engage";
+    case MissionEventKind::Fire: return "fire";
+    case MissionEventKind::Tackle: return "tackle";
+    case MissionEventKind::Refused: return "refused";
+    case MissionEventKind::LostSight: return "lost_sight";
+    case MissionEventKind::GaveUp: return "gave_up";
+    case MissionEventKind::Neutralised: return "neutralised";
+    case MissionEventKind::Abandoned: return "abandoned";
+    case MissionEventKind::Halt: return "halt";
+  }
+  return "?";
+}
+
 MissionController::MissionController(const vision::ColourSet& colours, const vision::CameraModel& camera,
                                      const robot::RobotDescription& robot, std::unique_ptr<LineFollower> follower,
                                      MissionParams params, InterlockParams interlock)
@@ -54,6 +70,19 @@ void MissionController::enter(State s) {
   state_ = s;
   state_since_s_ = now_s_;
   transitions_.emplace_back(now_s_, s);
+  notify(MissionEventKind::State);
+}
+
+void MissionController::notify(MissionEventKind kind, int track, std::string detail) const {
+  if (!observer_) return;
+  observer_->on_event(MissionEvent{kind, now_s_, state_name(state_), track, std::move(detail)});
+}
+
+void MissionController::notify_frame(std::span<const vision::Target> targets) const {
+  if (!observer_) return;
+  const bool engaging = (state_ == State::Aim || state_ == State::Verify) && track_ >= 0;
+  observer_->on_frame(MissionFrame{now_s_, targets, &line_mask_, engaging ? find_aimed(track_) : nullptr,
+                                   state_name(state_)});
 }
 
 Command MissionController::drive(double left, double right) const {
@@ -67,6 +96,7 @@ Command MissionController::halt(const std::string& why) {
   if (state_ != State::Halted) {
     halt_reason_ = why;
     enter(State::Halted);
+    notify(MissionEventKind::Halt, -1, why);
   }
   Command c;
   c.halt = true;
@@ -204,6 +234,7 @@ Command MissionController::step_realign(double in_state_s) {
 
 Command MissionController::follow_line(const Observation& obs) {
   const Steer s = follower_->update(line_input(obs));
+  if (observer_) observer_->on_steer(now_s_, s);
   if (!s.line_seen) {
     if (line_lost_since_s_ < 0) {
       line_lost_since_s_ = now_s_;

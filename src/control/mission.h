@@ -45,12 +45,14 @@
 // mission_engage.cpp: choose, turn-to, aim, verify, tackle-out, tackle-back);
 // frame checks and perception are in mission_perception.cpp. Each state
 // method returns the wheel command; only aim's interlock-cleared path sets
-// the fire flag that step() puts on the command.
+// the fire flag that step() puts on the command. An optional observer
+// (mission_observer.h) is told of every decision and frame; it never changes one.
 #pragma once
 
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -59,6 +61,7 @@
 #include "robot/controller.h"
 #include "control/fire_interlock.h"
 #include "control/line_following.h"
+#include "control/mission_observer.h"
 #include "control/mission_params.h"
 #include "control/odometry.h"
 #include "control/target_tracker.h"
@@ -92,11 +95,17 @@ public:
   const std::map<std::string, int>& refusals() const { return refusals_; }
   // Every state change, for tests and logs: (time, new state).
   const std::vector<std::pair<double, State>>& transitions() const { return transitions_; }
+  const LineFollower& follower() const { return *follower_; }
+  // Tells `observer` (nullptr: none) of every event, frame and steer from now
+  // on (mission_observer.h); it must outlive the controller or be unset.
+  void set_observer(MissionObserver* observer) { observer_ = observer; }
 
 private:
   Command drive(double left, double right) const;
   Command halt(const std::string& why);
   void enter(State s);
+  void notify(MissionEventKind kind, int track = -1, std::string detail = {}) const;
+  void notify_frame(std::span<const vision::Target> targets) const;
   // One tick of the present state; `fire` is set only by aim's cleared shot.
   Command step_state(const Observation& obs, double in_state_s, bool& fire);
 
@@ -179,6 +188,7 @@ private:
   InterlockReason last_reason_ = InterlockReason::NoRequest;
   std::map<std::string, int> refusals_;
   std::string halt_reason_;
+  MissionObserver* observer_ = nullptr;
 };
 
 }  // namespace robocop::control

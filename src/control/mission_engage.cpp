@@ -15,6 +15,14 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;  // [rad] per degree
 
 bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+// "at 0.84 m" (vision's range to the aimed cylinder; "unranged" when unknown).
+std::string range_text(double distance_m) {
+  if (distance_m <= 0) return "unranged";
+  char s[32];
+  std::snprintf(s, sizeof s, "at %.2f m", distance_m);
+  return s;
+}
 }  // namespace
 
 Track& MissionController::engaged() { return tracker_.tracks()[static_cast<size_t>(track_)]; }
@@ -38,6 +46,7 @@ Command MissionController::step_choose() {
   }
   tried_here_.push_back(track_);
   if (p_.trace) trace_choice();
+  notify(MissionEventKind::Engage, track_, peek_ ? "peek" : "");
   enter(State::TurnTo);
   return drive(0, 0);
 }
@@ -56,6 +65,7 @@ Command MissionController::step_aim(const Observation& obs, double in_state_s, b
   Track& t = engaged();
   if (t.is_hostage() || in_state_s > p_.aim_timeout_s) {
     if (p_.trace) std::fprintf(p_.trace, "%.3f gave up aiming at track %d\n", now_s_, track_);
+    notify(MissionEventKind::GaveUp, track_, t.is_hostage() ? "seen as a hostage" : "aim timeout");
     enter(State::Choose);
     return drive(0, 0);
   }
@@ -76,6 +86,7 @@ Command MissionController::lose_sight() {
   confirmations_ = 0;
   if (++lost_frames_ > p_.aim_lost_frames) {
     if (p_.trace) std::fprintf(p_.trace, "%.3f lost track %d from view\n", now_s_, track_);
+    notify(MissionEventKind::LostSight, track_);
     enter(State::Choose);
   }
   return drive(0, 0);
@@ -101,12 +112,14 @@ Command MissionController::ask_interlock(const Observation& obs, const vision::T
   if (p_.tackle) {
     tackle_start_m_ = odometry_.distance_m();
     tackle_length_m_ = std::max(0.0, aim.distance_m - p_.tackle_short_m + p_.tackle_push_m);
+    notify(MissionEventKind::Tackle, track_, range_text(aim.distance_m));
     enter(State::TackleOut);
     return drive(0, 0);
   }
   fire = true;
   ++shots_;
   ++t.shots;
+  notify(MissionEventKind::Fire, track_, range_text(aim.distance_m));
   start_verify();
   return drive(0, 0);
 }
@@ -115,6 +128,7 @@ Command MissionController::refused(InterlockReason reason) {
   if (p_.trace) std::fprintf(p_.trace, "%.3f interlock refused track %d: %s\n", now_s_, track_, to_string(reason));
   ++refused_;
   ++refusals_[to_string(reason)];
+  notify(MissionEventKind::Refused, track_, to_string(reason));
   // Blocked by a hostage: look again from a little further along the line.
   if (reason == InterlockReason::HostageInLineOfFire && !contains(pending_, track_)) pending_.push_back(track_);
   enter(State::Choose);  // not from here; perhaps from a later station
@@ -129,6 +143,7 @@ Command MissionController::step_verify(double in_state_s) {
   Track& t = engaged();
   if (verify_absent_ >= p_.verify_frames - 1) {
     t.neutralised = true;
+    notify(MissionEventKind::Neutralised, track_);
     pending_.erase(std::remove(pending_.begin(), pending_.end(), track_), pending_.end());
     enter(State::Choose);
   } else if (t.shots < p_.max_shots_per_target) {
@@ -136,6 +151,7 @@ Command MissionController::step_verify(double in_state_s) {
   } else {
     t.abandoned = true;
     if (p_.trace) std::fprintf(p_.trace, "%.3f abandoned track %d after %d shots\n", now_s_, track_, t.shots);
+    notify(MissionEventKind::Abandoned, track_, "after " + std::to_string(t.shots) + " shots");
     enter(State::Choose);
   }
   return drive(0, 0);

@@ -60,6 +60,7 @@ void MissionController::perceive(const Observation& obs) {
   new_perception_ = true;
   frame_time_s_ = obs.frame_time_s;
   tracker_.observe(odometry_.pose(), targets, obs.time_s);
+  notify_frame(targets);
   obstacles_.clear();
   for (const Track& t : tracker_.tracks())
     if (t.hostage_votes > 0 && t.views >= p_.obstacle_min_views) obstacles_.push_back(t.position_m);

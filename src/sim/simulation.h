@@ -92,6 +92,8 @@ public:
   const WheelState& wheels() const { return wheels_; }
   const std::vector<TargetInstance>& targets() const { return targets_; }
   const std::vector<TargetState>& target_states() const { return record_.target_states; }
+  // What the run left so far (trajectory, shots, outcomes, collisions).
+  const RunRecord& record() const { return record_; }
   int rooms_completed() const { return rooms_completed_; }
   int rounds_left() const { return rounds_left_; }
   double time_s() const { return static_cast<double>(tick_) / options_.physics_hz; }

@@ -7,9 +7,11 @@
 #include <memory>
 #include <set>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "control/mission_factory.h"
 #include "sim/arena_generator.h"
-#include "sim/run_recorder.h"
+#include "sim/run_map.h"
 #include "sim/simulation.h"
 
 namespace robocop::control {
@@ -31,18 +33,13 @@ MissionRun run_mission(const sim::Arena& arena, MissionSettings settings = {}, s
   auto mission = make_mission_controller(sim::robot_as_run(arena), settings, params, interlock);
   sim::DirectActuation act;
   MissionRun r;
-  // ROBOCOP_TEST_RECORD=DIR keeps a record of each run (map, frames) for debugging.
-  const char* rec_dir = std::getenv("ROBOCOP_TEST_RECORD");
-  std::unique_ptr<sim::RunRecorder> rec;
-  if (rec_dir) {
+  r.result = sim.run(*mission, act);
+  // ROBOCOP_TEST_RECORD=DIR keeps each run's map (DIR/SUITE.TEST.png) for debugging.
+  if (const char* rec_dir = std::getenv("ROBOCOP_TEST_RECORD")) {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    rec = std::make_unique<sim::RunRecorder>(
-        sim::RecordOptions{std::string(rec_dir) + "/" + info->test_suite_name() + "." + info->name(), 30, false});
+    cv::imwrite(std::string(rec_dir) + "/" + info->test_suite_name() + "." + info->name() + ".png",
+                sim::draw_run_map(arena, r.result));
   }
-  r.result = sim.run(*mission, act, [&](const sim::TickInfo& t, const sim::Simulation& s) {
-    if (rec) rec->on_tick(t, s);
-  });
-  if (rec) rec->finish(sim, r.result);
   r.transitions = mission->transitions();
   r.refusals = mission->refusals();
   return r;
