@@ -93,7 +93,7 @@ void print_text(const SimArgs& a, const sim::Arena& arena, const sim::RunResult&
   const auto& s = result.score;
   std::printf("arena: %s (%d rooms, ambient %.2f), controller: %s, motors: %s\n", arena_desc.c_str(),
               result.rooms_total, arena.lighting.ambient, a.controller.c_str(), motors.c_str());
-  std::printf("result: %s after %.1f s simulated (%.2f s wall, %.0fx real time)\n", result.end_reason.c_str(),
+  std::printf("result: %s after %.1f s simulated (%.2f s wall, %.3gx real time)\n", result.end_reason.c_str(),
               o.sim_time_s, result.wall_time_s, o.sim_time_s / std::max(result.wall_time_s, 1e-9));
   std::printf("score: %d\n", s.total());
   std::printf("  criminals neutralised %d/%d  %+d\n", o.criminals_down, o.criminals_total, s.criminals);
@@ -133,7 +133,8 @@ int run_sim(const SimArgs& a) {
   }
   if (a.json) print_json(a, simulation, result, arena_desc, actuation->name());
   else print_text(a, arena, result, arena_desc, actuation->name(), written);
-  return 0;
+  // Interrupted: the recording is whole, but the run did not end by itself (the shell's 128 + signal).
+  return InterruptGuard::interrupted() ? 128 + InterruptGuard::signal_number() : 0;
 }
 
 }  // namespace

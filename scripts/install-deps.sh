@@ -12,6 +12,7 @@ packages=(
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev avrdude
   clang libclang-rt-14-dev
   socat xvfb xdotool imagemagick
+  chromium fonts-dejavu-core
 )
 
 missing=()

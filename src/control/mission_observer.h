@@ -32,7 +32,7 @@ const char* to_string(MissionEventKind kind);
 struct MissionEvent {
   MissionEventKind kind = MissionEventKind::State;
   double time_s = 0.0;
-  const char* state = "";  // the mission's state after the event (State: the state entered)
+  const char* state = "";  // the mission's state at the event (State: the one entered; Fire: aim)
   int track = -1;          // the tracker's track the event is about, or -1
   std::string detail;      // a refusal's or a halt's reason, a shot's range, ...
 };

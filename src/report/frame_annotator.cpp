@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include <opencv2/imgproc.hpp>
@@ -13,8 +14,8 @@ namespace robocop::report {
 
 namespace {
 
-const cv::Scalar kLineTint{255, 255, 0};       // cyan (BGR) over the line's pixels
-constexpr double kLineTintWeight = 0.45;       // how much of the tint: the floor texture stays visible
+constexpr std::uint8_t kLineTint[3] = {255, 255, 0};  // cyan (BGR) over the line's pixels
+constexpr unsigned kLineTintWeight = 115;      // of 256 (0.45): the floor's texture stays visible
 const cv::Scalar kAimColour{0, 230, 255};      // yellow: line of fire and aim point
 constexpr int kAimDash_px = 8;                 // dash and gap of the line of fire
 constexpr int kAimCross_px = 22;               // the aim point's crosshair
@@ -36,8 +37,8 @@ void tint_line(cv::Mat& img, const cv::Mat& mask) {
     for (int x = 0; x < img.cols; ++x) {
       if (!m[x]) continue;
       for (int c = 0; c < 3; ++c)
-        p[3 * x + c] = static_cast<std::uint8_t>(std::lround((1 - kLineTintWeight) * p[3 * x + c] +
-                                                             kLineTintWeight * kLineTint[c]));
+        p[3 * x + c] = static_cast<std::uint8_t>(
+            ((256 - kLineTintWeight) * p[3 * x + c] + kLineTintWeight * kLineTint[c] + 128) >> 8);
     }
   }
 }

@@ -51,12 +51,12 @@ std::string summary_html(const ReportContent& c) {
   return h + "</div>\n";
 }
 
-std::string figures_html(const ReportContent& c) {
+std::string figures_html(const std::vector<Figure>& figures, const char* id, const char* heading) {
   std::string h;
-  for (const Figure& f : c.figures)
+  for (const Figure& f : figures)
     h += "<figure><img src=\"" + esc(f.path) + "\" alt=\"" + esc(f.caption) + "\"><figcaption>" + esc(f.caption) +
          "</figcaption></figure>\n";
-  return h.empty() ? h : "<h2 id=\"map\">Map</h2>\n" + h;
+  return h.empty() ? h : "<h2 id=\"" + std::string(id) + "\">" + heading + "</h2>\n" + h;
 }
 
 std::string plots_html(const ReportContent& c) {
@@ -110,7 +110,8 @@ std::string render_report_html(const ReportContent& c) {
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + esc(c.title) +
                   "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<main>\n";
   h += "<h1>" + esc(c.title) + "</h1>\n<p class=\"verdict\">" + esc(c.verdict) + "</p>\n";
-  h += summary_html(c) + figures_html(c) + plots_html(c) + events_html(c) + files_html(c);
+  h += summary_html(c) + figures_html(c.figures, "map", "Map") + plots_html(c) + events_html(c) +
+       figures_html(c.camera, "camera", "Camera") + files_html(c);
   return h + "</main>\n</body>\n</html>\n";
 }
 

@@ -153,7 +153,7 @@ std::vector<std::string> Recorder::finish(ReportContent content) {
   }
   if (!sheet_.empty()) {
     write_image_atomically(path("contact_sheet.png"), contact_sheet(sheet_));
-    content.figures.push_back({"contact_sheet.png", "Camera frames spread over the run, as the robot saw them"});
+    content.camera.push_back({"contact_sheet.png", "Camera frames spread over the run, as the robot saw them"});
     written_.push_back(path("contact_sheet.png"));
   }
   if (pngs_ > 0)
