@@ -27,7 +27,7 @@ build: setup
 demo: build
 	./$(BUILD)/apps/robocop sim --record $(OUT)
 	@echo
-	@echo "Look at: $(OUT)/map.png (top-down map of the run) and $(OUT)/contact_sheet.png (what the camera saw)"
+	@echo "Look at: $(OUT)/report.html (the run's report), $(OUT)/video.avi (what the robot saw and made of it)"
 
 check: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 600

@@ -24,8 +24,10 @@ const cv::Scalar kPanelText{235, 235, 235};
 const cv::Scalar kGaugeColour{120, 120, 120};
 const cv::Scalar kGaugeMark{255, 255, 0};      // the error's marker: the line's tint
 const cv::Scalar kLostColour{60, 60, 255};     // "line lost" in red
-constexpr int kGaugeLeft_px = 250;             // the gauge starts right of the state text…
-constexpr int kGaugeWidth_px = 200;            // …and is this long (± full scale)
+constexpr int kPanelLeft_px = 10;              // the panel's text starts (and ends) this far from the edge
+constexpr int kRow1_px = 26, kRow2_px = 54;    // the panel's two text baselines, from its top
+constexpr int kGaugeLeft_px = 130;             // the gauge starts right of "line -12.3 mm"…
+constexpr int kGaugeWidth_px = 160;            // …and is this long (± full scale)
 constexpr double kStateFont = 0.75;            // the state: the biggest text of the panel
 constexpr double kPanelFont = 0.5;
 
@@ -108,38 +110,43 @@ void put(cv::Mat& img, const std::string& text, cv::Point at, double scale, cons
   cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, weight, cv::LINE_AA);
 }
 
-void draw_gauge(cv::Mat& img, const FrameOverlay& o, int y) {
-  char text[64];
+// Row 2, left: "line -0.9 mm" and a bar of ± full scale with the error's marker.
+void draw_gauge(cv::Mat& img, const FrameOverlay& o, int baseline_y) {
   if (!o.has_line_error) {
-    put(img, "line: -", {kGaugeLeft_px - 90, y + 5}, kPanelFont, kPanelText);
+    put(img, "line: -", {kPanelLeft_px, baseline_y}, kPanelFont, kPanelText);
     return;
   }
+  char text[64];
   std::snprintf(text, sizeof text, "line %+.3g %s", o.line_error, o.line_error_unit.c_str());
-  put(img, text, {kGaugeLeft_px - 90, y - 14}, kPanelFont, o.line_seen ? kPanelText : kLostColour);
-  const int x0 = kGaugeLeft_px - 90, x1 = x0 + kGaugeWidth_px, mid = (x0 + x1) / 2;
+  put(img, text, {kPanelLeft_px, baseline_y}, kPanelFont, o.line_seen ? kPanelText : kLostColour);
+  const int y = baseline_y - 5, x0 = kGaugeLeft_px, x1 = x0 + kGaugeWidth_px, mid = (x0 + x1) / 2;
   cv::line(img, {x0, y}, {x1, y}, kGaugeColour, 2);
   cv::line(img, {mid, y - 6}, {mid, y + 6}, kGaugeColour, 1);
   const double f = std::clamp(o.line_error / std::max(o.line_full_scale, 1e-12), -1.0, 1.0);
   // + error = the line to the left of the robot: the marker goes left, as seen from behind.
   const int mx = mid - static_cast<int>(std::lround(f * kGaugeWidth_px / 2));
   cv::circle(img, {mx, y}, 6, o.line_seen ? kGaugeMark : kLostColour, -1, cv::LINE_AA);
-  if (!o.line_seen) put(img, "lost", {x1 + 8, y + 5}, kPanelFont, kLostColour);
+  if (!o.line_seen) put(img, "lost", {x1 + 8, baseline_y}, kPanelFont, kLostColour);
 }
 
+void put_right(cv::Mat& img, const std::string& text, int baseline_y) {
+  int base = 0;
+  const cv::Size s = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, kPanelFont, 1, &base);
+  put(img, text, {img.cols - s.width - kPanelLeft_px, baseline_y}, kPanelFont, kPanelText);
+}
+
+// Row 1: the state, the status; row 2: the line gauge, what is in view.
 void draw_panel(cv::Mat& img, const FrameOverlay& o, int top) {
   cv::rectangle(img, cv::Rect(0, top, img.cols, kAnnotatePanel_px), kPanelColour, cv::FILLED);
-  put(img, o.state.empty() ? "-" : o.state, {10, top + 28}, kStateFont, kAimColour, 2);
-  draw_gauge(img, o, top + 44);
+  put(img, o.state.empty() ? "-" : o.state, {kPanelLeft_px, top + kRow1_px}, kStateFont, kAimColour, 2);
+  put_right(img, o.status, top + kRow1_px);
+  draw_gauge(img, o, top + kRow2_px);
   int criminals = 0, hostages = 0;
   for (const vision::Target& t : o.targets) (t.kind == vision::ColourClass::Criminal ? criminals : hostages)++;
   char seen[64];
   std::snprintf(seen, sizeof seen, "in view: %d criminal%s, %d hostage%s", criminals, criminals == 1 ? "" : "s",
                 hostages, hostages == 1 ? "" : "s");
-  int base = 0;
-  const cv::Size s = cv::getTextSize(o.status, cv::FONT_HERSHEY_SIMPLEX, kPanelFont, 1, &base);
-  put(img, o.status, {img.cols - s.width - 10, top + 24}, kPanelFont, kPanelText);
-  const cv::Size v = cv::getTextSize(seen, cv::FONT_HERSHEY_SIMPLEX, kPanelFont, 1, &base);
-  put(img, seen, {img.cols - v.width - 10, top + 50}, kPanelFont, kPanelText);
+  put_right(img, seen, top + kRow2_px);
 }
 
 }  // namespace

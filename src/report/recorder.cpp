@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio/registry.hpp>
 
 #include "config/atomic_file.h"
 
@@ -53,48 +52,21 @@ Recorder::Recorder(RecorderOptions options) : options_(std::move(options)) {
   events_log_ = std::make_unique<StreamFile>(path("events.jsonl"));
 }
 
-Recorder::~Recorder() {
-  if (finished_ || !video_) return;
-  video_->release();
-  std::error_code ec;
-  fs::remove(video_tmp_, ec);
-}
+Recorder::~Recorder() = default;  // unfinished: the logs and the video delete their temporary files
 
 std::string Recorder::path(const std::string& name) const { return (fs::path(options_.dir) / name).string(); }
 
 void Recorder::tick(std::string_view json_line) { ticks_->line(json_line); }
-
-void Recorder::write_video(const cv::Mat& annotated) {
-  if (!video_) {
-    video_tmp_ = path("video.tmp.avi");
-    video_size_ = annotated.size();
-    const int fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-    // FFmpeg's MJPEG encoder: a third of the bytes of OpenCV's own at the same look, and faster.
-    if (cv::videoio_registry::hasBackend(cv::CAP_FFMPEG))
-      video_ = std::make_unique<cv::VideoWriter>(video_tmp_, cv::CAP_FFMPEG, fourcc, options_.frame_rate_hz,
-                                                 video_size_);
-    if (!video_ || !video_->isOpened()) {
-      video_ = std::make_unique<cv::VideoWriter>(video_tmp_, cv::CAP_OPENCV_MJPEG, fourcc, options_.frame_rate_hz,
-                                                 video_size_);
-      video_->set(cv::VIDEOWRITER_PROP_QUALITY, kVideoQuality);
-    }
-    if (!video_->isOpened()) throw std::runtime_error(video_tmp_ + ": cannot open the video writer");
-  }
-  if (annotated.size() == video_size_) {
-    video_->write(annotated);
-  } else {
-    cv::Mat fitted;
-    cv::resize(annotated, fitted, video_size_);
-    video_->write(fitted);
-  }
-}
 
 void Recorder::frame(double /*time_s*/, const cv::Mat& raw, const cv::Mat& annotated) {
   if (options_.frame_png_every > 0 && frames_ % options_.frame_png_every == 0) {
     write_image_atomically(path("frames/" + frame_name(frames_, ".png")), raw);
     ++pngs_;
   }
-  if (options_.video) write_video(annotated);
+  if (options_.video) {
+    if (!video_) video_ = std::make_unique<VideoFile>(path("video.avi"), options_.frame_rate_hz);
+    video_->write(annotated);
+  }
   if (frames_ % kSheetEvery == 0) sheet_.push_back(raw.clone());
   last_annotated_ = annotated;
   ++frames_;
@@ -146,8 +118,7 @@ std::vector<std::string> Recorder::finish(ReportContent content) {
   content.files.insert(content.files.begin(), {{"ticks.jsonl", "one JSON object per control tick"},
                                                {"events.jsonl", "one JSON object per event, in time order"}});
   if (video_) {
-    video_->release();
-    fs::rename(video_tmp_, path("video.avi"));
+    video_->finish();
     content.files.insert(content.files.begin(), {"video.avi", "every annotated camera frame (MJPG)"});
     written_.push_back(path("video.avi"));
   }
@@ -161,7 +132,6 @@ std::vector<std::string> Recorder::finish(ReportContent content) {
                                             std::to_string(options_.frame_png_every) + "th"});
   content.events = events_;
   config::write_file_atomically(path("report.html"), render_report_html(content));
-  finished_ = true;
   std::vector<std::string> out = {ticks_->path(), events_log_->path()};
   out.insert(out.end(), written_.begin(), written_.end());
   if (thumbs_ > 0) out.push_back(path("thumbs") + "/ (" + std::to_string(thumbs_) + " JPEG)");

@@ -13,7 +13,8 @@
 //
 // Every file is whole: images and JSON are written to a temporary name and
 // renamed (record_files.h); the logs and the video grow under NAME.tmp and
-// are renamed by finish(). A Recorder destroyed before finish() (the run
+// are renamed by finish(). The video is encoded on a thread of its own
+// (video_file.h): frame() costs the loop a copy into a queue. A Recorder destroyed before finish() (the run
 // failed, or was interrupted) deletes its temporary files: the folder then
 // holds only complete files. Frame indices count camera frames from 0.
 // Not thread-safe: one run's loop calls it.
@@ -27,17 +28,16 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "report/html_report.h"
 #include "report/record_files.h"
 #include "report/series.h"
+#include "report/video_file.h"
 
 namespace robocop::report {
 
 inline constexpr int kThumbWidth_px = 240;      // event thumbnails: the frame's labels still legible
 inline constexpr int kMaxThumbnails = 300;      // a long run's report stays a few MB
-inline constexpr int kVideoQuality = 60;        // OpenCV's own MJPG writer (no FFmpeg): text stays sharp, 0.75x the bytes of 95
 inline constexpr int kSheetEvery = 30;          // a contact-sheet candidate every 30th frame (1 s at 30 Hz)
 inline constexpr int kSheetTiles = 12, kSheetColumns = 4;
 
@@ -80,14 +80,11 @@ public:
 
 private:
   std::string path(const std::string& name) const;
-  void write_video(const cv::Mat& annotated);
   std::string thumbnail();
 
   RecorderOptions options_;
   std::unique_ptr<StreamFile> ticks_, events_log_;
-  std::unique_ptr<cv::VideoWriter> video_;
-  std::string video_tmp_;
-  cv::Size video_size_;
+  std::unique_ptr<VideoFile> video_;
   std::int64_t frames_ = 0;
   int pngs_ = 0;
   cv::Mat last_annotated_;
@@ -97,7 +94,6 @@ private:
   std::vector<cv::Mat> sheet_;
   std::vector<Event> events_;
   std::vector<std::string> written_;
-  bool finished_ = false;
 };
 
 }  // namespace robocop::report
