@@ -86,8 +86,8 @@ SimSession::SimSession(sim::Simulation& sim, robot::Controller& controller, Sess
     const char* state = control::MissionController::state_name(mission_->state());
     pending_.push_back(mission_event({control::MissionEventKind::State, sim.time_s(), state, -1, {}}));
   }
-  const bool fine_gauge = series_.plotted_unit() == "mm";
-  overlay_.line_full_scale = fine_gauge ? kGaugeFullScale_m * 1000.0 : kGaugeFullScaleOther;
+  const bool metres = series_.plotted_unit() == "mm";
+  overlay_.line_full_scale = metres ? series_.plotted(kGaugeFullScale_m) : kGaugeFullScaleOther;
   overlay_.line_error_unit = series_.plotted_unit();
   if (!options_.record_dir.empty()) {
     report::RecorderOptions ro;
@@ -131,8 +131,7 @@ void SimSession::on_steer(double time_s, const control::Steer& s) {
   steered_ = true;
   overlay_.has_line_error = true;
   overlay_.line_seen = s.line_seen;
-  const double scale = series_.plotted_unit() == "mm" ? 1000.0 : 1.0;
-  overlay_.line_error = s.error * scale;
+  overlay_.line_error = series_.plotted(s.error);
   line_error_ = s.error;
   series_.line_error(time_s, s.error);
 }
@@ -222,19 +221,21 @@ void SimSession::after_tick(const sim::TickInfo& tick) {
   for (report::Event& e : pending_) log(std::move(e));
   pending_.clear();
   log_ground_truth(tick);
-  if (recorder_) {
-    std::string line = sim::tick_to_json_line(tick);
-    line.pop_back();  // the closing brace: the session's fields follow
-    char extra[160];
-    if (mission_) line += std::string(",\"state\":\"") + control::MissionController::state_name(mission_->state()) + "\"";
-    if (steered_) {
-      std::snprintf(extra, sizeof extra, ",\"line_error\":%.17g", line_error_);
-      line += extra;
-    }
-    std::snprintf(extra, sizeof extra, ",\"step_ms\":%.4f}", supervised_.last_step_ms());
-    recorder_->tick(line + extra);
-  }
+  if (recorder_) recorder_->tick(tick_line(tick));
   steered_ = false;
+}
+
+std::string SimSession::tick_line(const sim::TickInfo& tick) const {
+  std::string line = sim::tick_to_json_line(tick);
+  line.pop_back();  // the closing brace: the session's fields follow
+  if (mission_) line += std::string(",\"state\":\"") + control::MissionController::state_name(mission_->state()) + "\"";
+  char extra[64];
+  if (steered_) {
+    std::snprintf(extra, sizeof extra, ",\"line_error\":%.17g", line_error_);
+    line += extra;
+  }
+  std::snprintf(extra, sizeof extra, ",\"step_ms\":%.4f}", supervised_.last_step_ms());
+  return line + extra;
 }
 
 std::vector<std::string> SimSession::finish(const sim::RunResult& result, const RunDescription& description) {

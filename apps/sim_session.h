@@ -70,6 +70,8 @@ private:
   void log_ground_truth(const sim::TickInfo& tick);
   void log(report::Event e);
   std::string status_text(double time_s) const;
+  // The simulator's tick line with the mission's state, the line error and the step time added.
+  std::string tick_line(const sim::TickInfo& tick) const;
 
   sim::Simulation& sim_;
   SupervisedController supervised_;

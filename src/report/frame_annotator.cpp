@@ -22,7 +22,9 @@ constexpr int kAimCross_px = 22;               // the aim point's crosshair
 const cv::Scalar kPanelColour{32, 28, 24};     // the panel under the frame
 const cv::Scalar kPanelText{235, 235, 235};
 const cv::Scalar kGaugeColour{120, 120, 120};
-const cv::Scalar kGaugeMark{255, 255, 0};      // the error's marker: the line's tint
+const cv::Scalar kGaugeMarker{255, 255, 0};    // the error's marker: the line's tint
+constexpr int kGaugeMark_px = 6;               // the marker's radius and the centre tick's half height
+constexpr int kGaugeRaise_px = 5;              // the gauge's bar sits this far above the text's baseline
 const cv::Scalar kLostColour{60, 60, 255};     // "line lost" in red
 constexpr int kPanelLeft_px = 10;              // the panel's text starts (and ends) this far from the edge
 constexpr int kRow1_px = 26, kRow2_px = 54;    // the panel's two text baselines, from its top
@@ -50,6 +52,9 @@ const cv::Scalar kHostageColour{60, 255, 60};
 const cv::Scalar kLabelBack{0, 0, 0};
 constexpr double kLabelFont = 0.45;
 constexpr int kLabelPad_px = 3;
+constexpr int kBoxMargin_px = 2;               // boxes drawn just outside the target: its edge pixels stay visible
+constexpr int kBoxLine_px = 2;
+constexpr int kCentroidCross_px = 10;
 
 // "1 criminal 0.84 m" (the distance left out when vision could not range it).
 std::string target_label(const vision::Target& t) {
@@ -80,10 +85,11 @@ void draw_targets(cv::Mat& img, const std::vector<vision::Target>& targets, int 
   std::vector<cv::Rect> labels;
   for (const vision::Target& t : targets) {
     const cv::Scalar c = t.kind == vision::ColourClass::Criminal ? kCriminalColour : kHostageColour;
-    const cv::Rect box(t.x * k - 2, t.y * k - 2, t.w * k + 4, t.h * k + 4);
-    cv::rectangle(img, box, c, 2);
+    const cv::Rect box(t.x * k - kBoxMargin_px, t.y * k - kBoxMargin_px, t.w * k + 2 * kBoxMargin_px,
+                       t.h * k + 2 * kBoxMargin_px);
+    cv::rectangle(img, box, c, kBoxLine_px);
     const cv::Point centre(static_cast<int>(std::lround(t.cx * k)), static_cast<int>(std::lround(t.cy * k)));
-    cv::drawMarker(img, centre, c, cv::MARKER_CROSS, 10, 1);
+    cv::drawMarker(img, centre, c, cv::MARKER_CROSS, kCentroidCross_px, 1);
     const std::string text = target_label(t);
     int baseline = 0;
     const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, kLabelFont, 1, &baseline);
@@ -119,14 +125,14 @@ void draw_gauge(cv::Mat& img, const FrameOverlay& o, int baseline_y) {
   char text[64];
   std::snprintf(text, sizeof text, "line %+.3g %s", o.line_error, o.line_error_unit.c_str());
   put(img, text, {kPanelLeft_px, baseline_y}, kPanelFont, o.line_seen ? kPanelText : kLostColour);
-  const int y = baseline_y - 5, x0 = kGaugeLeft_px, x1 = x0 + kGaugeWidth_px, mid = (x0 + x1) / 2;
+  const int y = baseline_y - kGaugeRaise_px, x0 = kGaugeLeft_px, x1 = x0 + kGaugeWidth_px, mid = (x0 + x1) / 2;
   cv::line(img, {x0, y}, {x1, y}, kGaugeColour, 2);
-  cv::line(img, {mid, y - 6}, {mid, y + 6}, kGaugeColour, 1);
+  cv::line(img, {mid, y - kGaugeMark_px}, {mid, y + kGaugeMark_px}, kGaugeColour, 1);
   const double f = std::clamp(o.line_error / std::max(o.line_full_scale, 1e-12), -1.0, 1.0);
   // + error = the line to the left of the robot: the marker goes left, as seen from behind.
   const int mx = mid - static_cast<int>(std::lround(f * kGaugeWidth_px / 2));
-  cv::circle(img, {mx, y}, 6, o.line_seen ? kGaugeMark : kLostColour, -1, cv::LINE_AA);
-  if (!o.line_seen) put(img, "lost", {x1 + 8, baseline_y}, kPanelFont, kLostColour);
+  cv::circle(img, {mx, y}, kGaugeMark_px, o.line_seen ? kGaugeMarker : kLostColour, cv::FILLED, cv::LINE_AA);
+  if (!o.line_seen) put(img, "lost", {x1 + kPanelLeft_px, baseline_y}, kPanelFont, kLostColour);
 }
 
 void put_right(cv::Mat& img, const std::string& text, int baseline_y) {

@@ -18,7 +18,10 @@ namespace {
 constexpr int kPollMs = 1;           // the shortest waitKey: let the window draw, read a key
 constexpr int kPausedPollMs = 30;    // while paused: ~30 checks a second is responsive enough
 constexpr int kKeyEsc = 27;
-const cv::Scalar kPausedColour{0, 230, 255};  // the "paused" banner: the overlay's yellow
+const cv::Scalar kPausedColour{0, 230, 255};  // the "paused" banner: the overlay's yellow…
+constexpr int kBanner_px = 36;                // …on a black band this high across the top…
+constexpr int kBannerLeft_px = 12;            // …its text this far in
+constexpr double kBannerFont = 0.6;
 
 // ":0", ":1.0", "unix:2": a local display, by its number; -1 for a remote one.
 int local_display_number(const std::string& display) {
@@ -85,8 +88,9 @@ bool LiveView::handle_key(int key, const cv::Mat& shown) {
 
 bool LiveView::wait_paused(const cv::Mat& shown) {
   cv::Mat banner = shown.clone();
-  cv::putText(banner, "PAUSED (space: resume, s: save, q: quit)", {12, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.6,
-              kPausedColour, 2, cv::LINE_AA);
+  cv::rectangle(banner, cv::Rect(0, 0, banner.cols, kBanner_px), cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(banner, "PAUSED (space: resume, s: save, q: quit)", {kBannerLeft_px, kBanner_px - kBannerLeft_px},
+              cv::FONT_HERSHEY_SIMPLEX, kBannerFont, kPausedColour, 2, cv::LINE_AA);
   cv::imshow(options_.title, banner);
   while (paused_) {
     if (handle_key(cv::waitKey(kPausedPollMs), shown)) return true;

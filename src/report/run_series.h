@@ -28,8 +28,9 @@ public:
   void latency_ms(double t, double ms);
 
   std::vector<Plot> plots() const;
-  // The unit the error is plotted in ("mm" for "m").
+  // The unit the error is plotted in ("mm" for "m"), and an error in it.
   const std::string& plotted_unit() const { return plotted_unit_; }
+  double plotted(double error) const { return error * error_scale_; }
 
 private:
   std::string plotted_unit_;

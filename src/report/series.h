@@ -44,6 +44,7 @@ struct Plot {
   std::vector<TimeSeries> series;
   bool fixed_range = false;    // y axis from y_min to y_max instead of the data's range
   double y_min = 0.0, y_max = 1.0;
+  double min_step = 0.0;       // the y grid's step is at least this (1 for counts)
 };
 
 // Event kinds the report colours and that a state timeline reads: a "state"

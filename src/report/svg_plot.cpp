@@ -18,7 +18,24 @@ constexpr int kTimelineRow_px = 22;       // one row of event marks
 constexpr int kTimelineStateRow_px = 28;  // the band of states
 constexpr int kTimelineLabelMin_px = 46;  // a state band this wide carries its name
 constexpr int kTimelineLegend_px = 22;    // the row of state colours under the axis
+constexpr int kTimelineNames_px = 40;     // extra left margin of the timeline: its rows' kind names
+constexpr int kMarkHalf_px = 8;           // an event mark's half height
+constexpr int kTickFont_px = 11, kLabelFont_px = 12, kTitleFont_px = 14;  // readable at the page's 1000 px
+constexpr int kTickGap_px = 6;            // between the frame and a y tick's value
+constexpr int kXTickBaseline_px = 15;     // below the frame: the x ticks' values…
+constexpr int kXLabelBaseline_px = 34;    // …and the x label
+constexpr int kTitleBaseline_px = 19;     // from the top: the title and the legend's text
+constexpr int kLegendLine_px = 15;        // from the top: the legend's swatches
+constexpr int kYLabelX_px = 16;           // the rotated y label's centre, from the left
+constexpr int kMoreTimeTicks = 4;         // the time axis is wider than tall: room for more ticks
+constexpr double kFlatHalfRange = 0.5;    // flat data gets a range of ±max(this, kFlatRangeFrac of its value)
+constexpr double kFlatRangeFrac = 0.1;
+constexpr double kMinTime_s = 1e-3;       // a time axis is never empty
 constexpr const char* kFont = "font-family=\"DejaVu Sans, Arial, sans-serif\"";
+constexpr const char* kGridColour = "#e3e3e3";
+constexpr const char* kTickColour = "#444";
+constexpr const char* kTextColour = "#222";
+constexpr const char* kFrameColour = "#888";
 
 // Colours of states in order of first appearance (distinct on white).
 constexpr const char* kBandPalette[] = {"#c7c7c7", "#9ecae1", "#fdd0a2", "#a1d99b", "#dadaeb", "#fcbba1",
@@ -45,6 +62,27 @@ std::string label(double v) {
   return s;
 }
 
+// <text> at (x, y): `anchor` start, middle or end; `extra` more attributes.
+std::string text(double x, double y, const std::string& content, int size, const char* anchor = "start",
+                 const char* colour = kTextColour, const std::string& extra = {}) {
+  return "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" text-anchor=\"" + anchor + "\" font-size=\"" +
+         std::to_string(size) + "\" fill=\"" + colour + "\" " + kFont + extra + ">" + xml_escape(content) + "</text>\n";
+}
+
+std::string line(double x1, double y1, double x2, double y2, const std::string& colour, double width = 1,
+                 const std::string& inner = {}) {
+  return "<line x1=\"" + num(x1) + "\" y1=\"" + num(y1) + "\" x2=\"" + num(x2) + "\" y2=\"" + num(y2) +
+         "\" stroke=\"" + colour + "\" stroke-width=\"" + num(width) + "\"" +
+         (inner.empty() ? "/>\n" : ">" + inner + "</line>\n");
+}
+
+std::string rect(double x, double y, double w, double h, const std::string& fill, const std::string& inner = {}) {
+  return "<rect x=\"" + num(x) + "\" y=\"" + num(y) + "\" width=\"" + num(w) + "\" height=\"" + num(h) +
+         "\" fill=\"" + fill + "\"" + (inner.empty() ? "/>\n" : ">" + inner + "</rect>\n");
+}
+
+std::string title(const std::string& tip) { return "<title>" + xml_escape(tip) + "</title>"; }
+
 struct Frame {
   double x0, y0, x1, y1;  // drawing area [px]
   double t_end, lo, hi;
@@ -65,7 +103,7 @@ void data_range(const Plot& plot, double& lo, double& hi) {
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   if (!std::isfinite(lo)) lo = 0.0, hi = 1.0;
   if (hi - lo < 1e-12) {
-    const double half = std::max(0.5, std::fabs(lo) * 0.1);
+    const double half = std::max(kFlatHalfRange, std::fabs(lo) * kFlatRangeFrac);
     lo -= half;
     hi += half;
   }
@@ -118,44 +156,41 @@ std::string points(const Polyline& line, bool step) {
   return out;
 }
 
-void grid(std::string& svg, const Frame& f) {
-  for (double v : nice_ticks(f.lo, f.hi, kMaxTicks)) {
-    const std::string y = num(f.py(v));
-    svg += "<line x1=\"" + num(f.x0) + "\" y1=\"" + y + "\" x2=\"" + num(f.x1) + "\" y2=\"" + y +
-           "\" stroke=\"#e3e3e3\"/>\n<text x=\"" + num(f.x0 - 6) + "\" y=\"" + num(f.py(v) + 4) +
-           "\" text-anchor=\"end\" font-size=\"11\" fill=\"#444\" " + kFont + ">" + label(v) + "</text>\n";
+// Vertical grid lines at the time ticks, with their values under the frame.
+void time_grid(std::string& svg, const Frame& f) {
+  for (double t : nice_ticks(0.0, f.t_end, kMaxTicks + kMoreTimeTicks)) {
+    svg += line(f.px(t), f.y0, f.px(t), f.y1, kGridColour);
+    svg += text(f.px(t), f.y1 + kXTickBaseline_px, label(t), kTickFont_px, "middle", kTickColour);
   }
-  for (double t : nice_ticks(0.0, f.t_end, kMaxTicks + 4)) {
-    const std::string x = num(f.px(t));
-    svg += "<line x1=\"" + x + "\" y1=\"" + num(f.y0) + "\" x2=\"" + x + "\" y2=\"" + num(f.y1) +
-           "\" stroke=\"#e3e3e3\"/>\n<text x=\"" + x + "\" y=\"" + num(f.y1 + 15) +
-           "\" text-anchor=\"middle\" font-size=\"11\" fill=\"#444\" " + kFont + ">" + label(t) + "</text>\n";
+  svg += text((f.x0 + f.x1) / 2, f.y1 + kXLabelBaseline_px, "time [s]", kLabelFont_px, "middle");
+}
+
+void value_grid(std::string& svg, const Frame& f, double min_step) {
+  for (double v : nice_ticks(f.lo, f.hi, kMaxTicks, min_step)) {
+    svg += line(f.x0, f.py(v), f.x1, f.py(v), kGridColour);
+    svg += text(f.x0 - kTickGap_px, f.py(v) + kTickFont_px / 3.0, label(v), kTickFont_px, "end", kTickColour);
   }
 }
 
 std::string open_svg(const std::string& id, int height, const std::string& title) {
   return "<svg id=\"" + xml_escape(id) + "\" class=\"plot\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " +
          std::to_string(kPlotWidth_px) + " " + std::to_string(height) + "\" role=\"img\" aria-label=\"" +
-         xml_escape(title) + "\">\n<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n<text x=\"" +
-         std::to_string(kPlotLeft_px) + "\" y=\"19\" font-size=\"14\" font-weight=\"bold\" fill=\"#222\" " + kFont +
-         ">" + xml_escape(title) + "</text>\n";
+         xml_escape(title) + "\">\n" + rect(0, 0, kPlotWidth_px, height, "#ffffff") +
+         text(kPlotLeft_px, kTitleBaseline_px, title, kTitleFont_px, "start", kTextColour, " font-weight=\"bold\"");
 }
 
-std::string time_axis_label(const Frame& f) {
-  return "<text x=\"" + num((f.x0 + f.x1) / 2) + "\" y=\"" + num(f.y1 + 34) +
-         "\" text-anchor=\"middle\" font-size=\"12\" fill=\"#222\" " + kFont + ">time [s]</text>\n";
+double legend_width(const std::string& name) {
+  return kLegendSwatch_px + kTickGap_px + kLegendCharWidth_px * static_cast<double>(name.size()) + kLegendGap_px;
 }
 
+// The series' names and colours, right-aligned on the title's line.
 void legend(std::string& svg, const Plot& plot) {
-  double width = 0;
-  for (const TimeSeries& s : plot.series)
-    width += kLegendSwatch_px + 6 + kLegendCharWidth_px * static_cast<double>(s.name.size()) + kLegendGap_px;
-  double x = kPlotWidth_px - kPlotRight_px - width;
+  double x = kPlotWidth_px - kPlotRight_px;
+  for (const TimeSeries& s : plot.series) x -= legend_width(s.name);
   for (const TimeSeries& s : plot.series) {
-    svg += "<line x1=\"" + num(x) + "\" y1=\"15\" x2=\"" + num(x + kLegendSwatch_px) + "\" y2=\"15\" stroke=\"" +
-           s.colour + "\" stroke-width=\"3\"/>\n<text x=\"" + num(x + kLegendSwatch_px + 6) +
-           "\" y=\"19\" font-size=\"12\" fill=\"#222\" " + kFont + ">" + xml_escape(s.name) + "</text>\n";
-    x += kLegendSwatch_px + 6 + kLegendCharWidth_px * static_cast<double>(s.name.size()) + kLegendGap_px;
+    svg += line(x, kLegendLine_px, x + kLegendSwatch_px, kLegendLine_px, s.colour, 3);
+    svg += text(x + kLegendSwatch_px + kTickGap_px, kTitleBaseline_px, s.name, kLabelFont_px);
+    x += legend_width(s.name);
   }
 }
 
@@ -169,16 +204,45 @@ void state_legend(std::string& svg, const std::map<std::string, const char*>& co
   std::sort(order.begin(), order.end());
   double x = kPlotLeft_px;
   for (const auto& [index, name] : order) {
-    svg += "<rect x=\"" + num(x) + "\" y=\"" + num(y - 9) + "\" width=\"14\" height=\"12\" fill=\"" +
-           colours.at(name) + "\"/>\n<text x=\"" + num(x + 18) + "\" y=\"" + num(y + 1) + "\" font-size=\"11\" " +
-           kFont + ">" + xml_escape(name) + "</text>\n";
-    x += 18 + kLegendCharWidth_px * static_cast<double>(name.size()) + kLegendGap_px;
+    svg += rect(x, y - kTickFont_px + 2, kLegendSwatch_px - 4, kTickFont_px + 1, colours.at(name));
+    svg += text(x + kLegendSwatch_px, y + 1, name, kTickFont_px);
+    x += legend_width(name) - kTickGap_px;
   }
 }
 
 const char* mark_colour(const std::string& kind) {
   const auto it = kMarkColours.find(kind);
   return it == kMarkColours.end() ? "#7f7f7f" : it->second;
+}
+
+void frame_box(std::string& svg, const Frame& f) {
+  svg += "<rect x=\"" + num(f.x0) + "\" y=\"" + num(f.y0) + "\" width=\"" + num(f.x1 - f.x0) + "\" height=\"" +
+         num(f.y1 - f.y0) + "\" fill=\"none\" stroke=\"" + kFrameColour + "\"/>\n";
+}
+
+// One band per stretch of a state, its name on it where it fits, the name as its tooltip.
+void state_bands(std::string& svg, const std::vector<Event>& events, std::map<std::string, const char*>& colours,
+                 const Frame& f) {
+  const double baseline = f.y0 + kTimelineStateRow_px / 2.0 + kTickFont_px / 3.0;
+  svg += text(f.x0 - kTickGap_px, baseline, "state", kLabelFont_px, "end");
+  for (size_t i = 0; i < events.size(); ++i) {
+    if (events[i].kind != kStateEvent) continue;
+    size_t next = i + 1;
+    while (next < events.size() && events[next].kind != kStateEvent) ++next;
+    const double a = f.px(events[i].time_s), b = f.px(next < events.size() ? events[next].time_s : f.t_end);
+    const std::string s = events[i].fields.value("state", std::string("?"));
+    svg += rect(a, f.y0, std::max(b - a, 0.5), kTimelineStateRow_px, colours[s], title(s));
+    if (b - a >= kTimelineLabelMin_px) svg += text(a + 3, baseline, s, kTickFont_px);
+  }
+}
+
+// One row: the kind's name, a mark at each of its events with the event's text as tooltip.
+void event_row(std::string& svg, const std::vector<Event>& events, const std::string& kind, double y, const Frame& f) {
+  svg += text(f.x0 - kTickGap_px, y + kLabelFont_px / 3.0, kind, kLabelFont_px, "end");
+  for (const Event& e : events)
+    if (e.kind == kind)
+      svg += line(f.px(e.time_s), y - kMarkHalf_px, f.px(e.time_s), y + kMarkHalf_px, mark_colour(e.kind), 2,
+                  title(label(e.time_s) + " s: " + e.text));
 }
 
 }  // namespace
@@ -199,9 +263,9 @@ std::string xml_escape(const std::string& text) {
   return out;
 }
 
-std::vector<double> nice_ticks(double lo, double hi, int max_count) {
+std::vector<double> nice_ticks(double lo, double hi, int max_count, double min_step) {
   if (!(hi > lo) || max_count < 2) return {lo};
-  const double raw = (hi - lo) / (max_count - 1);
+  const double raw = std::max((hi - lo) / (max_count - 1), min_step);
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   double step = mag;
   for (double m : {1.0, 2.0, 5.0, 10.0}) {
@@ -216,25 +280,21 @@ std::vector<double> nice_ticks(double lo, double hi, int max_count) {
 
 std::string svg_plot(const Plot& plot, double t_end_s) {
   Frame f{kPlotLeft_px, kPlotTop_px, kPlotWidth_px - kPlotRight_px, kPlotHeight_px - kPlotBottom_px,
-          std::max(t_end_s, 1e-3), 0, 1};
+          std::max(t_end_s, kMinTime_s), 0, 1};
   data_range(plot, f.lo, f.hi);
   std::string svg = open_svg(plot.id, kPlotHeight_px, plot.title);
-  grid(svg, f);
-  svg += "<rect x=\"" + num(f.x0) + "\" y=\"" + num(f.y0) + "\" width=\"" + num(f.x1 - f.x0) + "\" height=\"" +
-         num(f.y1 - f.y0) + "\" fill=\"none\" stroke=\"#888\"/>\n";
-  if (f.lo < 0 && f.hi > 0)
-    svg += "<line x1=\"" + num(f.x0) + "\" y1=\"" + num(f.py(0)) + "\" x2=\"" + num(f.x1) + "\" y2=\"" +
-           num(f.py(0)) + "\" stroke=\"#aaa\"/>\n";
+  value_grid(svg, f, plot.min_step);
+  time_grid(svg, f);
+  frame_box(svg, f);
+  if (f.lo < 0 && f.hi > 0) svg += line(f.x0, f.py(0), f.x1, f.py(0), kFrameColour);
   for (const TimeSeries& s : plot.series)
-    for (const Polyline& line : thin(s, f))
-      if (!line.empty())
+    for (const Polyline& run : thin(s, f))
+      if (!run.empty())
         svg += "<polyline class=\"series\" fill=\"none\" stroke=\"" + s.colour + "\" stroke-width=\"" +
-               num(kLineWidth_px) + "\" stroke-linejoin=\"round\" points=\"" + points(line, s.step) + "\"/>\n";
-  svg += time_axis_label(f);
+               num(kLineWidth_px) + "\" stroke-linejoin=\"round\" points=\"" + points(run, s.step) + "\"/>\n";
   const double mid_y = (f.y0 + f.y1) / 2;
-  svg += "<text x=\"16\" y=\"" + num(mid_y) + "\" transform=\"rotate(-90 16 " + num(mid_y) +
-         ")\" text-anchor=\"middle\" font-size=\"12\" fill=\"#222\" " + kFont + ">" + xml_escape(plot.y_label) +
-         "</text>\n";
+  svg += text(kYLabelX_px, mid_y, plot.y_label, kLabelFont_px, "middle", kTextColour,
+              " transform=\"rotate(-90 " + std::to_string(kYLabelX_px) + " " + num(mid_y) + ")\"");
   legend(svg, plot);
   return svg + "</svg>\n";
 }
@@ -251,43 +311,16 @@ std::string svg_timeline(const std::vector<Event>& events, double t_end_s, const
       kinds.push_back(e.kind);
     }
   }
-  const int rows_top = kPlotTop_px + kTimelineStateRow_px + 8;
+  const int rows_top = kPlotTop_px + kTimelineStateRow_px + kMarkHalf_px;
   const int height = rows_top + kTimelineRow_px * static_cast<int>(kinds.size()) + kPlotBottom_px + kTimelineLegend_px;
-  Frame f{kPlotLeft_px + 40, kPlotTop_px, kPlotWidth_px - kPlotRight_px,
-          static_cast<double>(height - kPlotBottom_px - kTimelineLegend_px),
-          std::max(t_end_s, 1e-3), 0, 1};
+  const Frame f{kPlotLeft_px + kTimelineNames_px, kPlotTop_px, kPlotWidth_px - kPlotRight_px,
+                static_cast<double>(height - kPlotBottom_px - kTimelineLegend_px), std::max(t_end_s, kMinTime_s), 0, 1};
   std::string svg = open_svg(id, height, "Mission timeline: states and events");
-  for (double t : nice_ticks(0.0, f.t_end, kMaxTicks + 4))
-    svg += "<line x1=\"" + num(f.px(t)) + "\" y1=\"" + num(f.y0) + "\" x2=\"" + num(f.px(t)) + "\" y2=\"" + num(f.y1) +
-           "\" stroke=\"#e3e3e3\"/>\n<text x=\"" + num(f.px(t)) + "\" y=\"" + num(f.y1 + 15) +
-           "\" text-anchor=\"middle\" font-size=\"11\" fill=\"#444\" " + kFont + ">" + label(t) + "</text>\n";
-  svg += "<text x=\"" + num(f.x0 - 6) + "\" y=\"" + num(f.y0 + 18) + "\" text-anchor=\"end\" font-size=\"12\" " + kFont +
-         ">state</text>\n";
-  for (size_t i = 0; i < events.size(); ++i) {
-    if (events[i].kind != kStateEvent) continue;
-    size_t next = i + 1;
-    while (next < events.size() && events[next].kind != kStateEvent) ++next;
-    const double a = f.px(events[i].time_s), b = f.px(next < events.size() ? events[next].time_s : f.t_end);
-    const std::string s = events[i].fields.value("state", std::string("?"));
-    svg += "<rect x=\"" + num(a) + "\" y=\"" + num(f.y0) + "\" width=\"" + num(std::max(b - a, 0.5)) + "\" height=\"" +
-           std::to_string(kTimelineStateRow_px) + "\" fill=\"" + band_colour[s] + "\"><title>" + xml_escape(s) +
-           "</title></rect>\n";
-    if (b - a >= kTimelineLabelMin_px)
-      svg += "<text x=\"" + num(a + 3) + "\" y=\"" + num(f.y0 + 18) + "\" font-size=\"11\" fill=\"#222\" " + kFont +
-             ">" + xml_escape(s) + "</text>\n";
-  }
-  for (size_t k = 0; k < kinds.size(); ++k) {
-    const double y = rows_top + kTimelineRow_px * static_cast<double>(k) + kTimelineRow_px / 2.0;
-    svg += "<text x=\"" + num(f.x0 - 6) + "\" y=\"" + num(y + 4) + "\" text-anchor=\"end\" font-size=\"12\" " + kFont +
-           ">" + xml_escape(kinds[k]) + "</text>\n";
-    for (const Event& e : events)
-      if (e.kind == kinds[k])
-        svg += "<line x1=\"" + num(f.px(e.time_s)) + "\" y1=\"" + num(y - 8) + "\" x2=\"" + num(f.px(e.time_s)) +
-               "\" y2=\"" + num(y + 8) + "\" stroke=\"" + mark_colour(e.kind) + "\" stroke-width=\"2\"><title>" +
-               xml_escape(label(e.time_s) + " s: " + e.text) + "</title></line>\n";
-  }
-  svg += "<rect x=\"" + num(f.x0) + "\" y=\"" + num(f.y0) + "\" width=\"" + num(f.x1 - f.x0) + "\" height=\"" +
-         num(f.y1 - f.y0) + "\" fill=\"none\" stroke=\"#888\"/>\n" + time_axis_label(f);
+  time_grid(svg, f);
+  state_bands(svg, events, band_colour, f);
+  for (size_t k = 0; k < kinds.size(); ++k)
+    event_row(svg, events, kinds[k], rows_top + kTimelineRow_px * (static_cast<double>(k) + 0.5), f);
+  frame_box(svg, f);
   state_legend(svg, band_colour, height - kTimelineLegend_px / 2);
   return svg + "</svg>\n";
 }

@@ -28,8 +28,9 @@ inline constexpr int kPlotTop_px = 30;         // the title
 inline constexpr int kPlotBottom_px = 44;      // x tick values and the x label
 inline constexpr int kMaxTicks = 8;            // grid lines per axis at most (readable labels)
 
-// Tick values in [lo, hi] at a nice step, at most max_count of them (at least 2 when lo < hi).
-std::vector<double> nice_ticks(double lo, double hi, int max_count);
+// Tick values in [lo, hi] at a nice step of at least min_step, at most
+// max_count of them (at least 2 when lo < hi and the step fits).
+std::vector<double> nice_ticks(double lo, double hi, int max_count, double min_step = 0.0);
 
 std::string svg_plot(const Plot& plot, double t_end_s);
 std::string svg_timeline(const std::vector<Event>& events, double t_end_s, const std::string& id);

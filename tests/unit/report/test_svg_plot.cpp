@@ -41,6 +41,7 @@ TEST(NiceTicks, StepsOfOneTwoFiveTimesAPowerOfTen) {
   EXPECT_EQ(t.back(), 120);
   EXPECT_LE(t.size(), 12u);
   EXPECT_EQ(nice_ticks(3, 3, 8), (std::vector<double>{3}));
+  EXPECT_EQ(nice_ticks(-0.2, 2.2, 8, 1.0), (std::vector<double>{0, 1, 2}));  // counts: whole steps
 }
 
 TEST(SvgPlot, HasTitleAxesWithUnitsAndLegend) {
