@@ -15,45 +15,13 @@ namespace robocop::cli {
 
 namespace {
 
-constexpr double kGaugeFullScale_m = 0.03;    // two sensor spacings: the sensors follower's "lost" error
-constexpr double kGaugeFullScaleOther = 1.0;  // half-widths (tutorial), radians (door)
 constexpr const char* kViewTitle = "robocop sim";
 
+control::MissionController* as_mission(robot::Controller& c) { return dynamic_cast<control::MissionController*>(&c); }
+
 std::string error_unit(robot::Controller& c) {
-  const auto* m = dynamic_cast<const control::MissionController*>(&c);
+  const control::MissionController* m = as_mission(c);
   return m ? m->follower().error_unit() : "m";
-}
-
-std::string track_text(int track) { return track >= 0 ? "track " + std::to_string(track) : std::string("?"); }
-
-// The mission's event as logged: which get a thumbnail, and a line for people.
-report::Event mission_event(const control::MissionEvent& e) {
-  using K = control::MissionEventKind;
-  report::Event r;
-  r.time_s = e.time_s;
-  r.kind = control::to_string(e.kind);
-  r.fields["state"] = e.state;
-  if (e.track >= 0) r.fields["track"] = e.track;
-  if (!e.detail.empty()) r.fields["detail"] = e.detail;
-  const std::string tr = track_text(e.track);
-  const std::string detail = e.detail.empty() ? "" : " (" + e.detail + ")";
-  switch (e.kind) {
-    case K::State: r.text = std::string("state ") + e.state; break;
-    case K::Engage: r.text = "engages " + tr + detail; break;
-    case K::Fire: r.text = "fires at " + tr + " " + e.detail, r.thumbnail = true; break;
-    case K::Tackle: r.text = "charges " + tr + " " + e.detail, r.thumbnail = true; break;
-    case K::Refused: r.text = "interlock refused " + tr + ": " + e.detail, r.thumbnail = true; break;
-    case K::LostSight: r.text = "lost " + tr + " from view while aiming", r.thumbnail = true; break;
-    case K::GaveUp: r.text = "gave up aiming at " + tr + detail, r.thumbnail = true; break;
-    case K::Neutralised: r.text = "saw " + tr + " down"; break;
-    case K::Abandoned: r.text = "abandoned " + tr + detail, r.thumbnail = true; break;
-    case K::Halt:
-      r.kind = "fault";
-      r.text = "halted: " + e.detail;
-      r.thumbnail = true;
-      break;
-  }
-  return r;
 }
 
 report::Event truth_event(double t, const char* kind, std::string text, nlohmann::json fields) {
@@ -79,16 +47,12 @@ void check_session(const SessionOptions& options) {
 }
 
 SimSession::SimSession(sim::Simulation& sim, robot::Controller& controller, SessionOptions options)
-    : sim_(sim), supervised_(controller), options_(std::move(options)), series_(error_unit(controller)) {
-  mission_ = dynamic_cast<control::MissionController*>(&controller);
-  if (mission_) {
-    mission_->set_observer(this);
-    const char* state = control::MissionController::state_name(mission_->state());
-    pending_.push_back(mission_event({control::MissionEventKind::State, sim.time_s(), state, -1, {}}));
-  }
-  const bool metres = series_.plotted_unit() == "mm";
-  overlay_.line_full_scale = metres ? series_.plotted(kGaugeFullScale_m) : kGaugeFullScaleOther;
-  overlay_.line_error_unit = series_.plotted_unit();
+    : sim_(sim),
+      supervised_(controller),
+      mission_(as_mission(controller)),
+      options_(std::move(options)),
+      series_(error_unit(controller)),
+      watch_(mission_, series_, sim.time_s()) {
   if (!options_.record_dir.empty()) {
     report::RecorderOptions ro;
     ro.dir = options_.record_dir;
@@ -102,10 +66,6 @@ SimSession::SimSession(sim::Simulation& sim, robot::Controller& controller, Sess
         kViewTitle, options_.record_dir.empty() ? "." : options_.record_dir, options_.view_speed});
 }
 
-SimSession::~SimSession() {
-  if (mission_) mission_->set_observer(nullptr);
-}
-
 sim::RunResult SimSession::run(sim::Actuation& actuation) {
   const InterruptGuard guard;
   const auto start = std::chrono::steady_clock::now();
@@ -114,26 +74,6 @@ sim::RunResult SimSession::run(sim::Actuation& actuation) {
   sim::RunResult r = sim_.result();
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
-}
-
-void SimSession::on_event(const control::MissionEvent& e) { pending_.push_back(mission_event(e)); }
-
-void SimSession::on_frame(const control::MissionFrame& f) {
-  overlay_.targets.assign(f.targets.begin(), f.targets.end());
-  overlay_.aimed = f.aimed ? static_cast<int>(f.aimed - f.targets.data()) : -1;
-  if (f.line_mask) f.line_mask->copyTo(overlay_.line_mask);
-  int criminals = 0, hostages = 0;
-  for (const vision::Target& t : f.targets) (t.kind == vision::ColourClass::Criminal ? criminals : hostages)++;
-  series_.detections(f.time_s, criminals, hostages);
-}
-
-void SimSession::on_steer(double time_s, const control::Steer& s) {
-  steered_ = true;
-  overlay_.has_line_error = true;
-  overlay_.line_seen = s.line_seen;
-  overlay_.line_error = series_.plotted(s.error);
-  line_error_ = s.error;
-  series_.line_error(time_s, s.error);
 }
 
 std::string SimSession::status_text(double time_s) const {
@@ -156,13 +96,8 @@ std::string SimSession::status_text(double time_s) const {
 void SimSession::show_frame(const sim::TickInfo& tick) {
   const cv::Mat& raw = sim_.last_frame();
   if (raw.empty()) return;
-  overlay_.state = mission_ ? control::MissionController::state_name(mission_->state()) : supervised_.name();
-  overlay_.status = status_text(tick.time_s);
-  const cv::Mat annotated = report::annotate_frame(raw, overlay_);
-  // What the mission saw belongs to this frame only.
-  overlay_.targets.clear();
-  overlay_.aimed = -1;
-  overlay_.line_mask.release();
+  const std::string state = mission_ ? control::MissionController::state_name(mission_->state()) : supervised_.name();
+  const cv::Mat annotated = report::annotate_frame(raw, watch_.frame_overlay(state, status_text(tick.time_s)));
   if (recorder_) recorder_->frame(tick.time_s, raw, annotated);
   if (view_ && !quit_ && view_->show(annotated, tick.time_s) == report::ViewAction::Quit) {
     quit_ = true;
@@ -213,16 +148,11 @@ void SimSession::after_tick(const sim::TickInfo& tick) {
   const double t = tick.time_s;
   series_.commands(t, tick.command.left, tick.command.right);
   series_.latency_ms(t, supervised_.last_step_ms());
-  if (!steered_) {
-    series_.no_line_error(t);
-    overlay_.has_line_error = false;
-  }
-  if (tick.new_frame) show_frame(tick);
-  for (report::Event& e : pending_) log(std::move(e));
-  pending_.clear();
+  if (tick.new_frame) show_frame(tick);  // before the events: their thumbnails show this frame
+  for (report::Event& e : watch_.take_events()) log(std::move(e));
   log_ground_truth(tick);
   if (recorder_) recorder_->tick(tick_line(tick));
-  steered_ = false;
+  watch_.end_tick(t);
 }
 
 std::string SimSession::tick_line(const sim::TickInfo& tick) const {
@@ -230,8 +160,8 @@ std::string SimSession::tick_line(const sim::TickInfo& tick) const {
   line.pop_back();  // the closing brace: the session's fields follow
   if (mission_) line += std::string(",\"state\":\"") + control::MissionController::state_name(mission_->state()) + "\"";
   char extra[64];
-  if (steered_) {
-    std::snprintf(extra, sizeof extra, ",\"line_error\":%.17g", line_error_);
+  if (watch_.steered()) {
+    std::snprintf(extra, sizeof extra, ",\"line_error\":%.17g", watch_.line_error());
     line += extra;
   }
   std::snprintf(extra, sizeof extra, ",\"step_ms\":%.4f}", supervised_.last_step_ms());

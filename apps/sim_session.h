@@ -3,8 +3,8 @@
 // DIR --view` and `robocop eval --record-worst K`.
 //
 // The session drives the simulation tick by tick (as Simulation::run does)
-// through a SupervisedController, and listens to the mission
-// (control::MissionObserver) when the brain is the mission. Each tick it
+// through a SupervisedController, and listens to the mission (MissionWatch,
+// mission_watch.h) when the brain is the mission. Each tick it
 // writes the simulator's tick line with the mission's state, the line
 // error and the controller's step time added; each camera frame it draws
 // the frame with what the mission perceived (report/frame_annotator.h) for
@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/mission_watch.h"
 #include "apps/supervised_controller.h"
 #include "control/mission.h"
 #include "report/frame_annotator.h"
@@ -47,22 +48,17 @@ struct RunDescription {
   std::string motors;           // the actuation's name
 };
 
-class SimSession final : public control::MissionObserver {
+class SimSession {
 public:
-  // `controller` is the brain; a MissionController is observed. The record
-  // folder and the display must have been checked (check_session()).
+  // `controller` is the brain; a MissionController is observed (mission_watch.h).
+  // The record folder and the display must have been checked (check_session()).
   SimSession(sim::Simulation& sim, robot::Controller& controller, SessionOptions options);
-  ~SimSession() override;
 
   // Runs to the end, or until q / a signal stopped it.
   sim::RunResult run(sim::Actuation& actuation);
   // Writes map.png, result.json and report.html; returns the paths written (none without a recording).
   std::vector<std::string> finish(const sim::RunResult& result, const RunDescription& description);
   bool stopped_by_user() const { return quit_; }
-
-  void on_event(const control::MissionEvent& e) override;
-  void on_frame(const control::MissionFrame& f) override;
-  void on_steer(double time_s, const control::Steer& s) override;
 
 private:
   void after_tick(const sim::TickInfo& tick);
@@ -80,10 +76,7 @@ private:
   std::unique_ptr<report::Recorder> recorder_;
   std::unique_ptr<report::LiveView> view_;
   report::RunSeries series_;
-  std::vector<report::Event> pending_;   // the mission's events of this tick, logged after its frame
-  report::FrameOverlay overlay_;         // the newest frame as the mission perceived it
-  bool steered_ = false;                 // the follower steered this tick…
-  double line_error_ = 0.0;              // …with this error, in its own unit
+  MissionWatch watch_;                   // after series_: it feeds it
   int collisions_ = 0;
   bool quit_ = false;
 };
