@@ -56,6 +56,17 @@ inline std::vector<std::string> tmp_files(const fs::path& dir) {
   return out;
 }
 
+// Every text between `prefix` and the next double quote, e.g. the sources of `<img src="`.
+inline std::vector<std::string> quoted_after(const std::string& text, const std::string& prefix) {
+  std::vector<std::string> out;
+  for (size_t at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at + 1)) {
+    const size_t from = at + prefix.size(), to = text.find('"', from);
+    if (to == std::string::npos) break;
+    out.push_back(text.substr(from, to - from));
+  }
+  return out;
+}
+
 inline bool on_path(const std::string& tool) {
   return std::system(("command -v '" + tool + "' > /dev/null 2>&1").c_str()) == 0;
 }

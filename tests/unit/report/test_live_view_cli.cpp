@@ -63,6 +63,9 @@ TEST(LiveView, SpaceSAndQUnderXvfb) {
   ASSERT_FALSE(display.name().empty()) << read_text(work / "xvfb.log");
   ::setenv("DISPLAY", display.name().c_str(), 1);
   ::setenv("QT_QPA_PLATFORM", "xcb", 1);
+  // Under ASan: Qt's own leak at exit is not ours (lsan_gui.supp); the process must still exit 0.
+  ::setenv("LSAN_OPTIONS", ("suppressions=" + std::string(ROBOCOP_SOURCE_DIR) + "/tests/unit/report/lsan_gui.supp").c_str(),
+           0);
   const fs::path dir = work / "run";
   Background sim({kExe, "sim", "--arena", kArena, "--view", "--record", dir.string(), "--no-video", "--frame-every",
                   "0"},

@@ -6,7 +6,6 @@
 // folders, K and a missing display are refused before the run.
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <set>
 #include <string>
 
@@ -41,13 +40,7 @@ const fs::path& recorded() {
   return dir;
 }
 
-std::vector<std::string> img_sources(const std::string& html) {
-  std::vector<std::string> out;
-  const std::regex img("<img src=\"([^\"]+)\"");
-  for (auto m = std::sregex_iterator(html.begin(), html.end(), img); m != std::sregex_iterator(); ++m)
-    out.push_back((*m)[1]);
-  return out;
-}
+std::vector<std::string> img_sources(const std::string& html) { return quoted_after(html, "<img src=\""); }
 
 std::string chromium(const std::string& args, const fs::path& page) {
   const fs::path profile = fresh_dir("chromium_profile");
@@ -125,9 +118,7 @@ TEST(SimRecord, TheReportNamesOnlyFilesThatExistAndNothingOutside) {
     EXPECT_NE(html.find(std::string("<svg id=\"") + id + "\""), std::string::npos) << id;
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
-  const std::regex href("href=\"([^\"]+)\"");
-  for (auto m = std::sregex_iterator(html.begin(), html.end(), href); m != std::sregex_iterator(); ++m)
-    EXPECT_TRUE(fs::exists(dir / std::string((*m)[1]))) << (*m)[1];
+  for (const std::string& link : quoted_after(html, "href=\"")) EXPECT_TRUE(fs::exists(dir / link)) << link;
 }
 
 TEST(SimRecord, TheReportRendersInHeadlessChromium) {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 #include <limits>
-#include <regex>
+#include <cstdlib>
 #include <string>
 
 #include "report/html_report.h"
@@ -23,12 +23,15 @@ int count(const std::string& text, const std::string& what) {
 // Every point of every polyline, as (x, y) pixels.
 std::vector<std::pair<double, double>> polyline_points(const std::string& svg) {
   std::vector<std::pair<double, double>> out;
-  const std::regex pts("points=\"([^\"]*)\"");
-  const std::regex xy("(-?[0-9.]+),(-?[0-9.]+)");
-  for (auto m = std::sregex_iterator(svg.begin(), svg.end(), pts); m != std::sregex_iterator(); ++m) {
-    const std::string p = (*m)[1];
-    for (auto q = std::sregex_iterator(p.begin(), p.end(), xy); q != std::sregex_iterator(); ++q)
-      out.emplace_back(std::stod((*q)[1]), std::stod((*q)[2]));
+  const std::string key = "points=\"";
+  for (size_t at = svg.find(key); at != std::string::npos; at = svg.find(key, at + 1)) {
+    const char* p = svg.c_str() + at + key.size();
+    for (char* end = nullptr;; p = end) {
+      const double x = std::strtod(p, &end);
+      if (end == p || *end != ',') break;
+      const double y = std::strtod(end + 1, &end);
+      out.emplace_back(x, y);
+    }
   }
   return out;
 }
