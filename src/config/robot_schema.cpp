@@ -1,5 +1,7 @@
 #include "config/robot_schema.h"
 
+#include <utility>
+
 namespace robocop::config {
 
 namespace {
@@ -31,6 +33,11 @@ const Field<CameraParams> kCamera[] = {
     {"rate_hz", &CameraParams::rate_hz, positive(1000.0), "Hz", "frame rate"},
     {"stereo", &CameraParams::stereo, {}, "", "a left/right pair"},
     {"baseline_m", &CameraParams::baseline_m, positive(1.0), "m", "distance between the eyes of a stereo pair"},
+    {"auto_exposure", &CameraParams::auto_exposure, {}, "", "real camera: automatic exposure (off: fixed colour thresholds hold)"},
+    {"exposure", &CameraParams::exposure, closed(-1.0, 1e6), "backend units", "real camera: exposure with auto_exposure off (V4L2: 100 us steps); -1 leaves it"},
+    {"gain", &CameraParams::gain, closed(-1.0, 1e6), "backend units", "real camera: sensor gain; -1 leaves it"},
+    {"auto_white_balance", &CameraParams::auto_white_balance, {}, "", "real camera: automatic white balance (off: fixed colour thresholds hold)"},
+    {"white_balance_k", &CameraParams::white_balance_k, closed(-1.0, 1e5), "K", "real camera: white balance with auto_white_balance off; -1 leaves it"},
 };
 
 const Field<LineSensorParams> kLineSensors[] = {
@@ -92,7 +99,14 @@ void read_course(Ctx& c, const YAML::Node& n, const std::string& path, CourseSpe
 }
 
 std::optional<Issue> check_camera(const CameraParams& cam, const std::string& camera) {
-  return check_fields(camera, cam, camera_fields());
+  if (auto i = check_fields(camera, cam, camera_fields())) return i;
+  // A camera value is either left alone (-1) or set (>= 0); nothing between.
+  const std::pair<const char*, double> settable[] = {
+      {"exposure", cam.exposure}, {"gain", cam.gain}, {"white_balance_k", cam.white_balance_k}};
+  for (const auto& [key, v] : settable)
+    if (v != -1.0 && v < 0.0)
+      return Issue{join(camera, key), "got " + num9(v) + ", expected -1 (leave as the camera has it) or a number >= 0"};
+  return std::nullopt;
 }
 
 std::optional<Issue> check_body(const RobotDescription& r, const std::string& body) {

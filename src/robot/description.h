@@ -1,7 +1,7 @@
 // The robot's description: what it is, independent of any world it runs in.
 //
 // Body and motors (differential drive: two wheels on one axle, a first-order
-// motor lag), footprint, the camera's mount and image, the five LED-LDR line
+// motor lag), footprint, the camera's mount, image and colour-tracking set-up, the five LED-LDR line
 // sensors, the fixed forward gun, and what the robot is told about the course
 // (the size of the cylinders it hunts, the wall height). The same description
 // serves the simulator (src/sim/ builds the body and sensors from it and adds
@@ -25,6 +25,16 @@ struct CameraParams {
   double rate_hz = 30.0;
   bool stereo = false;
   double baseline_m = 0.06;
+  // A real camera set up for colour tracking (the simulator's camera has a
+  // fixed exposure and ignores these): automatic exposure, gain and white
+  // balance move the colours under fixed thresholds as the scene changes, so
+  // both automatic modes are off by default. -1 leaves a value as the camera
+  // has it. `robocop run` sets them and reports what the camera took.
+  bool auto_exposure = false;
+  double exposure = -1.0;              // backend units (V4L2: 100 us steps), used with auto_exposure off
+  double gain = -1.0;                  // backend units
+  bool auto_white_balance = false;
+  double white_balance_k = -1.0;       // colour temperature [K], used with auto_white_balance off
 };
 
 struct LineSensorParams {

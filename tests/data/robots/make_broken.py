@@ -36,6 +36,8 @@ cases = {
     "white_below_dark": (edit("  white_reading: 900", "  white_reading: 100"), "line_sensors.white_reading: got 100, expected more than dark_reading"),
     "stereo_not_bool": (edit("  stereo: false", "  stereo: no"), "camera.stereo: expected true or false"),
     "course_target": (edit("  target_height_m: 0.25", "  target_height_m: 0"), "course.target_height_m: got 0, expected a positive number"),
+    "exposure_between": (edit("  exposure: -1\n", "  exposure: -0.5\n"), "camera.exposure: got -0.5, expected -1 (leave as the camera has it) or a number >= 0"),
+    "auto_exposure_not_bool": (edit("  auto_exposure: false", "  auto_exposure: off"), "camera.auto_exposure: expected true or false"),
     "camera_not_map": ("robocop_robot: 1\ncamera: 5\n", "camera: expected a map, got '5'"),
     "second_document": (body + "---\nrobocop_robot: 1\n", "a second YAML document, expected one robot per file"),
 }

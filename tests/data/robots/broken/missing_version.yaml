@@ -32,6 +32,11 @@ camera:
   rate_hz: 30
   stereo: false
   baseline_m: 0.06
+  auto_exposure: false
+  exposure: -1
+  gain: -1
+  auto_white_balance: false
+  white_balance_k: -1
 course:  # what the robot is told of the course (the rules)
   target_diameter_m: 0.1
   target_height_m: 0.25
