@@ -30,6 +30,7 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(SIMAVR IMPORTED_TARGET simavr simavrparts)
 find_library(ELF_LIB elf)
 

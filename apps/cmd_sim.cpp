@@ -6,12 +6,12 @@
 
 #include "apps/commands.h"
 #include "apps/controller_factory.h"
+#include "apps/sim_report.h"
 #include "common/errors.h"
 #include "config/robot_file.h"
 #include "sim/arena_generator.h"
 #include "sim/arena_validate.h"
 #include "sim/arena_yaml.h"
-#include "sim/run_json.h"
 #include "sim/run_recorder.h"
 #if defined(ROBOCOP_HAVE_FIL)
 #include "fil/firmware_actuation.h"
@@ -83,11 +83,7 @@ std::unique_ptr<sim::RunRecorder> make_recorder(const SimArgs& a) {
 
 void print_json(const SimArgs& a, const sim::Simulation& simulation, const sim::RunResult& result,
                 const std::string& arena_desc, const std::string& motors) {
-  auto j = sim::result_to_json(result);
-  j["targets"] = sim::targets_to_json(simulation.world().arena(), result.record);
-  j["arena"] = arena_desc;
-  j["controller"] = a.controller;
-  j["actuation"] = motors;
+  auto j = sim_result_json(simulation, result, arena_desc, a.controller, motors);
   if (a.controller == "mission") {
     j["line"] = a.settings.line;
     j["model"] = a.settings.model;
@@ -95,27 +91,6 @@ void print_json(const SimArgs& a, const sim::Simulation& simulation, const sim::
   }
   if (!a.record_dir.empty()) j["record_dir"] = a.record_dir;
   std::printf("%s\n", j.dump().c_str());
-}
-
-void print_text(const SimArgs& a, const sim::Arena& arena, const sim::RunResult& result, const std::string& arena_desc,
-                const std::string& motors, const std::vector<std::string>& written) {
-  const auto& o = result.outcome;
-  const auto& s = result.score;
-  std::printf("arena: %s (%d rooms, ambient %.2f), controller: %s, motors: %s\n", arena_desc.c_str(),
-              result.rooms_total, arena.lighting.ambient, a.controller.c_str(), motors.c_str());
-  std::printf("result: %s after %.1f s simulated (%.2f s wall, %.0fx real time)\n", result.end_reason.c_str(),
-              o.sim_time_s, result.wall_time_s, o.sim_time_s / std::max(result.wall_time_s, 1e-9));
-  std::printf("score: %d\n", s.total());
-  std::printf("  criminals neutralised %d/%d  %+d\n", o.criminals_down, o.criminals_total, s.criminals);
-  std::printf("  hostages safe %d/%d         %+d\n", o.hostages_total - o.hostages_harmed, o.hostages_total,
-              s.hostages_safe);
-  std::printf("  hostages harmed %d          %+d\n", o.hostages_harmed, s.hostages_harmed);
-  std::printf("  wall collisions %d          %+d\n", o.collisions, s.collisions);
-  std::printf("  time bonus                 %+d\n", s.time_bonus);
-  std::printf("  rooms %d/%d, shots fired %d\n", result.rooms_completed, result.rooms_total, result.shots_fired);
-  if (written.empty()) return;
-  std::printf("wrote:\n");
-  for (const auto& w : written) std::printf("  %s\n", w.c_str());
 }
 
 int run_sim(const SimArgs& a) {
@@ -135,7 +110,7 @@ int run_sim(const SimArgs& a) {
   std::vector<std::string> written;
   if (recorder) written = recorder->finish(simulation, result);
   if (a.json) print_json(a, simulation, result, arena_desc, actuation->name());
-  else print_text(a, arena, result, arena_desc, actuation->name(), written);
+  else print_sim_text(arena, result, arena_desc, a.controller, actuation->name(), written);
   return 0;
 }
 

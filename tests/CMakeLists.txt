@@ -1,15 +1,16 @@
 include(GoogleTest)
 # Each test folder/unit owns a CMakeLists fragment; fragments are included if present.
-foreach(part unit/robot unit/config unit/sim unit/vision unit/control unit/io unit/fil unit/protocol unit/eval integration fuzz)
+foreach(part unit/robot unit/config unit/sim unit/vision unit/control unit/io unit/fil unit/run unit/protocol unit/eval integration fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
 endforeach()
 
 # Layering. Includes: tests/layering.sh. Links, checked here when CMake
-# configures: the brain (robocop_control), the robot core, the config library
-# and the tests of the brain alone never link the simulator, and the robot
-# core links nothing of the project but common.
+# configures: the brain (robocop_control), the robot core, the config library,
+# the real robot's edges and loop (robocop_io, robocop_run) and the tests of
+# the brain alone never link the simulator, and the robot core links nothing
+# of the project but common.
 function(robocop_link_closure target out)
   set(seen "")
   set(todo ${target})
@@ -33,7 +34,7 @@ function(robocop_link_closure target out)
   endwhile()
   set(${out} ${seen} PARENT_SCOPE)
 endfunction()
-foreach(lib robocop_control robocop_vision robocop_robot robocop_config robocop_control_tests robocop_config_tests robocop_robot_tests)
+foreach(lib robocop_control robocop_vision robocop_robot robocop_config robocop_io robocop_run robocop_avr robocop_control_tests robocop_config_tests robocop_robot_tests robocop_run_tests)
   robocop_link_closure(${lib} closure)
   if("robocop_sim" IN_LIST closure)
     message(FATAL_ERROR "layering: ${lib} links robocop_sim (through: ${closure}); the brain must build without the simulator")

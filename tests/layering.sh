@@ -3,7 +3,9 @@
 #   robot/   includes only common/ and robot/ (a robot free of any world);
 #   config/  includes only common/, robot/ and config/;
 #   vision/, control/, robot/ never include sim/ (the brain never sees the simulator);
-#   sim/     never includes control/ or vision/ (the simulator never knows the brain).
+#   sim/     never includes control/ or vision/ (the simulator never knows the brain);
+#   io/      includes only common/, robot/, protocol/ and io/ (the real robot's edges);
+#   run/     never includes sim/ or fil/ (the real robot's loop runs without the simulator).
 # The link side (robocop_control without robocop_sim) is checked when CMake
 # configures (tests/CMakeLists.txt). Exits 1 listing every offending include.
 set -euo pipefail
@@ -22,5 +24,7 @@ check config 'common|robot|config' 'src/config includes only common/, robot/ and
 check vision 'common|robot|config|vision' 'src/vision includes only common/, robot/, config/ and vision/'
 check control 'common|robot|config|vision|control' 'src/control includes only common/, robot/, config/, vision/ and control/'
 check sim 'common|robot|config|sim' 'src/sim includes only common/, robot/, config/ and sim/'
+check io 'common|robot|protocol|io' 'src/io includes only common/, robot/, protocol/ and io/'
+check run 'common|robot|config|vision|control|protocol|io|run' 'src/run includes neither sim/ nor fil/'
 [ $status -eq 0 ] && echo "layering: ok"
 exit $status

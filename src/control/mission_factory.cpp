@@ -74,12 +74,19 @@ std::unique_ptr<MissionController> make_mission_controller(const robot::RobotDes
                                                            MissionParams params, InterlockParams interlock) {
   const auto model = vision::parse_model(settings.model);
   if (!model) throw std::invalid_argument("unknown colour model '" + settings.model + "', expected chroma or tutorial");
+  return make_mission_controller(robot, settings, vision::default_colours(*model), params, interlock);
+}
+
+std::unique_ptr<MissionController> make_mission_controller(const robot::RobotDescription& robot,
+                                                           const MissionSettings& settings,
+                                                           const vision::ColourSet& colours, MissionParams params,
+                                                           InterlockParams interlock) {
   params.tackle = settings.tackle;
   if (settings.trace) params.trace = stderr;
   interlock.robot_width_m = robot.width_m;
   auto follower = make_line_follower(settings.line, robot, params);
-  return std::make_unique<MissionController>(vision::default_colours(*model), vision::camera_model_of(robot), robot,
-                                             std::move(follower), params, interlock);
+  return std::make_unique<MissionController>(colours, vision::camera_model_of(robot), robot, std::move(follower),
+                                             params, interlock);
 }
 
 }  // namespace robocop::control

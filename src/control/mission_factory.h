@@ -13,6 +13,7 @@
 #include "control/line_following.h"
 #include "control/mission.h"
 #include "robot/description.h"
+#include "vision/colour_model.h"
 
 namespace robocop::control {
 
@@ -40,6 +41,14 @@ std::unique_ptr<LineFollower> make_line_follower(const std::string& line, const 
                                                  const MissionParams& mission = {});
 std::unique_ptr<MissionController> make_mission_controller(const robot::RobotDescription& robot,
                                                            const MissionSettings& settings,
+                                                           MissionParams params = {},
+                                                           InterlockParams interlock = {});
+// The same mission with a colour set of its own (a calibration's colours
+// file, `robocop calibrate`) instead of the model's defaults: the set names
+// its model, so settings.model is not used.
+std::unique_ptr<MissionController> make_mission_controller(const robot::RobotDescription& robot,
+                                                           const MissionSettings& settings,
+                                                           const vision::ColourSet& colours,
                                                            MissionParams params = {},
                                                            InterlockParams interlock = {});
 

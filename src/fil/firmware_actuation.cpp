@@ -4,9 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "fil/robot_pins.h"
-#include "fil/timer1_pwm.h"
-#include "common/errors.h"
+#include "fil/robot_outputs.h"
 
 namespace robocop::fil {
 
@@ -15,16 +13,10 @@ FirmwareActuation::FirmwareActuation(const std::string& elf_path, io::LinkConfig
       avr_(elf_path),
       link_(avr_),
       robot_(link_, link) {
-  if (avr_.mcu() != "atmega16" && avr_.mcu() != "atmega32") {
-    throw InputError("firmware ELF '" + elf_path + "': built for " + avr_.mcu() +
-                     ", expected atmega16 or atmega32 (the robot's pin table)");
-  }
-  for (Pin p : {kLeftIn1, kLeftIn2, kRightIn1, kRightIn2}) avr_.on_pin(p.port, p.bit, [](std::uint64_t, bool) {});
-  avr_.on_pin(kTrigger.port, kTrigger.bit, [this](std::uint64_t, bool v) {
-    if (v) {
-      ++pending_fire_;
-      ++shots_;
-    }
+  require_robot_mcu(avr_, elf_path);
+  watch_robot_pins(avr_, [this] {
+    ++pending_fire_;
+    ++shots_;
   });
 }
 
@@ -35,25 +27,11 @@ void FirmwareActuation::command(const robot::Command& cmd, double t_s) {
   if (cmd.fire) robot_.fire();
 }
 
-double FirmwareActuation::signed_duty(bool left) const {
-  const Pin in1 = left ? kLeftIn1 : kRightIn1;
-  const Pin in2 = left ? kLeftIn2 : kRightIn2;
-  const bool a = avr_.pin_level(in1.port, in1.bit);
-  const bool b = avr_.pin_level(in2.port, in2.bit);
-  if (a == b) return 0.0;  // both low (coast) or both high (brake): no drive
-  const double d = timer1_output_duty(avr_, left ? Oc1::A : Oc1::B);
-  return a ? d : -d;
-}
-
 sim::ActuatorOutputs FirmwareActuation::advance(double t_s, const LineSensorReadings& analog) {
-  const std::uint32_t avcc = avr_.avcc_mv();
-  for (int i = 0; i < kLineSensorCount; ++i) {
-    const std::uint32_t r = std::min<std::uint32_t>(analog[static_cast<std::size_t>(i)], kLineSensorMax);
-    avr_.set_adc_mv(kFirstLineSensorAdc + i, (r * avcc + kLineSensorMax - 1) / kLineSensorMax);
-  }
+  set_line_sensor_adc(avr_, analog);
   avr_.run_until_s(t_s);
-  out_.left = signed_duty(true);
-  out_.right = signed_duty(false);
+  out_.left = motor_duty(avr_, true);
+  out_.right = motor_duty(avr_, false);
   out_.fire = pending_fire_ > 0;
   pending_fire_ = 0;
   if (!severed_) {

@@ -5,12 +5,9 @@
 // io::LinkRobot over the simulated USART (the same code that talks to a real
 // robot); waiting for the ACK advances the AVR, so the firmware's latency is
 // part of the run. advance() sets the five ADC inputs from the analog line
-// sensor readings (reading r becomes ceil(r * AVCC / 1023) mV, which simavr
-// converts back to exactly r), runs the AVR to t, and returns for each motor
-// the PWM duty on its enable pin (OC1A left, OC1B right, decoded from Timer1,
-// see timer1_pwm.h) signed by its two direction pins (IN1 high: forward, IN2
-// high: reverse, both equal: no drive), plus a fire edge when the trigger pin
-// rose since the previous advance(). It then reads
+// sensor readings, runs the AVR to t, and returns each motor's signed duty
+// as its pins drive it (robot_outputs.h), plus a fire edge when the trigger
+// pin rose since the previous advance(). It then reads
 // the sensors back through the protocol (reported_sensors()) and sends a
 // heartbeat when due. The AVR clock may run a few milliseconds ahead of t
 // (the last round trip); it never runs behind. Same ELF, same calls: same
@@ -48,8 +45,6 @@ public:
   int shots() const { return shots_; }
 
 private:
-  double signed_duty(bool left) const;
-
   std::string name_;
   AvrSim avr_;
   SimavrLink link_;

@@ -65,6 +65,9 @@ public:
   void keepalive();
 
   const LinkStats& stats() const { return stats_; }
+  // When the last frame was written (link clock): the firmware's failsafe
+  // counts from about then.
+  double last_sent_s() const { return last_sent_s_; }
   const LinkConfig& config() const { return config_; }
 
 private:

@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/file.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -76,6 +77,11 @@ bool SerialPort::open_port(std::string* error) {
   const int fd = ::open(path_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     if (error) *error = std::strerror(errno);
+    return false;
+  }
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    if (error) *error = "busy: another program holds it (close it, or find it with: fuser " + path_ + ")";
+    ::close(fd);
     return false;
   }
   termios tio{};

@@ -8,8 +8,10 @@
 // master does) closes the descriptor; every later call first tries to open
 // the same path again, so the link comes back when the device reappears.
 // While it is gone, read() waits out its timeout and returns 0 and write()
-// throws std::runtime_error. A path that cannot be opened at construction is
-// an InputError.
+// throws std::runtime_error. The port is locked with flock(LOCK_EX) while
+// open, as other serial tools do: a port another program holds locked is
+// busy. A path that cannot be opened at construction (missing, busy, not a
+// terminal) is an InputError naming it.
 #pragma once
 
 #include <string>

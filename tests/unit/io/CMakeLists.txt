@@ -1,5 +1,6 @@
 # Host link tests: LinkRobot against the firmware's own protocol handler
-# (firmware/fw_link.c compiled for the host), in memory and over a pty.
+# (firmware/fw_link.c compiled for the host), in memory and over a pty; the
+# camera source on real video files, image sequences and the MJPEG server.
 file(GLOB io_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(test_io ${io_tests} fake_firmware.cpp)
 target_link_libraries(test_io PRIVATE robocop_io robocop_fw_link_host GTest::gtest_main util)
