@@ -16,7 +16,10 @@ target_compile_definitions(robocop_run_tests PRIVATE ROBOCOP_FW_ELF="${fw_elf}" 
                                                      ROBOCOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(robocop_run_tests firmware robocop)
 set(run_env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/unit/fil/lsan.supp")
-gtest_discover_tests(robocop_run_tests PROPERTIES LABELS run ENVIRONMENT "${run_env}" DISCOVERY_TIMEOUT 30)
+# Wall-clock tests with 0.3 s bounds: RUN_SERIAL, so that other tests do not
+# starve the firmware's thread or the run's (about 45 s in all).
+gtest_discover_tests(robocop_run_tests PROPERTIES LABELS run RUN_SERIAL TRUE ENVIRONMENT "${run_env}"
+                     DISCOVERY_TIMEOUT 30)
 
 # The one closed-loop test: fw-sim --world default and run, in wall-clock time
 # (2-3 minutes). It only starts processes, so it links nothing of the project.
@@ -25,4 +28,6 @@ target_link_libraries(robocop_closed_loop_test PRIVATE nlohmann_json::nlohmann_j
 target_compile_options(robocop_closed_loop_test PRIVATE ${ROBOCOP_WARNINGS})
 target_compile_definitions(robocop_closed_loop_test PRIVATE ROBOCOP_FW_ELF="${fw_elf}" ROBOCOP_EXE="$<TARGET_FILE:robocop>")
 add_dependencies(robocop_closed_loop_test firmware robocop)
-gtest_discover_tests(robocop_closed_loop_test PROPERTIES LABELS "slow;run" TIMEOUT 1200 ENVIRONMENT "${run_env}")
+# RUN_SERIAL: real time on a machine shared with other tests is not real time.
+gtest_discover_tests(robocop_closed_loop_test PROPERTIES LABELS "slow;run" TIMEOUT 1200 RUN_SERIAL TRUE
+                     ENVIRONMENT "${run_env}")

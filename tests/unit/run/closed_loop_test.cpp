@@ -6,7 +6,9 @@
 // time (about the mission's simulated time: 2-3 minutes). It must do as well
 // as `robocop sim --firmware` on the same arena, measured here first: every
 // room, no hostage harmed, at least as many criminals down; and run must
-// report its capture-to-command latency. ctest label "slow".
+// report its capture-to-command latency. ctest label "slow", and RUN_SERIAL:
+// both processes run in real time, and a machine busy with other tests
+// starves them (a camera silent for 0.5 s halts the mission, by design).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -44,6 +46,8 @@ nlohmann::json json_or_fail(const std::string& text, const std::string& what) {
 
 // The mission's longest run here (the arena's time limit is 300 s) plus start-up, with room to spare.
 constexpr double kRunTimeout_s = 420.0;
+// After run has ended, the world has at most this long to print its score.
+constexpr double kWorldAfterRun_s = 30.0;
 
 }  // namespace
 
@@ -73,7 +77,13 @@ TEST(ClosedLoop, DefaultArenaThroughFirmwarePtyAndMjpegStreamMatchesSimFirmware)
   ChildProcess run(ROBOCOP_EXE, {"run", "--robot", p("robot.yaml"), "--camera", url, "--serial", pty, "--json"},
                    p("run.json"), p("run.err"));
   const int run_exit = run.wait(kRunTimeout_s);
-  const int world_exit = world.wait(30.0);
+  // The world ends when the robot has left the last room; if run ended
+  // first (a fault), stop the world to read its score.
+  int world_exit = world.wait(kWorldAfterRun_s);
+  if (world_exit != 0) {
+    world.signal(SIGTERM);
+    world_exit = world.wait(kWorldAfterRun_s);
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(run_exit, 0) << run.err();
   ASSERT_EQ(world_exit, 0) << world.err();
@@ -81,6 +91,8 @@ TEST(ClosedLoop, DefaultArenaThroughFirmwarePtyAndMjpegStreamMatchesSimFirmware)
   const auto out = lines_of(world.out());
   ASSERT_GE(out.size(), 3u) << world.out();
   const auto w = json_or_fail(out[2], "fw-sim");
+  if (r.contains("events"))
+    for (const auto& e : r["events"]) std::printf("run event: %s\n", e.value("what", "").c_str());
 
   std::printf("sim --firmware: %s in %.1f s, criminals %d/%d, hostages harmed %d, rooms %d/%d, score %d\n",
               reference.value("end_reason", "?").c_str(), reference.value("sim_time_s", 0.0),

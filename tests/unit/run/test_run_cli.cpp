@@ -108,24 +108,26 @@ TEST(RunCli, FrozenVideoHaltsTheMissionAndStopsTheRobot) {
   EXPECT_EQ(rig.bench.shots_between(fault, steady_s()), 0);
 }
 
-// SIGTERM (and Ctrl-C, the same handler): a stop is sent at once, the port
-// is closed (another program can lock it right away) and the run exits 0.
-TEST(RunCli, SigtermSendsAStopAndClosesThePort) {
-  Rig rig("term");
-  const std::string video = rig.video("long.avi", 300, 0);  // 10 s
-  ChildProcess run = rig.run({"run", "--robot", kRobot, "--camera", video, "--serial", rig.bench.port(), "--json"});
-  std::this_thread::sleep_for(std::chrono::milliseconds(3000));
-  const double sent = steady_s();
-  run.signal(SIGTERM);
-  ASSERT_EQ(run.wait(10.0), 0) << run.err();
-  const auto j = parse_json(run);
-  EXPECT_EQ(j.value("end_reason", ""), "stop requested (signal)");
-  EXPECT_TRUE(j.value("stop_sent", false));
-  ASSERT_TRUE(rig.bench.drove_between(sent - 0.5, sent)) << "premise: the mission was driving\n" << run.err();
-  const double stop_at = rig.bench.first_stop(sent);
-  std::printf("SIGTERM: wheels at 0 %.1f ms after the signal\n", (stop_at - sent) * 1e3);
-  EXPECT_LE(stop_at - sent, 0.1) << "the loop looks at the signal at least every poll (50 ms)";
-  EXPECT_NO_THROW(robocop::io::SerialPort(rig.bench.port(), 115200)) << "the port was closed and unlocked";
+// SIGTERM and Ctrl-C (SIGINT): a stop is sent at once, the port is closed
+// (another program can lock it right away) and the run exits 0.
+TEST(RunCli, SignalsSendAStopAndCloseThePort) {
+  for (const int sig : {SIGTERM, SIGINT}) {
+    Rig rig(sig == SIGTERM ? "term" : "int");
+    const std::string video = rig.video("long.avi", 300, 0);  // 10 s
+    ChildProcess run = rig.run({"run", "--robot", kRobot, "--camera", video, "--serial", rig.bench.port(), "--json"});
+    std::this_thread::sleep_for(std::chrono::milliseconds(3000));
+    const double sent = steady_s();
+    run.signal(sig);
+    ASSERT_EQ(run.wait(10.0), 0) << run.err();
+    const auto j = parse_json(run);
+    EXPECT_EQ(j.value("end_reason", ""), "stop requested (signal)");
+    EXPECT_TRUE(j.value("stop_sent", false));
+    ASSERT_TRUE(rig.bench.drove_between(sent - 0.5, sent)) << "premise: the mission was driving\n" << run.err();
+    const double stop_at = rig.bench.first_stop(sent);
+    std::printf("%s: wheels at 0 %.1f ms after the signal\n", sig == SIGTERM ? "SIGTERM" : "SIGINT", (stop_at - sent) * 1e3);
+    EXPECT_LE(stop_at - sent, 0.1) << "the loop looks at the signal at least every poll (50 ms)";
+    EXPECT_NO_THROW(robocop::io::SerialPort(rig.bench.port(), 115200)) << "the port was closed and unlocked";
+  }
 }
 
 // Bad input of every kind: a message naming it, exit 2, and the robot never
