@@ -1,6 +1,7 @@
 // `robocop detect`: criminals and hostages in still images, as a table, JSON
 // or an annotated image.
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -79,7 +80,7 @@ void run(const DetectArgs& a) {
                           {"x", t.x}, {"y", t.y}, {"w", t.w}, {"h", t.h}, {"area", t.area},
                           {"confidence", std::round(t.confidence * 1000) / 1000},
                           {"distance_m", std::round(t.distance_m * 1000) / 1000},
-                          {"bearing_deg", std::round(t.bearing_rad * 180.0 / 3.14159265358979323846 * 10) / 10}};
+                          {"bearing_deg", std::round(t.bearing_rad * 180.0 / std::numbers::pi * 10) / 10}};
       list.push_back(j);
     }
     if (a.json) {
@@ -89,7 +90,7 @@ void run(const DetectArgs& a) {
       for (const auto& t : targets)
         std::printf("  %d %-8s centre (%.1f, %.1f) box %d,%d %dx%d area %d confidence %.2f distance %.2f m bearing %.1f deg\n",
                     t.number, vision::class_name(t.kind), t.cx, t.cy, t.x, t.y, t.w, t.h, t.area, t.confidence,
-                    t.distance_m, t.bearing_rad * 180.0 / 3.14159265358979323846);
+                    t.distance_m, t.bearing_rad * 180.0 / std::numbers::pi);
     }
     if (!a.out.empty()) {
       cv::Mat shot = img.clone();
@@ -143,10 +144,17 @@ void add_detect_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--classes-out", args->classes_out, "Image of the per-pixel colour classes");
   cmd->add_flag("--json", args->json, "Print JSON: {\"targets\":[{kind,cx,cy,x,y,w,h,area,confidence,distance_m}]}");
   cmd->add_flag("--open", args->open, "3x3 opening of the class image before labelling (noise removal)");
-  cmd->add_option("--min-area", args->min_area, "Smallest target [px] (default 60 at 640x480, scaled with the image)");
-  cmd->add_option("--hfov", args->hfov_deg, "Camera horizontal field of view [deg]")->capture_default_str();
-  cmd->add_option("--camera-height", args->height_m, "Camera height above the floor [m]")->capture_default_str();
-  cmd->add_option("--tilt", args->tilt_deg, "Camera pitch below horizontal [deg]")->capture_default_str();
+  cmd->add_option("--min-area", args->min_area, "Smallest target [px] (default 60 at 640x480, scaled with the image)")
+      ->check(CLI::Range(1, 100000000));
+  cmd->add_option("--hfov", args->hfov_deg, "Camera horizontal field of view [deg], 1..179")
+      ->check(CLI::Range(1.0, 179.0))
+      ->capture_default_str();
+  cmd->add_option("--camera-height", args->height_m, "Camera height above the floor [m], up to 2")
+      ->check(CLI::Range(0.001, 2.0))
+      ->capture_default_str();
+  cmd->add_option("--tilt", args->tilt_deg, "Camera pitch below horizontal [deg], -89..89")
+      ->check(CLI::Range(-89.0, 89.0))
+      ->capture_default_str();
   cmd->callback([args, &exit_code] {
     run(*args);
     exit_code = 0;
