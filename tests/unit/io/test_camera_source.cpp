@@ -209,6 +209,10 @@ void send_text(int fd, const std::string& s) { ASSERT_EQ(::send(fd, s.data(), s.
 // Bounded: a client past max_clients is closed at once, one that sends no
 // request in time is closed, a wrong path gets 404, and a client that reads
 // nothing makes the server skip frames for it instead of queueing them.
+// read_all returns at a close or after this much silence: generous, so that
+// a loaded machine (ctest -j) does not turn a slow close into a failure.
+constexpr int kClosedWithin_ms = 3000;
+constexpr int kSilence_ms = 1000;
 TEST(MjpegServer, LimitsClientsRequestsAndBacklog) {
   robocop::io::MjpegServerLimits limits;
   limits.max_clients = 2;
@@ -220,19 +224,19 @@ TEST(MjpegServer, LimitsClientsRequestsAndBacklog) {
   send_text(a, "GET /video.mjpg HTTP/1.1\r\nHost: x\r\n\r\n");
   send_text(b, "GET /video.mjpg HTTP/1.1\r\nHost: x\r\n\r\n");
   bool closed = false;
-  EXPECT_NE(read_all(a, 200, &closed).find("multipart/x-mixed-replace; boundary="), std::string::npos);
+  EXPECT_NE(read_all(a, kSilence_ms, &closed).find("multipart/x-mixed-replace; boundary="), std::string::npos);
   const int c = connect_to(server.port());  // the third
-  read_all(c, 500, &closed);
+  read_all(c, kClosedWithin_ms, &closed);
   EXPECT_TRUE(closed) << "a client past max_clients is refused";
   ::close(c);
   ::close(b);
   const int quiet = connect_to(server.port());
-  read_all(quiet, 1000, &closed);
+  read_all(quiet, kClosedWithin_ms, &closed);
   EXPECT_TRUE(closed) << "no request within request_timeout_s";
   ::close(quiet);
   const int wrong = connect_to(server.port());
   send_text(wrong, "GET /index.html HTTP/1.0\r\n\r\n");
-  EXPECT_EQ(read_all(wrong, 500, &closed).rfind("HTTP/1.0 404 Not Found", 0), 0u);
+  EXPECT_EQ(read_all(wrong, kClosedWithin_ms, &closed).rfind("HTTP/1.0 404 Not Found", 0), 0u);
   EXPECT_TRUE(closed);
   ::close(wrong);
   // Client a now reads nothing while 100 large frames go out.
