@@ -4,9 +4,11 @@
 #include <optional>
 #include <string>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/controller_factory.h"
 #include "apps/sim_session.h"
+#include "apps/sim_report.h"
 #include "common/errors.h"
 #include "config/robot_file.h"
 #include "sim/arena_generator.h"
@@ -73,11 +75,7 @@ std::unique_ptr<sim::Actuation> make_actuation(const SimArgs& a) {
 
 void print_json(const SimArgs& a, const sim::Simulation& simulation, const sim::RunResult& result,
                 const std::string& arena_desc, const std::string& motors) {
-  auto j = sim::result_to_json(result);
-  j["targets"] = sim::targets_to_json(simulation.world().arena(), result.record);
-  j["arena"] = arena_desc;
-  j["controller"] = a.controller;
-  j["actuation"] = motors;
+  auto j = sim_result_json(simulation, result, arena_desc, a.controller, motors);
   if (a.controller == "mission") {
     j["line"] = a.settings.line;
     j["model"] = a.settings.model;
@@ -85,27 +83,6 @@ void print_json(const SimArgs& a, const sim::Simulation& simulation, const sim::
   }
   if (!a.session.record_dir.empty()) j["record_dir"] = a.session.record_dir;
   std::printf("%s\n", j.dump().c_str());
-}
-
-void print_text(const SimArgs& a, const sim::Arena& arena, const sim::RunResult& result, const std::string& arena_desc,
-                const std::string& motors, const std::vector<std::string>& written) {
-  const auto& o = result.outcome;
-  const auto& s = result.score;
-  std::printf("arena: %s (%d rooms, ambient %.2f), controller: %s, motors: %s\n", arena_desc.c_str(),
-              result.rooms_total, arena.lighting.ambient, a.controller.c_str(), motors.c_str());
-  std::printf("result: %s after %.1f s simulated (%.2f s wall, %.3gx real time)\n", result.end_reason.c_str(),
-              o.sim_time_s, result.wall_time_s, o.sim_time_s / std::max(result.wall_time_s, 1e-9));
-  std::printf("score: %d\n", s.total());
-  std::printf("  criminals neutralised %d/%d  %+d\n", o.criminals_down, o.criminals_total, s.criminals);
-  std::printf("  hostages safe %d/%d         %+d\n", o.hostages_total - o.hostages_harmed, o.hostages_total,
-              s.hostages_safe);
-  std::printf("  hostages harmed %d          %+d\n", o.hostages_harmed, s.hostages_harmed);
-  std::printf("  wall collisions %d          %+d\n", o.collisions, s.collisions);
-  std::printf("  time bonus                 %+d\n", s.time_bonus);
-  std::printf("  rooms %d/%d, shots fired %d\n", result.rooms_completed, result.rooms_total, result.shots_fired);
-  if (written.empty()) return;
-  std::printf("wrote:\n");
-  for (const auto& w : written) std::printf("  %s\n", w.c_str());
 }
 
 int run_sim(const SimArgs& a) {
@@ -132,7 +109,7 @@ int run_sim(const SimArgs& a) {
     result = simulation.run(*controller, *actuation);
   }
   if (a.json) print_json(a, simulation, result, arena_desc, actuation->name());
-  else print_text(a, arena, result, arena_desc, actuation->name(), written);
+  else print_sim_text(arena, result, arena_desc, a.controller, actuation->name(), written);
   // Interrupted: the recording is whole, but the run did not end by itself (the shell's 128 + signal).
   return InterruptGuard::interrupted() ? 128 + InterruptGuard::signal_number() : 0;
 }
@@ -149,14 +126,14 @@ void add_sim_command(CLI::App& root, int& exit_code) {
       "  robocop sim --view                   # watch it in a window (space, s, q)\n"
       "  robocop sim --seed 42 --json         # a random arena, results as one JSON object");
   auto* arena = cmd->add_option("--arena", args->arena_file, "Arena YAML file (see docs/arena.md)")->check(CLI::ExistingFile);
-  auto* seed = cmd->add_option("--seed", args->seed, "Generate a random arena from this seed instead");
+  auto* seed = cmd->add_option("--seed", args->seed, "Generate a random arena from this seed instead")->check(u64_decimal());
   arena->excludes(seed);
   cmd->add_option("--robot", args->robot_file,
                   "Robot description file (docs/robot.md) to run instead of the arena's robot "
                   "(the built-in one, or the arena's robot_file with its overrides)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--ambient", args->ambient, "Override the arena's ambient light, 0 (pitch dark) .. 1 (lit)");
-  cmd->add_option("--noise-seed", args->noise_seed, "Seed of the camera/sensor/aim noise (default: arena seed + 1)");
+  cmd->add_option("--noise-seed", args->noise_seed, "Seed of the camera/sensor/aim noise (default: arena seed + 1)")->check(u64_decimal());
   cmd->add_option("--record", args->session.record_dir,
                   "Record the run into this folder: report.html (summary, map, plots, events), video.avi "
                   "(annotated frames), ticks.jsonl, events.jsonl, map.png, contact_sheet.png, frames/, result.json "

@@ -1,18 +1,22 @@
-// What a simulated run's report.html says, beside the recorder's events and
-// files: the title and verdict, the summary tables (arena, robot, run,
-// score breakdown by the rules), the map, and the plots.
+// A simulated run's score as `robocop sim` prints it (text or JSON), shared by
+// `sim` and `fw-sim --world` so both report a run the same way.
 #pragma once
 
+#include <string>
 #include <vector>
 
-#include "apps/sim_session.h"
-#include "report/html_report.h"
-#include "sim/arena.h"
+#include <nlohmann/json.hpp>
+
 #include "sim/simulation.h"
 
 namespace robocop::cli {
 
-report::ReportContent sim_report_content(const sim::Arena& arena, const sim::RunResult& result,
-                                         const RunDescription& description, std::vector<report::Plot> plots);
+// The score, criminals, hostages, collisions, time bonus, rooms and shots,
+// then the files written (if any).
+void print_sim_text(const sim::Arena& arena, const sim::RunResult& result, const std::string& arena_desc,
+                    const std::string& controller, const std::string& motors, const std::vector<std::string>& written);
+// sim::result_to_json plus each target's outcome, the arena, controller and motors.
+nlohmann::json sim_result_json(const sim::Simulation& simulation, const sim::RunResult& result,
+                               const std::string& arena_desc, const std::string& controller, const std::string& motors);
 
 }  // namespace robocop::cli

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "apps/sim_report.h"
+#include "apps/sim_report_page.h"
 #include "common/errors.h"
 #include "report/frame_annotator.h"
 #include "report/record_files.h"

@@ -5,7 +5,8 @@
 #    --record-worst` end to end — the report in headless Chromium, the live
 #    view under Xvfb with xdotool (each skipped, saying why, where the tool is missing).
 file(GLOB report_test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-set(report_cli_test_srcs ${CMAKE_CURRENT_SOURCE_DIR}/test_record_cli.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_live_view_cli.cpp)
+set(report_cli_test_srcs ${CMAKE_CURRENT_SOURCE_DIR}/test_record_cli.cpp ${CMAKE_CURRENT_SOURCE_DIR}/test_live_view_cli.cpp
+                         ${CMAKE_CURRENT_SOURCE_DIR}/test_run_record_cli.cpp)
 list(REMOVE_ITEM report_test_srcs ${report_cli_test_srcs})
 
 add_executable(robocop_report_tests ${report_test_srcs})

@@ -87,6 +87,14 @@ inline std::string stdout_of(const std::string& command, int* exit_code = nullpt
 // The shell's output of `command` (stderr too).
 inline std::string shell(const std::string& command) { return stdout_of(command + " 2>&1"); }
 
+// Headless Chromium on a local page with a fresh profile (`args`: --dump-dom, --screenshot=...).
+inline std::string chromium(const std::string& args, const fs::path& page) {
+  const fs::path profile = fresh_dir("chromium_profile");
+  return shell("timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
+               "--disable-component-update --disable-sync --no-first-run --user-data-dir='" + profile.string() +
+               "' --enable-logging=stderr --v=0 " + args + " 'file://" + page.string() + "'");
+}
+
 // A program run in the background with its output in a file; killed if still running when destroyed.
 class Background {
 public:

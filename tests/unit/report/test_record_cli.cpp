@@ -42,13 +42,6 @@ const fs::path& recorded() {
 
 std::vector<std::string> img_sources(const std::string& html) { return quoted_after(html, "<img src=\""); }
 
-std::string chromium(const std::string& args, const fs::path& page) {
-  const fs::path profile = fresh_dir("chromium_profile");
-  return shell("timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
-               "--disable-component-update --disable-sync --no-first-run --user-data-dir='" + profile.string() +
-               "' --enable-logging=stderr --v=0 " + args + " 'file://" + page.string() + "'");
-}
-
 TEST(SimRecord, TheRunIsTheSameWithAndWithoutARecording) {
   const CliRun plain = run_cli(kExe, "sim --arena '" + kArena + "' --json");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
