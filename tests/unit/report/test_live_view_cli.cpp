@@ -11,6 +11,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli_helpers.h"
+#include "common/cli_run.h"
+#include "common/test_media.h"
 
 namespace robocop::testing {
 namespace {
@@ -114,6 +116,39 @@ TEST(LiveView, SpaceSAndQUnderXvfb) {
   EXPECT_EQ(ticks.back()["cmd_l"], 0.0);
   EXPECT_EQ(ticks.back()["cmd_r"], 0.0);
   EXPECT_TRUE(ticks.back().contains("halt"));
+}
+
+// `robocop run --view` on a video, dry: the window shows the annotated
+// frame at the origin, and q ends the run with the robot stopped.
+TEST(LiveView, RunViewQuitsOnQUnderXvfb) {
+  for (const char* tool : {"Xvfb", "xdotool", "import"})
+    if (!on_path(tool)) GTEST_SKIP() << tool << " is not installed (scripts/install-deps.sh installs it)";
+  const fs::path work = fresh_dir("run_view");
+  const VirtualDisplay display(work / "xvfb.log");
+  ASSERT_FALSE(display.name().empty()) << read_text(work / "xvfb.log");
+  ::setenv("DISPLAY", display.name().c_str(), 1);
+  ::setenv("QT_QPA_PLATFORM", "xcb", 1);
+  ::setenv("LSAN_OPTIONS", ("suppressions=" + std::string(ROBOCOP_SOURCE_DIR) + "/tests/unit/report/lsan_gui.supp").c_str(),
+           0);
+  write_test_video(work / "camera.avi", 600, 0, 30.0);  // 20 s: q comes first
+  ASSERT_EQ(run_cli(kExe, "robot --default --out '" + (work / "robot.yaml").string() + "'").exit_code, 0);
+  Background run({kExe, "run", "--robot", (work / "robot.yaml").string(), "--camera", (work / "camera.avi").string(),
+                  "--dry-run", "--sensors", "120,120,900,120,120", "--view", "--json"},
+                 work / "out.txt");
+  const std::string wid = shell("timeout 60 xdotool search --sync --name 'robocop run' | head -1");
+  ASSERT_FALSE(wid.empty()) << read_text(work / "out.txt");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const fs::path shot = work / "screen.png";
+  shell("import -window root '" + shot.string() + "'");
+  shell("xdotool key --window " + wid.substr(0, wid.find('\n')) + " q");
+  EXPECT_EQ(run.wait(std::chrono::seconds(30)), 0) << read_text(work / "out.txt");
+  const std::string out = read_text(work / "out.txt");
+  EXPECT_NE(out.find("\"end_reason\":\"stopped from the live view (q)\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"stop_sent\":true"), std::string::npos) << out;
+  const cv::Mat screen = cv::imread(shot.string());
+  ASSERT_FALSE(screen.empty());
+  EXPECT_EQ(screen.at<cv::Vec3b>(480 + 2, 600), cv::Vec3b(32, 28, 24)) << "the annotated frame's panel under the frame";
+  EXPECT_GT(pixels_near(screen(cv::Rect(0, 480, 200, kPanel_px)), 0xffe600, 40), 30) << "the state, in yellow";
 }
 
 }  // namespace
