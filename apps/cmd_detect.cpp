@@ -1,5 +1,8 @@
 // `robocop detect`: criminals and hostages in still images, as a table, JSON
-// or an annotated image.
+// or an annotated image. With --camera-calib the camera model has the
+// calibration's intrinsics and every image is undistorted before it is
+// measured (the annotated image is then the undistorted one); an image of
+// another size than the calibration's is bad input.
 #include <cmath>
 #include <numbers>
 #include <cstdio>
@@ -11,6 +14,7 @@
 
 #include "apps/commands.h"
 #include "common/errors.h"
+#include "vision/camera_calibration.h"
 #include "vision/colours_file.h"
 #include "vision/image_io.h"
 #include "vision/overlay.h"
@@ -32,7 +36,25 @@ struct DetectArgs {
   bool open = false;
   int min_area = -1;
   double hfov_deg = 60.0, height_m = 0.15, tilt_deg = 15.0;
+  std::string camera_calib;
 };
+
+// The camera model of one image: its size, the flags' mount and field of
+// view, and the calibration file's intrinsics and distortion if given.
+vision::CameraModel camera_for(const DetectArgs& a, const cv::Mat& img, const std::string& name) {
+  robot::RobotDescription robot;
+  robot.camera.width_px = img.cols;
+  robot.camera.height_px = img.rows;
+  robot.camera.hfov_deg = a.hfov_deg;
+  robot.camera.height_m = a.height_m;
+  robot.camera.tilt_deg = a.tilt_deg;
+  if (a.camera_calib.empty()) return vision::camera_model_of(robot);
+  try {
+    return vision::camera_model_from(robot, a.camera_calib);
+  } catch (const InputError& e) {
+    throw InputError(name + ": " + e.what());
+  }
+}
 
 std::string indexed(const std::string& path, std::size_t i, std::size_t n) {
   if (n == 1) return path;
@@ -56,15 +78,12 @@ void run(const DetectArgs& a) {
   // Load and check every image first: bad input fails before any output.
   std::vector<cv::Mat> frames;
   for (const auto& path : a.images) frames.push_back(vision::load_bgr_image(path));
+  std::vector<vision::CameraModel> cameras;
+  for (std::size_t i = 0; i < frames.size(); ++i) cameras.push_back(camera_for(a, frames[i], a.images[i]));
   nlohmann::json all = nlohmann::json::array();
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const cv::Mat& img = frames[i];
-    vision::CameraModel cam;
-    cam.width_px = img.cols;
-    cam.height_px = img.rows;
-    cam.hfov_deg = a.hfov_deg;
-    cam.height_m = a.height_m;
-    cam.tilt_deg = a.tilt_deg;
+    const vision::CameraModel& cam = cameras[i];
     vision::PerceptionOptions po;
     po.segment.open3x3 = a.open;
     po.targets.filter = a.shape == "any" ? vision::ShapeFilter::Any : vision::ShapeFilter::Cylinder;
@@ -93,7 +112,7 @@ void run(const DetectArgs& a) {
                     t.distance_m, t.bearing_rad * 180.0 / std::numbers::pi);
     }
     if (!a.out.empty()) {
-      cv::Mat shot = img.clone();
+      cv::Mat shot = perception.undistorted() ? perception.undistorted()->clone() : img.clone();
       vision::draw_targets(shot, targets, a.style == "circle" ? vision::OverlayStyle::Circle : vision::OverlayStyle::Rectangle);
       vision::save_image(shot, indexed(a.out, i, frames.size()));
     }
@@ -148,6 +167,8 @@ void add_detect_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--hfov", args->hfov_deg, "Camera horizontal field of view [deg]")->capture_default_str();
   cmd->add_option("--camera-height", args->height_m, "Camera height above the floor [m]")->capture_default_str();
   cmd->add_option("--tilt", args->tilt_deg, "Camera pitch below horizontal [deg]")->capture_default_str();
+  cmd->add_option("--camera-calib", args->camera_calib,
+                  "Calibration file (robocop camera-calibrate): intrinsics and lens distortion; images are undistorted");
   cmd->callback([args, &exit_code] {
     run(*args);
     exit_code = 0;

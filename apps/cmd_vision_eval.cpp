@@ -1,10 +1,13 @@
 // `robocop vision-eval`: accuracy of target detection on rendered frames with
 // the renderer's per-pixel ground truth, by darkness level, for the chroma
-// model and the tutorial's BGR ± 10 box on the same frames.
+// model and the tutorial's BGR ± 10 box on the same frames; with --distances
+// also the error of the distances measured to the targets found, through a
+// lens (--lens, --camera-calib) corrected as --correct says.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -15,7 +18,9 @@
 #include "apps/commands.h"
 #include "common/errors.h"
 #include "sim/arena_generator.h"
+#include "apps/vision_eval_lens.h"
 #include "sim/frame_sampler.h"
+#include "vision/camera_calibration.h"
 #include "vision/camera_model.h"
 #include "vision/colours_file.h"
 #include "vision/evaluation.h"
@@ -42,6 +47,11 @@ struct EvalArgs {
   std::string colours;
   std::string dump;
   std::string shape = "cylinder";
+  std::string lens;          // k1,k2,p1,p2,k3 of the rendered lens
+  std::string camera_calib;  // calibration file: the model's camera (and the rendered one's unless --lens)
+  std::string correct = "image";
+  bool distances = false;
+  std::optional<robot::CameraParams> render_lens;  // from lens and camera_calib (vision_eval_lens.h)
 };
 
 // For each missed target, the largest blob on it and why it was not a target.
@@ -96,6 +106,7 @@ struct Model {
   vision::ColourSet colours;
   std::vector<vision::Score> by_level;
   std::unique_ptr<vision::Perception> perception;
+  vision::DistanceErrors distance_errors;
 };
 
 void check_args(const EvalArgs& a) {
@@ -104,15 +115,16 @@ void check_args(const EvalArgs& a) {
     throw InputError("vision-eval: --width/--height out of range (expected 32..4096 x 24..4096)");
   if (a.min_px < 1) throw InputError("vision-eval: --min-px must be >= 1");
   if (a.shape != "cylinder" && a.shape != "any") throw InputError("vision-eval: --shape must be 'cylinder' or 'any'");
+  if (!vision::lens_correction(a.correct)) throw InputError("vision-eval: --correct must be 'image', 'points' or 'none'");
 }
 
 std::vector<Model> make_models(const EvalArgs& a) {
   std::vector<Model> models;
   if (!a.colours.empty()) {
-    models.push_back({"file", vision::load_colours_file(a.colours), {}, {}});
+    models.push_back({"file", vision::load_colours_file(a.colours), {}, {}, {}});
   } else {
-    models.push_back({"chroma", vision::default_colours(vision::ModelKind::Chroma), {}, {}});
-    models.push_back({"tutorial", vision::default_colours(vision::ModelKind::Tutorial), {}, {}});
+    models.push_back({"chroma", vision::default_colours(vision::ModelKind::Chroma), {}, {}, {}});
+    models.push_back({"tutorial", vision::default_colours(vision::ModelKind::Tutorial), {}, {}, {}});
   }
   for (auto& m : models) m.by_level.assign(static_cast<std::size_t>(a.levels), {});
   return models;
@@ -120,6 +132,7 @@ std::vector<Model> make_models(const EvalArgs& a) {
 
 vision::PerceptionOptions perception_options(const EvalArgs& a) {
   vision::PerceptionOptions po;
+  po.lens = *vision::lens_correction(a.correct);
   po.targets.filter = a.shape == "any" ? vision::ShapeFilter::Any : vision::ShapeFilter::Cylinder;
   po.targets.min_area = std::max(1, static_cast<int>(std::lround(60.0 * a.width * a.height / (640.0 * 480.0))));
   return po;
@@ -159,6 +172,17 @@ void dump_frame(const std::string& dir, const cv::Mat& bgr, std::span<const visi
   cv::imwrite(name, shot);
 }
 
+// The relative distance errors of the correct detections whose distance
+// comes from their height, floor contact or width (a bound is no estimate).
+void add_distance_errors(std::span<const vision::Target> found, const std::vector<int>& correct_on,
+                         const sim::SampledFrame& frame, vision::DistanceErrors& errors) {
+  for (std::size_t d = 0; d < found.size(); ++d) {
+    const vision::DistanceSource src = found[d].distance_source;
+    if (correct_on[d] < 0 || src == vision::DistanceSource::Bound || src == vision::DistanceSource::None) continue;
+    errors.add(found[d].distance_m, frame.targets[static_cast<std::size_t>(correct_on[d])].distance_m);
+  }
+}
+
 // Scores one frame with every model into its level's row; the first model's
 // misses and false detections are explained or dumped when asked.
 void score_models(const EvalArgs& a, std::vector<Model>& models, const sim::SampledFrame& frame,
@@ -167,14 +191,21 @@ void score_models(const EvalArgs& a, std::vector<Model>& models, const sim::Samp
   for (auto& m : models) {
     const bool first = &m == &models.front();
     const auto found = m.perception->process(frame.bgr);
-    std::vector<int> missed, falses;
-    const vision::Score s = vision::score_frame(found, *m.perception, frame.labels, kinds, a.min_px, &missed, &falses,
-                                                &frame.bgr, a.min_level);
+    // Scored in the image perception measured: the undistorted one, if so.
+    const cv::Mat* undistorted = m.perception->undistorted();
+    cv::Mat mapped;
+    if (undistorted) m.perception->map_like_frame(frame.labels, mapped);
+    const cv::Mat& labels = undistorted ? mapped : frame.labels;
+    const cv::Mat& bgr = undistorted ? *undistorted : frame.bgr;
+    std::vector<int> missed, falses, correct_on;
+    const vision::Score s = vision::score_frame(found, *m.perception, labels, kinds, a.min_px, &missed, &falses, &bgr,
+                                                a.min_level, &correct_on);
+    if (a.distances) add_distance_errors(found, correct_on, frame, m.distance_errors);
     if (a.explain && first) print_false_detections(found, falses, at);
     m.by_level[level] += s;
-    if (a.explain && first) explain_misses(*m.perception, frame.labels, missed, at.ambient, at.frame);
+    if (a.explain && first) explain_misses(*m.perception, labels, missed, at.ambient, at.frame);
     if (!a.dump.empty() && first && (s.found < s.visible || s.false_positives || s.confusions) && dumped < 200) {
-      dump_frame(a.dump, frame.bgr, found, s, at);
+      dump_frame(a.dump, bgr, found, s, at);
       ++dumped;
     }
   }
@@ -191,8 +222,9 @@ void evaluate_arena(const EvalArgs& a, std::vector<Model>& models, int level, in
   const std::uint64_t arena_seed =
       a.seed * 1000003ull + static_cast<std::uint64_t>(level) * 1009ull + static_cast<std::uint64_t>(f0);
   sim::FrameSampler sampler(sim::generate_arena(arena_seed, go),
-                            {a.width, a.height, a.max_yaw_deg, arena_seed ^ 0x5eedULL});
-  const vision::CameraModel cm = vision::camera_model_of(sampler.robot());
+                            {a.width, a.height, a.max_yaw_deg, arena_seed ^ 0x5eedULL, a.render_lens});
+  const vision::CameraModel cm = a.camera_calib.empty() ? vision::camera_model_of(sampler.robot())
+                                                        : vision::camera_model_from(sampler.robot(), a.camera_calib);
   const vision::PerceptionOptions po = perception_options(a);
   for (auto& m : models) {
     m.perception = std::make_unique<vision::Perception>(m.colours, cm, po);
@@ -206,6 +238,17 @@ void evaluate_arena(const EvalArgs& a, std::vector<Model>& models, int level, in
     sampler.next(frame);
     score_models(a, models, frame, kinds, static_cast<std::size_t>(level), {ambient, arena_seed, f}, dumped);
   }
+}
+
+void report_distances(const EvalArgs& a, const Model& m, nlohmann::json& out) {
+  const vision::DistanceErrors& e = m.distance_errors;
+  constexpr double kMedian = 0.5, kTail = 0.95;
+  if (!a.json)
+    std::printf("  distance error over %zu correct detections (lens correction %s): median %.2f %%, 95th percentile "
+                "%.2f %%, median signed %+.2f %%\n", e.count(), a.correct.c_str(), 100.0 * e.quantile(kMedian),
+                100.0 * e.quantile(kTail), 100.0 * e.bias());
+  out["distance"] = {{"targets", e.count()}, {"correction", a.correct}, {"median", e.quantile(kMedian)},
+                     {"p95", e.quantile(kTail)}, {"bias", e.bias()}};
 }
 
 void report(const EvalArgs& a, const std::vector<Model>& models) {
@@ -239,12 +282,14 @@ void report(const EvalArgs& a, const std::vector<Model>& models) {
                               {"recall", total.recall()}, {"precision", total.precision()},
                               {"confusions", total.confusions}, {"false_positives", total.false_positives},
                               {"duplicates", total.duplicates}}}};
+    if (a.distances) report_distances(a, m, out[m.name]);
   }
   if (a.json) std::printf("%s\n", out.dump(2).c_str());
 }
 
-void run(const EvalArgs& a) {
+void run(EvalArgs a) {
   check_args(a);
+  a.render_lens = rendered_lens(a.width, a.height, a.lens, a.camera_calib);
   std::vector<Model> models = make_models(a);
   if (!a.dump.empty()) std::filesystem::create_directories(a.dump);
   const int per_level = (a.frames + a.levels - 1) / a.levels;
@@ -285,6 +330,13 @@ void add_vision_eval_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--colours", args->colours, "Evaluate this colours file instead of the two default models");
   cmd->add_option("--dump", args->dump, "Write annotated frames with misses or false detections here (first model)");
   cmd->add_flag("--json", args->json, "Print JSON instead of a table");
+  cmd->add_option("--lens", args->lens, "Render through this lens distortion: k1,k2,p1,p2,k3 (OpenCV's order)");
+  cmd->add_option("--camera-calib", args->camera_calib,
+                  "Calibration file (camera-calibrate): the camera model, and the rendered lens unless --lens");
+  cmd->add_option("--correct", args->correct, "Lens correction: image (undistort the frame), points or none")
+      ->capture_default_str();
+  cmd->add_flag("--distances", args->distances,
+                "Also report the relative error of the distances to the targets found (median, 95th percentile)");
   cmd->add_flag("--explain", args->explain, "Print, for each missed target, the blob on it and the verdict on the whole blob or each part it was cut into");
   cmd->callback([args, &exit_code] {
     if (args->frames_per_arena < 1) throw InputError("vision-eval: --frames-per-arena must be >= 1");

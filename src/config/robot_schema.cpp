@@ -1,5 +1,7 @@
 #include "config/robot_schema.h"
 
+#include "robot/lens.h"
+
 namespace robocop::config {
 
 namespace {
@@ -31,6 +33,15 @@ const Field<CameraParams> kCamera[] = {
     {"rate_hz", &CameraParams::rate_hz, positive(1000.0), "Hz", "frame rate"},
     {"stereo", &CameraParams::stereo, {}, "", "a left/right pair"},
     {"baseline_m", &CameraParams::baseline_m, positive(1.0), "m", "distance between the eyes of a stereo pair"},
+    {"fx_px", &CameraParams::fx_px, closed(0.0, 100000.0), "px", "focal length in columns; 0: from hfov_deg"},
+    {"fy_px", &CameraParams::fy_px, closed(0.0, 100000.0), "px", "focal length in rows; 0: equal to fx"},
+    {"cx_px", &CameraParams::cx_px, closed(0.0, 4096.0), "px", "principal point column, pixel centres at whole numbers (OpenCV's); 0: the image centre"},
+    {"cy_px", &CameraParams::cy_px, closed(0.0, 4096.0), "px", "principal point row, as cx_px; 0: the image centre"},
+    {"k1", &CameraParams::k1, closed(-100.0, 100.0), "", "lens distortion, radial, the r² term (OpenCV's k1); 0: none"},
+    {"k2", &CameraParams::k2, closed(-100.0, 100.0), "", "lens distortion, radial, the r⁴ term (OpenCV's k2)"},
+    {"p1", &CameraParams::p1, closed(-1.0, 1.0), "", "lens distortion, tangential (OpenCV's p1)"},
+    {"p2", &CameraParams::p2, closed(-1.0, 1.0), "", "lens distortion, tangential (OpenCV's p2)"},
+    {"k3", &CameraParams::k3, closed(-100.0, 100.0), "", "lens distortion, radial, the r⁶ term (OpenCV's k3)"},
 };
 
 const Field<LineSensorParams> kLineSensors[] = {
@@ -92,7 +103,16 @@ void read_course(Ctx& c, const YAML::Node& n, const std::string& path, CourseSpe
 }
 
 std::optional<Issue> check_camera(const CameraParams& cam, const std::string& camera) {
-  return check_fields(camera, cam, camera_fields());
+  if (auto i = check_fields(camera, cam, camera_fields())) return i;
+  if (cam.cx_px >= cam.width_px)
+    return Issue{join(camera, "cx_px"), "got " + num9(cam.cx_px) + ", expected less than width_px (" +
+                                            std::to_string(cam.width_px) + ")"};
+  if (cam.cy_px >= cam.height_px)
+    return Issue{join(camera, "cy_px"), "got " + num9(cam.cy_px) + ", expected less than height_px (" +
+                                            std::to_string(cam.height_px) + ")"};
+  if (const auto why = robot::lens_issue(robot::lens_of(cam)))
+    return Issue{join(camera, "k1"), *why + ", expected a lens model that rises across the image"};
+  return std::nullopt;
 }
 
 std::optional<Issue> check_body(const RobotDescription& r, const std::string& body) {

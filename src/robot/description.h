@@ -8,6 +8,8 @@
 // noise and slip) and the real robot (src/control/ plans with it). Read and
 // written by config/robot_file.h (`robot.yaml`, docs/robot.md); every field's
 // range, unit and meaning are in config/robot_schema.cpp, written once.
+// The camera's intrinsics and lens distortion are optional (0: an ideal
+// pinhole from the field of view; robot/lens.h resolves them).
 // Units: metres, seconds, degrees where the name says _deg.
 #pragma once
 
@@ -25,6 +27,15 @@ struct CameraParams {
   double rate_hz = 30.0;
   bool stereo = false;
   double baseline_m = 0.06;
+  // Intrinsics (robot/lens.h): 0 derives them as a pinhole with square
+  // pixels centred on the image, fx from hfov_deg. The principal point is in
+  // OpenCV's convention (pixel centres at whole numbers).
+  double fx_px = 0.0;                  // focal length in columns; 0: from hfov_deg
+  double fy_px = 0.0;                  // focal length in rows; 0: equal to fx
+  double cx_px = 0.0;                  // principal point column; 0: the image centre
+  double cy_px = 0.0;                  // principal point row; 0: the image centre
+  // Lens distortion, OpenCV's five coefficients (robot/lens.h); 0: none.
+  double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0, k3 = 0.0;
 };
 
 struct LineSensorParams {

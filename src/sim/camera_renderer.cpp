@@ -4,6 +4,7 @@
 #include <numbers>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 // GCC builds the two pixel loops for AVX2 as well as the baseline, and the
 // loader picks the best the CPU has; other compilers build the baseline only.
@@ -43,24 +44,18 @@ CameraRenderer::CameraRenderer(const World& world, const robot::CameraParams& ca
       light_(world.arena().lighting),
       eye_offset_m_(eye_offset_m),
       width_(camera.width_px),
-      height_(camera.height_px) {
-  focal_px_ = (width_ / 2.0) / std::tan(camera.hfov_deg * kDegToRad / 2.0);
+      height_(camera.height_px),
+      lens_(robot::lens_of(camera)) {
+  if (const auto why = robot::lens_issue(lens_)) throw std::invalid_argument("CameraRenderer: " + *why);
+  focal_px_ = lens_.fx;
   tilt_rad_ = camera.tilt_deg * kDegToRad;
-  const double cx = width_ / 2.0, cy = height_ / 2.0;
+  const double cx = lens_.cx, cy = lens_.cy;
   const double ct = std::cos(tilt_rad_), st = std::sin(tilt_rad_);
   const double half_angle = light_.headlight_half_angle_deg * kDegToRad;
   const double r_max = std::hypot(cx, cy);
 
-  // Azimuth range of all pixels: the extreme columns at the extreme rows.
-  azimuth_min_ = 1e9;
-  double azimuth_max = -1e9;
-  for (int v : {0, height_ - 1})
-    for (int u : {0, width_ - 1}) {
-      const double xr = (u + 0.5 - cx) / focal_px_, yd = (v + 0.5 - cy) / focal_px_;
-      const double az = std::atan2(-xr, ct - yd * st);
-      azimuth_min_ = std::min(azimuth_min_, az);
-      azimuth_max = std::max(azimuth_max, az);
-    }
+  double azimuth_max;
+  azimuth_range(ct, st, azimuth_min_, azimuth_max);
   bins_count_ = 3 * width_;
   azimuth_step_ = (azimuth_max - azimuth_min_) / (bins_count_ - 1);
   azimuth_min_ -= azimuth_step_ / 2;  // bin k covers [min + k·step, min + (k+1)·step)
@@ -77,7 +72,7 @@ CameraRenderer::CameraRenderer(const World& world, const robot::CameraParams& ca
   for (int v = 0; v < height_; ++v)
     for (int u = 0; u < width_; ++u) {
       PixelRay& ray = rays_[static_cast<size_t>(v) * static_cast<size_t>(width_) + static_cast<size_t>(u)];
-      const double xr = (u + 0.5 - cx) / focal_px_, yd = (v + 0.5 - cy) / focal_px_;
+      const auto [xr, yd] = pixel_ray(u, v);
       const double fwd = ct - yd * st, left = -xr, up = -st - yd * ct;
       const double h = std::hypot(fwd, left);
       const double slope = up / h;
@@ -118,6 +113,20 @@ CameraRenderer::CameraRenderer(const World& world, const robot::CameraParams& ca
     wall_patches_[static_cast<size_t>(patches[i].segment)].push_back(static_cast<int>(i));
 }
 
+void CameraRenderer::azimuth_range(double ct, double st, double& lo, double& hi) const {
+  // Reached on the image's border: at its corners for a pinhole, anywhere on
+  // it through a distorting lens.
+  lo = 1e9;
+  hi = -1e9;
+  for (int v = 0; v < height_; ++v)
+    for (int u = 0; u < width_; u += (v == 0 || v == height_ - 1) ? 1 : std::max(1, width_ - 1)) {
+      const auto [xr, yd] = pixel_ray(u, v);
+      const double az = std::atan2(-xr, ct - yd * st);
+      lo = std::min(lo, az);
+      hi = std::max(hi, az);
+    }
+}
+
 Vec2 CameraRenderer::eye_position(const Pose& pose) const {
   const Vec2 f = unit(pose.theta_rad), l{-f.y, f.x};
   return Vec2{pose.x_m, pose.y_m} + f * camera_.forward_m + l * eye_offset_m_;
@@ -133,7 +142,16 @@ std::optional<cv::Point2d> CameraRenderer::project(const Pose& pose, double x_m,
   const double zc = fr * ct - ur * st;
   if (zc <= 1e-9) return std::nullopt;
   const double xr = -lr, yd = -fr * st - ur * ct;
-  return cv::Point2d(width_ / 2.0 + focal_px_ * xr / zc, height_ / 2.0 + focal_px_ * yd / zc);
+  if (!lens_.distorted()) return cv::Point2d(lens_.cx + lens_.fx * xr / zc, lens_.cy + lens_.fy * yd / zc);
+  const auto p = lens_.pixel_of_ray(xr / zc, yd / zc);
+  return cv::Point2d(p[0], p[1]);
+}
+
+std::array<double, 2> CameraRenderer::pixel_ray(int u, int v) const {
+  // The pixel's centre, through the lens (exactly (u + 0.5 − cx) / fx, … without distortion).
+  const auto ray = lens_.ray_of_pixel(u + 0.5, v + 0.5);
+  if (!ray) throw std::invalid_argument("CameraRenderer: a pixel's ray does not undistort");
+  return *ray;
 }
 
 namespace {

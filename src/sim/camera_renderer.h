@@ -1,9 +1,15 @@
 // What the robot's camera sees: a pinhole camera in a dark arena.
 //
-// Model. Pinhole with square pixels, principal point at the image centre,
-// focal length f = (width/2) / tan(hfov/2), mounted `forward_m` ahead of the
-// axle at `height_m`, pitched down by `tilt_deg` (stereo: shifted sideways by
-// the eye offset). Surfaces: the floor raster (floor_map.h), vertical walls of
+// Model. Pinhole with the camera's intrinsics (robot/lens.h: by default
+// square pixels, principal point at the image centre, focal length
+// f = (width/2) / tan(hfov/2)), mounted `forward_m` ahead of the axle at
+// `height_m`, pitched down by `tilt_deg` (stereo: shifted sideways by the eye
+// offset). Lens distortion: each pixel's ray is the one the lens brings to the
+// pixel's centre (Lens::ray_of_pixel, worked out once per camera), so a
+// distorted image is point-sampled at pixel centres exactly as an ideal one —
+// no resampling of a rendered ideal image, no blur, no per-frame cost, and the
+// labels stay exact. A lens whose model folds inside the image
+// (robot::lens_issue) throws std::invalid_argument. Surfaces: the floor raster (floor_map.h), vertical walls of
 // height `wall_height_m` with door frames and distractor patches, and upright
 // cylinders (fallen ones are drawn as a stub as high as the cylinder is wide,
 // where they fell). Light: irradiance = ambient + headlight, the headlight
@@ -20,6 +26,7 @@
 // nothing after the first frame of a given size.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -27,6 +34,7 @@
 #include <opencv2/core.hpp>
 
 #include "common/rng.h"
+#include "robot/lens.h"
 #include "sim/world.h"
 
 namespace robocop::sim {
@@ -49,7 +57,8 @@ public:
   void render(const Pose& pose, const std::vector<TargetInstance>& targets, Rng& rng,
               cv::Mat& bgr, cv::Mat* labels = nullptr);
 
-  // Where a world point appears, by the pinhole equations; nullopt if behind.
+  // Where a world point appears, by the pinhole equations and the lens's
+  // distortion; nullopt if behind.
   std::optional<cv::Point2d> project(const Pose& pose, double x_m, double y_m, double z_m) const;
 
   double focal_px() const { return focal_px_; }
@@ -91,12 +100,18 @@ private:
                       cv::Mat& bgr, cv::Mat* labels);
   void add_noise_and_quantise(Rng& rng, std::uint8_t* out_row);
   Vec2 eye_position(const Pose& pose) const;
+  // Ideal normalised ray (x right, y down) of pixel (u, v)'s centre.
+  std::array<double, 2> pixel_ray(int u, int v) const;
+  // The least and greatest azimuth [rad] of any pixel's ray, for a camera
+  // pitched down with cos and sin of the tilt ct, st.
+  void azimuth_range(double ct, double st, double& lo, double& hi) const;
 
   const World& world_;
   robot::CameraParams camera_;
   Lighting light_;
   double eye_offset_m_;
   int width_, height_;
+  robot::Lens lens_;
   double focal_px_;
   double tilt_rad_;
   int bins_count_;

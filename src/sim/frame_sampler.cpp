@@ -5,6 +5,8 @@
 #include <numbers>
 #include <utility>
 
+#include "robot/lens.h"
+
 namespace robocop::sim {
 
 namespace {
@@ -13,6 +15,7 @@ robot::RobotDescription robot_with_image(const Arena& arena, const FrameSamplerO
   robot::RobotDescription robot = robot_as_run(arena);
   robot.camera.width_px = options.width_px;
   robot.camera.height_px = options.height_px;
+  if (options.lens) robot.camera = robot::with_lens_of(robot.camera, *options.lens);
   return robot;
 }
 
@@ -64,6 +67,9 @@ void FrameSampler::next(SampledFrame& out) {
   out.pose = Pose{p.x, p.y, heading};
   renderer_.render(out.pose, standing_, rng_, out.bgr, &out.labels);
   count_truth(out.labels, out.targets);
+  const Vec2 eye = Vec2{p.x, p.y} + unit(heading) * robot_.camera.forward_m;
+  for (std::size_t t = 0; t < out.targets.size(); ++t)
+    out.targets[t].distance_m = norm(world_.targets()[t].target.position_m - eye);
 }
 
 }  // namespace robocop::sim

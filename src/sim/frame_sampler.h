@@ -5,11 +5,13 @@
 //
 // Guarantees: for the same arena and options the same frames, bit for bit.
 // Each frame draws from one Rng, seeded by the options: the line point, then
-// the yaw, then the renderer's noise. The targets stand (none fallen), in the
+// the yaw, then the renderer's noise — so frames with and without a lens
+// distortion are taken from the same poses with the same noise. The targets stand (none fallen), in the
 // order of World::targets(); label 1 + i is target i.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -27,6 +29,7 @@ struct TargetTruth {
   TargetKind kind = TargetKind::Criminal;
   int pixels = 0;   // pixels labelled with it [px]
   cv::Rect box_px;  // their bounding box; empty when pixels == 0
+  double distance_m = 0.0;  // horizontal, from the camera's optical centre to the cylinder's axis
 };
 
 struct SampledFrame {
@@ -42,6 +45,9 @@ struct FrameSamplerOptions {
   int height_px = 480;
   double max_yaw_deg = 40.0;  // the camera faces along the line ± up to this [deg]
   std::uint64_t seed = 1;     // of the poses and the noise
+  // The camera's intrinsics and lens distortion (robot/lens.h), laid over the
+  // arena robot's camera when given: only its fx_px … k3 are taken.
+  std::optional<robot::CameraParams> lens = std::nullopt;
 };
 
 class FrameSampler {

@@ -52,21 +52,42 @@ CameraModel camera_model_of(const robot::RobotDescription& robot) {
   cam.tilt_deg = robot.camera.tilt_deg;
   cam.target_height_m = robot.course.target_height_m;
   cam.target_diameter_m = robot.course.target_diameter_m;
+  // Given intrinsics in the model's continuous coordinates; 0 stays derived.
+  const robot::CameraParams& c = robot.camera;
+  cam.fx_px = c.fx_px;
+  cam.fy_px = c.fy_px;
+  cam.cx_px = c.cx_px > 0.0 ? robot::from_opencv_cx(c.cx_px) : 0.0;
+  cam.cy_px = c.cy_px > 0.0 ? robot::from_opencv_cx(c.cy_px) : 0.0;
+  cam.distortion = {c.k1, c.k2, c.p1, c.p2, c.k3};
   return cam;
 }
 
-double CameraModel::focal_px() const { return (width_px / 2.0) / std::tan(rad(hfov_deg) / 2.0); }
+double CameraModel::focal_px() const {
+  return fx_px > 0.0 ? fx_px : (width_px / 2.0) / std::tan(rad(hfov_deg) / 2.0);
+}
+
+robot::Lens CameraModel::lens() const {
+  robot::Lens l;
+  l.width_px = width_px;
+  l.height_px = height_px;
+  l.fx = focal_px();
+  l.fy = focal_rows_px();
+  l.cx = cx();
+  l.cy = cy();
+  l.k = distortion;
+  return l;
+}
 
 std::optional<double> CameraModel::row_of(double dist_m, double z_m) const {
   if (!(dist_m > 0.0)) return std::nullopt;
   const auto r = ray_row((height_m - z_m) / dist_m, std::tan(rad(tilt_deg)));
   if (!r) return std::nullopt;
-  return cy() + focal_px() * *r;
+  return cy() + focal_rows_px() * *r;
 }
 
 std::optional<double> CameraModel::distance_from_floor(double y) const {
   // Depression below the horizontal: atan(v) + tilt, v = (y − cy)/f.
-  const double v = (y - cy()) / focal_px(), T = std::tan(rad(tilt_deg));
+  const double v = (y - cy()) / focal_rows_px(), T = std::tan(rad(tilt_deg));
   if ((v + T) / norm(v, T) <= kEdge) return std::nullopt;
   return height_m * (1.0 - v * T) / (v + T);
 }
@@ -75,7 +96,7 @@ std::optional<double> CameraModel::distance_from_top(double y) const {
   // row_of(near, H) = cy + f·tan(−atan((H − h_c)/near) − tilt)
   //   ⇒  near = (H − h_c) / tan(−tilt − atan((y − cy)/f))
   const double rise = target_height_m - height_m;
-  const double v = (y - cy()) / focal_px(), T = std::tan(rad(tilt_deg));
+  const double v = (y - cy()) / focal_rows_px(), T = std::tan(rad(tilt_deg));
   // Elevation −tilt − atan(v): sine −(v + T)/norm, tangent −(v + T)/(1 − v·T).
   if (rise <= 0.0 || -(v + T) / norm(v, T) <= kEdge) return std::nullopt;
   return rise * (1.0 - v * T) / -(v + T);
@@ -83,12 +104,12 @@ std::optional<double> CameraModel::distance_from_top(double y) const {
 
 double CameraModel::height_rows_at(double near_m) const {
   if (!(near_m > 0.0)) return 0.0;
-  return HeightRows{focal_px(), std::tan(rad(tilt_deg)), height_m, target_height_m}(near_m);
+  return HeightRows{focal_rows_px(), std::tan(rad(tilt_deg)), height_m, target_height_m}(near_m);
 }
 
 std::optional<double> CameraModel::distance_from_height(double height_rows) const {
   if (!(height_rows > 0.0)) return std::nullopt;
-  const HeightRows rows{focal_px(), std::tan(rad(tilt_deg)), height_m, target_height_m};
+  const HeightRows rows{focal_rows_px(), std::tan(rad(tilt_deg)), height_m, target_height_m};
   // The height decreases with distance: bisect on a log scale.
   double lo = kHeightNearestM, hi = kHeightFarthestM;
   if (rows(hi) > height_rows) return std::nullopt;
@@ -111,7 +132,9 @@ double CameraModel::width_rows_at(double near_m) const {
 double CameraModel::box_width_at(double near_m, double x, double height_rows) const {
   const double u = (x - cx()) / focal_px();
   const double level = u * std::cos(rad(tilt_deg));  // tan of the bearing
-  return width_rows_at(near_m) * std::sqrt(1.0 + level * level) + height_rows * std::abs(u) * std::sin(rad(tilt_deg));
+  // The lean is in rows over fy, shown in columns over fx.
+  const double lean_rows = height_rows * (focal_px() / focal_rows_px());
+  return width_rows_at(near_m) * std::sqrt(1.0 + level * level) + lean_rows * std::abs(u) * std::sin(rad(tilt_deg));
 }
 
 double CameraModel::bearing(double x) const { return std::atan((cx() - x) / focal_px()); }
@@ -119,7 +142,7 @@ double CameraModel::bearing(double x) const { return std::atan((cx() - x) / foca
 double CameraModel::vanishing_row() const {
   const double t = std::tan(rad(tilt_deg));
   if (std::abs(t) < kLevelTan) return std::numeric_limits<double>::infinity();
-  return cy() + focal_px() / t;
+  return cy() + focal_rows_px() / t;
 }
 
 double CameraModel::lean_scale_from(double vanishing, double y, double ref_row) {

@@ -1,9 +1,14 @@
 // Where an upright cylinder standing on the floor appears to the robot's camera.
 //
-// Model: the simulator's pinhole (sim/camera_renderer.h) — square pixels,
-// principal point at the image centre, f = (width/2) / tan(hfov/2), optical
-// centre `height_m` above the floor, pitched down by `tilt_deg`. Image rows are
-// continuous coordinates (row boundary y; pixel row v spans [v, v+1)).
+// Model: the simulator's pinhole (sim/camera_renderer.h) — by default square
+// pixels, principal point at the image centre, f = (width/2) / tan(hfov/2);
+// with intrinsics given (fx_px, fy_px, cx_px, cy_px as robot/lens.h resolves
+// them) focal lengths fx in columns and fy in rows and that principal point.
+// Optical centre `height_m` above the floor, pitched down by `tilt_deg`. Image
+// rows are continuous coordinates (row boundary y; pixel row v spans [v, v+1)).
+// The model is of the ideal (undistorted) image: `distortion` is the lens's
+// (robot/lens.h), which vision::Perception undoes before it measures
+// (perception.h); no function below applies it.
 //
 // For a cylinder of height H and radius r whose nearest surface point is at
 // horizontal distance `near_m` from the camera, the silhouette's top is the near
@@ -16,9 +21,11 @@
 // geometry has no answer (a floor row at or above the horizon, …).
 #pragma once
 
+#include <array>
 #include <optional>
 
 #include "robot/description.h"
+#include "robot/lens.h"
 
 namespace robocop::vision {
 
@@ -30,10 +37,18 @@ struct CameraModel {
   double tilt_deg = 15.0;   // pitched down from horizontal
   double target_height_m = 0.25;
   double target_diameter_m = 0.10;
+  // Intrinsics, continuous coordinates (robot/lens.h); 0: derived as before
+  // (fx from hfov_deg, fy = fx, the image centre).
+  double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0;
+  std::array<double, 5> distortion{};  // k1, k2, p1, p2, k3 (OpenCV's order)
 
+  // Focal length in columns (fx) and in rows (fy) [px].
   double focal_px() const;
-  double cx() const { return width_px / 2.0; }
-  double cy() const { return height_px / 2.0; }
+  double focal_rows_px() const { return fy_px > 0.0 ? fy_px : focal_px(); }
+  double cx() const { return cx_px > 0.0 ? cx_px : width_px / 2.0; }
+  double cy() const { return cy_px > 0.0 ? cy_px : height_px / 2.0; }
+  // The lens these intrinsics and this distortion make.
+  robot::Lens lens() const;
 
   // Row (continuous) where a point at horizontal distance `dist_m` and height
   // `z_m` above the floor appears; nullopt if behind or outside ±90°.
@@ -76,7 +91,9 @@ struct CameraModel {
 };
 
 // The model of a robot's camera from its description: image size, field of
-// view, mount height and tilt, and the cylinder size the course's rules give.
+// view or intrinsics, lens distortion, mount height and tilt, and the
+// cylinder size the course's rules give. (With a calibration file:
+// camera_model_from() in camera_calibration.h.)
 CameraModel camera_model_of(const robot::RobotDescription& robot);
 
 }  // namespace robocop::vision

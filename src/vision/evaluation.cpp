@@ -1,7 +1,9 @@
 #include "vision/evaluation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace robocop::vision {
 
@@ -19,7 +21,8 @@ Score& Score::operator+=(const Score& o) {
 
 Score score_frame(std::span<const Target> detections, const Perception& perception, const cv::Mat& labels,
                   std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed,
-                  std::vector<int>* false_detections, const cv::Mat* bgr, int min_level) {
+                  std::vector<int>* false_detections, const cv::Mat* bgr, int min_level,
+                  std::vector<int>* correct_on) {
   if (labels.type() != CV_8UC1) throw std::invalid_argument("score_frame: labels must be CV_8UC1");
   const std::size_t n = kinds.size();
   std::vector<long> pixels(n + 1, 0);
@@ -33,6 +36,7 @@ Score score_frame(std::span<const Target> detections, const Perception& percepti
   s.frames = 1;
   std::vector<int> hits(n + 1, 0);
   std::vector<long> overlap(n + 1, 0);
+  if (correct_on) correct_on->assign(detections.size(), -1);
   for (std::size_t d = 0; d < detections.size(); ++d) {
     const Target& t = detections[d];
     ++s.detections;
@@ -54,8 +58,12 @@ Score score_frame(std::span<const Target> detections, const Perception& percepti
       ++s.confusions;
       continue;
     }
-    if (hits[best]++ > 0) ++s.duplicates;
-    else ++s.correct;
+    if (hits[best]++ > 0) {
+      ++s.duplicates;
+    } else {
+      ++s.correct;
+      if (correct_on) (*correct_on)[d] = static_cast<int>(best - 1);
+    }
   }
   for (std::size_t i = 1; i <= n; ++i) {
     if (pixels[i] < min_visible_px) continue;
@@ -65,5 +73,26 @@ Score score_frame(std::span<const Target> detections, const Perception& percepti
   }
   return s;
 }
+
+namespace {
+// The q-quantile (nearest rank) of `v`, sorted here; 0 when empty.
+double nearest_rank(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+constexpr double kMedian = 0.5;
+}  // namespace
+
+void DistanceErrors::add(double measured_m, double true_m) { relative.push_back((measured_m - true_m) / true_m); }
+
+double DistanceErrors::quantile(double q) const {
+  std::vector<double> magnitude(relative.size());
+  std::transform(relative.begin(), relative.end(), magnitude.begin(), [](double e) { return std::abs(e); });
+  return nearest_rank(std::move(magnitude), q);
+}
+
+double DistanceErrors::bias() const { return nearest_rank(relative, kMedian); }
 
 }  // namespace robocop::vision

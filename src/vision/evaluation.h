@@ -46,10 +46,23 @@ struct Score {
 // Scores one frame. `perception` (the one that found `detections`) gives each
 // detection's pixels (Perception::runs_of).
 // `missed` (optional) receives the indices of visible targets not found,
-// `false_detections` the indices of detections on no target.
+// `false_detections` the indices of detections on no target, `correct_on`
+// for each detection the target it is a correct (non-duplicate) detection
+// of, or -1.
 Score score_frame(std::span<const Target> detections, const Perception& perception, const cv::Mat& labels,
                   std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed = nullptr,
                   std::vector<int>* false_detections = nullptr, const cv::Mat* bgr = nullptr,
-                  int min_level = 0);
+                  int min_level = 0, std::vector<int>* correct_on = nullptr);
+
+// Relative errors (d − d_true) / d_true of measured distances [fraction].
+struct DistanceErrors {
+  std::vector<double> relative;
+  void add(double measured_m, double true_m);
+  std::size_t count() const { return relative.size(); }
+  // The q-quantile (0..1, nearest rank) of |error|; 0 when there are none.
+  double quantile(double q) const;
+  // The median of the signed errors (< 0: distances short); 0 when none.
+  double bias() const;
+};
 
 }  // namespace robocop::vision

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "vision/lens_correction.h"
+
 namespace robocop::vision {
 
 namespace {
@@ -17,9 +19,31 @@ constexpr int kFloorEndRows = 5;             // …to before this far: close eno
 constexpr int kFloorQuantileDivisor = 4;     // the darker quarter below the foot must be floor-dark
 }  // namespace
 
+const char* lens_correction_name(LensCorrection c) {
+  switch (c) {
+    case LensCorrection::Image: return "image";
+    case LensCorrection::Points: return "points";
+    case LensCorrection::None: return "none";
+  }
+  return "?";
+}
+
+std::optional<LensCorrection> lens_correction(const std::string& name) {
+  for (const LensCorrection c : {LensCorrection::Image, LensCorrection::Points, LensCorrection::None})
+    if (name == lens_correction_name(c)) return c;
+  return std::nullopt;
+}
+
 Perception::Perception(const ColourSet& colours, const CameraModel& camera, const PerceptionOptions& options)
     : lut_(colours), camera_(camera), options_(options), part_options_(options.targets),
-      min_value_(colours.min_value) {
+      min_value_(colours.min_value), lens_(camera.lens()) {
+  const bool distorted = lens_.distorted();
+  remap_ = distorted && options.lens == LensCorrection::Image;
+  undistort_points_ = distorted && options.lens == LensCorrection::Points;
+  if (remap_) {
+    map_ = make_undistort_map(lens_);
+    undistorted_.create(camera.height_px, camera.width_px, CV_8UC3);
+  }
   part_options_.narrow_solidity = options.targets.part_narrow_solidity;
   part_options_.min_width_frac = options.targets.part_min_width_frac;
   segmenter_.reserve(camera.width_px, camera.height_px);
@@ -109,13 +133,14 @@ void Perception::keep_main_rows(std::size_t first) {
 
 bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, int runs_first,
                        bool behind_neighbour) {
+  const MeasuredBox box = undistort_points_ ? undistorted_box(b, runs, lens_) : box_of(b);
   Shape shape;
   if (options_.targets.filter == ShapeFilter::Cylinder) shape = shapes_.analyse(b, runs, options_.targets.shape);
   Target t;
   BlobSurroundings around;
   if (options_.targets.filter == ShapeFilter::Cylinder) around.top_in_dark = top_in_dark(bgr, b, runs);
   around.behind_neighbour = behind_neighbour;
-  bool ok = evaluate_target(b, shape, camera_, runs_first >= 0 ? part_options_ : options_.targets, t, around);
+  bool ok = evaluate_target(b, shape, camera_, runs_first >= 0 ? part_options_ : options_.targets, t, around, &box);
   const char* verdict = t.rejected ? t.rejected : "accepted";
   if (ok && options_.targets.filter == ShapeFilter::Cylinder && !stands_on_floor(bgr, t, runs)) {
     ok = false;
@@ -210,9 +235,11 @@ bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<
   return quartile < options_.targets.floor_contrast * static_cast<double>(own) / static_cast<double>(own_n);
 }
 
-std::span<const Target> Perception::process(const cv::Mat& bgr) {
-  if (bgr.type() != CV_8UC3 || bgr.cols != camera_.width_px || bgr.rows != camera_.height_px)
+std::span<const Target> Perception::process(const cv::Mat& frame) {
+  if (frame.type() != CV_8UC3 || frame.cols != camera_.width_px || frame.rows != camera_.height_px)
     throw std::invalid_argument("Perception::process: expected a CV_8UC3 frame of the camera's size");
+  if (remap_) undistort_frame(frame, map_, undistorted_);
+  const cv::Mat& bgr = remap_ ? undistorted_ : frame;
   segmenter_.process(bgr, lut_, options_.segment);
   targets_.clear();
   target_runs_.clear();
@@ -245,6 +272,14 @@ std::span<const Target> Perception::process(const cv::Mat& bgr) {
 std::span<const Run> Perception::runs_of(const Target& t) const {
   if (t.runs_first < 0) return segmenter_.runs_of(segmenter_.blobs()[static_cast<std::size_t>(t.blob)]);
   return {target_runs_.data() + t.runs_first, static_cast<std::size_t>(t.runs_count)};
+}
+
+void Perception::map_like_frame(const cv::Mat& image, cv::Mat& out) const {
+  if (!remap_) {
+    image.copyTo(out);
+    return;
+  }
+  undistort_frame(image, map_, out);
 }
 
 void Perception::mask(ColourClass c, cv::Mat& out) const {

@@ -35,15 +35,32 @@
 // dim (mean brightest channel under dark_top_fade × min_value) with 3/4 of the
 // row 2 above it as dim (under dark_top_above × min_value) may have its top
 // lost in the dark.
+// Lens distortion (the camera model's `distortion`, robot/lens.h), undone as
+// PerceptionOptions::lens says:
+//  * Image (the default): each frame is first undistorted through a map made
+//    once in the constructor (each pixel from the frame's nearest: no blended
+//    colours; lens_correction.h); everything after — classes, blobs, targets
+//    and their boxes, the line mask — is of the undistorted image, which has
+//    the camera model's own intrinsics (undistorted() shows it).
+//  * Points: the frame is used as it is; each blob's box's extreme points and
+//    centroid are undistorted (MeasuredBox, targets.h) for its distances,
+//    bearing and size tests, while its outline, the splitter and the floor
+//    tests see the distorted pixels. Boxes stay in the frame's pixels.
+//  * None: the distortion is ignored (to measure what it costs).
+// bench_perception measures both (BM_LensImage, BM_LensPoints) and
+// docs/vision.md ("Lens") their accuracy. Without distortion every mode is
+// today's pipeline, bit for bit.
 // Guarantees: after the first frame of a given size, process() performs no heap
-// allocation (tested with a counting operator new); results depend only on the
-// frame and the construction arguments. Input must be CV_8UC3 with the size in
+// allocation (tested with a counting operator new, also while undistorting);
+// results depend only on the frame and the construction arguments. Input must be CV_8UC3 with the size in
 // the camera model — anything else throws std::invalid_argument (check images
 // at the edge with vision::check_bgr_image(), image_io.h).
 #pragma once
 
 #include <array>
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -58,9 +75,15 @@
 
 namespace robocop::vision {
 
+enum class LensCorrection { Image, Points, None };
+const char* lens_correction_name(LensCorrection c);
+// "image", "points", "none"; nullopt for anything else.
+std::optional<LensCorrection> lens_correction(const std::string& name);
+
 struct PerceptionOptions {
   SegmentOptions segment{8, false};  // min_area [px], 3×3 opening
   TargetOptions targets;
+  LensCorrection lens = LensCorrection::Image;  // how the camera model's distortion is undone
 };
 
 class Perception {
@@ -89,6 +112,13 @@ public:
   const Segmenter& segmenter() const { return segmenter_; }
   const ColourLut& lut() const { return lut_; }
   const CameraModel& camera() const { return camera_; }
+  // The last frame undistorted (LensCorrection::Image with a distorting
+  // lens; the image the targets' boxes refer to), else nullptr.
+  const cv::Mat* undistorted() const { return remap_ ? &undistorted_ : nullptr; }
+  // An image of the frame's pixels (a label image, …) mapped as the frame is
+  // when undistorted, taking each pixel's nearest (no new values); a copy
+  // when the frame is not undistorted.
+  void map_like_frame(const cv::Mat& image, cv::Mat& out) const;
   const PerceptionOptions& options() const { return options_; }
 
   // Every blob or blob part judged in the last frame and the verdict, for
@@ -134,6 +164,14 @@ private:
   bool record_ = false;
   std::vector<Candidate> candidates_;
   std::vector<Run> candidate_runs_;
+  // LensCorrection::Image: for each undistorted pixel the frame's nearest
+  // (lens_correction.h), and the undistorted frame.
+  bool remap_ = false;
+  std::vector<std::int32_t> map_;
+  cv::Mat undistorted_;
+  // LensCorrection::Points with a distorting lens.
+  bool undistort_points_ = false;
+  robot::Lens lens_;
 };
 
 }  // namespace robocop::vision

@@ -31,6 +31,7 @@ struct Distances {
 // One blob being judged, and what has been found out about it so far.
 struct Judgement {
   const Blob& blob;
+  const MeasuredBox& box;     // the blob as the ideal pinhole sees it
   const Shape& shape;
   const CameraModel& camera;
   const TargetOptions& options;
@@ -43,7 +44,7 @@ struct Judgement {
   bool heights_agree = false; // the height and floor distances agree
 };
 
-void describe(const Blob& blob, const Shape& shape, const CameraModel& camera, Target& out) {
+void describe(const Blob& blob, const MeasuredBox& box, const Shape& shape, const CameraModel& camera, Target& out) {
   out.kind = blob.cls;
   out.x = blob.x;
   out.y = blob.y;
@@ -52,12 +53,12 @@ void describe(const Blob& blob, const Shape& shape, const CameraModel& camera, T
   out.cx = blob.cx;
   out.cy = blob.cy;
   out.area = blob.area;
-  out.bearing_rad = camera.bearing(blob.cx + 0.5);
+  out.bearing_rad = camera.bearing(box.cx + 0.5);
   out.shape = shape;
 }
 
 // Inverts width_rows_at() by bisection (it decreases with distance).
-std::optional<double> distance_from_width(const CameraModel& camera, int width_px) {
+std::optional<double> distance_from_width(const CameraModel& camera, double width_px) {
   double lo = kWidthNearestM, hi = kWidthFarthestM;
   if (!(camera.width_rows_at(hi) < width_px && camera.width_rows_at(lo) > width_px)) return std::nullopt;
   for (int i = 0; i < kBisectionSteps; ++i) {
@@ -67,11 +68,11 @@ std::optional<double> distance_from_width(const CameraModel& camera, int width_p
   return std::sqrt(lo * hi);
 }
 
-Distances measure_distances(const Blob& blob, const CameraModel& camera, const BorderCuts& cut) {
+Distances measure_distances(const MeasuredBox& box, const CameraModel& camera, const BorderCuts& cut) {
   Distances d;
-  if (!cut.bottom) d.floor = camera.distance_from_floor(blob.y + blob.h);
-  if (!cut.top && !cut.bottom) d.height = camera.distance_from_height(blob.h);
-  if (!cut.side && blob.w > 0) d.width = distance_from_width(camera, blob.w);
+  if (!cut.bottom) d.floor = camera.distance_from_floor(box.y + box.h);
+  if (!cut.top && !cut.bottom) d.height = camera.distance_from_height(box.h);
+  if (!cut.side && box.w > 0) d.width = distance_from_width(camera, box.w);
   return d;
 }
 
@@ -104,6 +105,7 @@ double choose_distance(const Distances& d, const BorderCuts& cut, const CameraMo
 // Why the outline is no cylinder's, or nullptr.
 const char* check_outline(const Judgement& j) {
   const Blob& blob = j.blob;
+  const MeasuredBox& box = j.box;
   const Shape& shape = j.shape;
   // Cut by a side of the image, the outline's lower corners are the border's,
   // not the target's; and a narrow blob's corners are a few pixels apart, so
@@ -112,7 +114,7 @@ const char* check_outline(const Judgement& j) {
   // rest hidden behind something): its lower corners sit on a short piece of
   // the foot's arc, as steep as the arc is there.
   const bool strip = j.out.distance_source != DistanceSource::None &&
-                     blob.w < j.options.strip_width_frac * j.camera.box_width_at(j.near, blob.x + blob.w / 2.0, blob.h);
+                     box.w < j.options.strip_width_frac * j.camera.box_width_at(j.near, box.x + box.w / 2.0, box.h);
   const bool loose = j.cut.side || blob.w < j.options.narrow_px || strip;
   // A cylinder with one corner cut off (by the headlight's edge in the dark,
   // or by an occluder) outlines a pentagon; it must fill it like a rectangle
@@ -134,7 +136,7 @@ void take_floor_distance(Judgement& j) {
 // Why the floor and height distances rule the blob out, or nullptr; settles
 // the distance in use and the agreement.
 const char* check_distances(Judgement& j) {
-  const Blob& blob = j.blob;
+  const MeasuredBox& blob = j.box;
   j.agreement = j.out.distance_source == DistanceSource::Bound ? kBoundAgreement : 1.0;
   if (j.cut.side && j.d.floor) {
     // A leaning cylinder cut by the side border loses its upper part through
@@ -165,7 +167,7 @@ const char* check_distances(Judgement& j) {
 
 // Why the blob's size does not fit a cylinder at its distance, or nullptr.
 const char* check_size(const Judgement& j) {
-  const Blob& blob = j.blob;
+  const MeasuredBox& blob = j.box;
   const TargetOptions& options = j.options;
   if (j.out.distance_source == DistanceSource::None) return "no way to tell its size (cut on every side)";
   const double expected_w = j.camera.box_width_at(j.near, blob.x + blob.w / 2.0, blob.h);
@@ -187,8 +189,14 @@ const char* check_size(const Judgement& j) {
 
 }  // namespace
 
+MeasuredBox box_of(const Blob& blob) {
+  return {static_cast<double>(blob.x), static_cast<double>(blob.y), static_cast<double>(blob.w),
+          static_cast<double>(blob.h), blob.cx, blob.cy};
+}
+
 bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& camera,
-                     const TargetOptions& options, Target& out, const BlobSurroundings& around) {
+                     const TargetOptions& options, Target& out, const BlobSurroundings& around,
+                     const MeasuredBox* measured) {
   out = Target{};
   auto reject = [&out](const char* why) {
     out.rejected = why;
@@ -196,10 +204,11 @@ bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& ca
   };
   if (blob.cls != ColourClass::Criminal && blob.cls != ColourClass::Hostage) return reject("not a target colour");
   if (blob.area < options.min_area) return reject("smaller than min_area");
-  describe(blob, shape, camera, out);
+  const MeasuredBox box = measured ? *measured : box_of(blob);
+  describe(blob, box, shape, camera, out);
   const BorderCuts cut{blob.y <= 0, blob.y + blob.h >= camera.height_px,
                        blob.x <= 0 || blob.x + blob.w >= camera.width_px};
-  Judgement j{blob, shape, camera, options, around, out, cut, measure_distances(blob, camera, cut)};
+  Judgement j{blob, box, shape, camera, options, around, out, cut, measure_distances(box, camera, cut)};
   j.near = choose_distance(j.d, cut, camera, out.distance_source);
   out.distance_m = out.distance_source == DistanceSource::None ? 0.0 : j.near + camera.target_diameter_m / 2.0;
   if (options.filter == ShapeFilter::Any) {

@@ -116,8 +116,23 @@ struct BlobSurroundings {
   bool behind_neighbour = false;
 };
 
+// A blob's box and centroid as the ideal pinhole of the camera model sees
+// them (the centroid in the blob's convention: pixel x's centre at x + 0.5).
+// box_of() is the blob's own (an image without lens distortion, or one
+// undistorted already); Perception's LensCorrection::Points undistorts the
+// box's extreme points instead (perception.h).
+struct MeasuredBox {
+  double x = 0.0, y = 0.0, w = 0.0, h = 0.0;
+  double cx = 0.0, cy = 0.0;
+};
+MeasuredBox box_of(const Blob& blob);
+
 // Decides whether one blob is a target; fills `out` and returns true if so.
+// Distances, bearing and the size tests come from `box` (box_of(blob) when
+// null); the borders cutting the blob, its outline and the box reported in
+// `out` are the blob's own.
 bool evaluate_target(const Blob& blob, const Shape& shape, const CameraModel& camera,
-                     const TargetOptions& options, Target& out, const BlobSurroundings& around = {});
+                     const TargetOptions& options, Target& out, const BlobSurroundings& around = {},
+                     const MeasuredBox* box = nullptr);
 
 }  // namespace robocop::vision

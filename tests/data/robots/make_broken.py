@@ -36,6 +36,8 @@ cases = {
     "white_below_dark": (edit("  white_reading: 900", "  white_reading: 100"), "line_sensors.white_reading: got 100, expected more than dark_reading"),
     "stereo_not_bool": (edit("  stereo: false", "  stereo: no"), "camera.stereo: expected true or false"),
     "course_target": (edit("  target_height_m: 0.25", "  target_height_m: 0"), "course.target_height_m: got 0, expected a positive number"),
+    "lens_folds": (edit("  k1: 0\n", "  k1: -1\n"), "camera.k1: the radial distortion (k1, k2, k3) turns back at"),
+    "principal_point_outside": (edit("  cx_px: 0\n", "  cx_px: 320\n"), "camera.cx_px: got 320, expected less than width_px (320)"),
     "camera_not_map": ("robocop_robot: 1\ncamera: 5\n", "camera: expected a map, got '5'"),
     "second_document": (body + "---\nrobocop_robot: 1\n", "a second YAML document, expected one robot per file"),
 }

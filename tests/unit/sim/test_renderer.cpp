@@ -34,13 +34,25 @@ int top_row(const cv::Mat& labels, int u, int label) {
   return -1;
 }
 
-class RendererGeometry : public ::testing::TestWithParam<std::tuple<int, int, double, double>> {};
+// Image size, target distance and offset, and a webcam-like lens (given
+// intrinsics, barrel and decentring distortion) or the default pinhole.
+class RendererGeometry : public ::testing::TestWithParam<std::tuple<int, int, double, double, bool>> {};
 
 TEST_P(RendererGeometry, CylinderAppearsWherePinholeMathsPutsIt) {
-  const auto [w, h, dist, side] = GetParam();
+  const auto [w, h, dist, side, lens] = GetParam();
   Arena a = empty_room();
   a.robot.camera.width_px = w;
   a.robot.camera.height_px = h;
+  if (lens) {
+    robot::CameraParams& c = a.robot.camera;
+    c.fx_px = 0.85 * w;
+    c.fy_px = 0.86 * w;
+    c.cx_px = 0.51 * w;
+    c.cy_px = 0.48 * h;
+    c.k1 = -0.25;
+    c.k2 = 0.08;
+    c.p1 = 0.001;
+  }
   const World world(a);
   const Vec2 c = room_centre(a);
   const Pose pose{c.x - 0.7, c.y, 0.1};
@@ -91,12 +103,15 @@ TEST_P(RendererGeometry, CylinderAppearsWherePinholeMathsPutsIt) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Poses, RendererGeometry,
-                         ::testing::Values(std::make_tuple(320, 240, 0.8, 0.0),
-                                           std::make_tuple(320, 240, 1.2, 0.25),
-                                           std::make_tuple(320, 240, 0.6, -0.2),
-                                           std::make_tuple(640, 480, 1.0, 0.1),
-                                           std::make_tuple(640, 480, 0.5, -0.15),
-                                           std::make_tuple(640, 480, 1.5, -0.3)));
+                         ::testing::Values(std::make_tuple(320, 240, 0.8, 0.0, false),
+                                           std::make_tuple(320, 240, 1.2, 0.25, false),
+                                           std::make_tuple(320, 240, 0.6, -0.2, false),
+                                           std::make_tuple(640, 480, 1.0, 0.1, false),
+                                           std::make_tuple(640, 480, 0.5, -0.15, false),
+                                           std::make_tuple(640, 480, 1.5, -0.3, false),
+                                           std::make_tuple(320, 240, 0.8, 0.3, true),
+                                           std::make_tuple(640, 480, 0.6, -0.25, true),
+                                           std::make_tuple(640, 480, 1.2, 0.4, true)));
 
 double mean_level(Arena a, double ambient) {
   a.lighting.ambient = ambient;

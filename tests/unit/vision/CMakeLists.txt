@@ -12,3 +12,8 @@ add_test(NAME vision_calibrate_gui
 set_tests_properties(vision_calibrate_gui PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 add_test(NAME vision_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:robocop>)
 set_tests_properties(vision_cli PROPERTIES TIMEOUT 60)
+# test_camera_calibrate_cli.cpp runs the real executable.
+if(TARGET robocop)
+  target_compile_definitions(test_vision PRIVATE ROBOCOP_EXE="$<TARGET_FILE:robocop>")
+  add_dependencies(test_vision robocop)
+endif()

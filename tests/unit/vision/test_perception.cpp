@@ -225,8 +225,11 @@ TEST(Perception, NoHeapAllocationAfterWarmUp) {
   CameraModel cam;
   PerceptionOptions opened;
   opened.segment.open3x3 = true;
-  for (const auto& options : {PerceptionOptions{}, opened}) {
-    Perception perception(default_colours(), cam, options);
+  CameraModel lensed = cam;  // a webcam's barrel distortion: each frame undistorted first
+  lensed.distortion = {-0.25, 0.08, 0.0, 0.0, 0.0};
+  for (const auto& [camera, options] :
+       {std::pair{cam, PerceptionOptions{}}, std::pair{cam, opened}, std::pair{lensed, PerceptionOptions{}}}) {
+    Perception perception(default_colours(), camera, options);
     Rng rng(4);
     std::vector<cv::Mat> frames;
     for (int i = 0; i < 4; ++i) {

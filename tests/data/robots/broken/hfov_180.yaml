@@ -33,6 +33,15 @@ camera:
   rate_hz: 30
   stereo: false
   baseline_m: 0.06
+  fx_px: 0
+  fy_px: 0
+  cx_px: 0
+  cy_px: 0
+  k1: 0
+  k2: 0
+  p1: 0
+  p2: 0
+  k3: 0
 course:  # what the robot is told of the course (the rules)
   target_diameter_m: 0.1
   target_height_m: 0.25
