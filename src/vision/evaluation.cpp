@@ -93,6 +93,12 @@ double DistanceErrors::quantile(double q) const {
   return nearest_rank(std::move(magnitude), q);
 }
 
+double DistanceErrors::mean_abs() const {
+  double sum = 0.0;
+  for (const double e : relative) sum += std::abs(e);
+  return relative.empty() ? 0.0 : sum / static_cast<double>(relative.size());
+}
+
 double DistanceErrors::bias() const { return nearest_rank(relative, kMedian); }
 
 }  // namespace robocop::vision

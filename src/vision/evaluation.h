@@ -61,6 +61,8 @@ struct DistanceErrors {
   std::size_t count() const { return relative.size(); }
   // The q-quantile (0..1, nearest rank) of |error|; 0 when there are none.
   double quantile(double q) const;
+  // The mean of |error|; 0 when there are none.
+  double mean_abs() const;
   // The median of the signed errors (< 0: distances short); 0 when none.
   double bias() const;
 };

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -57,21 +58,28 @@ TEST(CameraCalibration, RecoversTheRenderedLensIntrinsics) {
   const CalibrationRun& run = calibrated();
   const CameraCalibration& c = run.calibration;
   const robot::CameraParams truth = known_camera();
-  // One of the 16 views (b05: small, turned 34 deg both ways) is too oblique
+  // One of the 16 views (board5.png) is too oblique
   // for findChessboardCorners: named as skipped.
   EXPECT_EQ(c.images_used + static_cast<int>(run.skipped.size()), kViews);
   EXPECT_GE(c.images_used, kViews - 1);
   EXPECT_EQ(c.width_px, 640);
   EXPECT_EQ(c.height_px, 480);
-  // Measured: fx -0.050 %, fy -0.049 %, cx +0.16 px, cy -0.28 px, k1 +0.0013,
-  // k2 +0.0024, RMS 0.058 px; bounds at about twice that, inside the 0.5 % and
-  // 2 px the calibration must reach.
-  EXPECT_LT(std::abs(c.fx / truth.fx_px - 1), 0.0015);
-  EXPECT_LT(std::abs(c.fy / truth.fy_px - 1), 0.0015);
-  EXPECT_LT(std::abs(c.cx - truth.cx_px), 0.6);
-  EXPECT_LT(std::abs(c.cy - truth.cy_px), 0.6);
-  EXPECT_LT(std::abs(c.distortion[0] - truth.k1), 0.01);
-  EXPECT_LT(c.rms_px, 0.15);
+  std::printf("calibration on %d of %d rendered boards: fx %+.3f %%, fy %+.3f %%, cx %+.3f px, cy %+.3f px, "
+              "k1 %+.4f, k2 %+.4f, p1 %+.5f, p2 %+.5f, RMS %.3f px\n",
+              c.images_used, kViews, 100 * (c.fx / truth.fx_px - 1), 100 * (c.fy / truth.fy_px - 1), c.cx - truth.cx_px,
+              c.cy - truth.cy_px, c.distortion[0] - truth.k1, c.distortion[1] - truth.k2, c.distortion[2] - truth.p1,
+              c.distortion[3] - truth.p2, c.rms_px);
+  for (const std::string& s : run.skipped) std::printf("  skipped: %s\n", s.c_str());
+  // Measured (the renders are deterministic): fx -0.050 %, fy -0.049 %,
+  // cx +0.163 px, cy -0.282 px, k1 +0.0013, k2 +0.0024, RMS 0.058 px. The
+  // claim is 0.5 % and 2 px; the bounds sit a small margin above the
+  // measurement so that a regression shows long before the claim breaks.
+  EXPECT_LT(std::abs(c.fx / truth.fx_px - 1), 0.001);
+  EXPECT_LT(std::abs(c.fy / truth.fy_px - 1), 0.001);
+  EXPECT_LT(std::abs(c.cx - truth.cx_px), 0.3);
+  EXPECT_LT(std::abs(c.cy - truth.cy_px), 0.4);
+  EXPECT_LT(std::abs(c.distortion[0] - truth.k1), 0.005);
+  EXPECT_LT(c.rms_px, 0.1);
 }
 
 TEST(CameraCalibration, BadImageSetsAreNamedInputErrors) {

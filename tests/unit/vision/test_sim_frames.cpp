@@ -116,24 +116,44 @@ vision::DistanceErrors distance_errors(bool lens, vision::LensCorrection how, in
 
 }  // namespace
 
+void print_errors(const char* name, const vision::DistanceErrors& e) {
+  std::printf("  %-28s %4zu distances: |error| median %.2f %%, mean %.2f %%, p95 %.2f %%; signed median %+.2f %%\n",
+              name, e.count(), 100 * e.quantile(0.5), 100 * e.mean_abs(), 100 * e.quantile(0.95), 100 * e.bias());
+}
+
 TEST(SimFrames, LensCorrectedDistancesAreAsAccurateAsThroughAnIdealLens) {
-  constexpr int kFrames = 12;  // per arena
+  constexpr int kFrames = 80;  // per arena: 240 frames, over 500 distances in each case
   const vision::DistanceErrors ideal = distance_errors(false, vision::LensCorrection::Image, kFrames);
-  const vision::DistanceErrors corrected = distance_errors(true, vision::LensCorrection::Image, kFrames);
+  const vision::DistanceErrors image = distance_errors(true, vision::LensCorrection::Image, kFrames);
+  const vision::DistanceErrors points = distance_errors(true, vision::LensCorrection::Points, kFrames);
   const vision::DistanceErrors ignored = distance_errors(true, vision::LensCorrection::None, kFrames);
-  std::printf("distance error, median / p95: ideal %.2f / %.2f %% (%zu), corrected %.2f / %.2f %% (%zu), ignored "
-              "%.2f / %.2f %% (%zu)\n", 100 * ideal.quantile(0.5), 100 * ideal.quantile(0.95), ideal.count(),
-              100 * corrected.quantile(0.5), 100 * corrected.quantile(0.95), corrected.count(),
-              100 * ignored.quantile(0.5), 100 * ignored.quantile(0.95), ignored.count());
-  // Measured on these 36 frames: 83 distances each through the ideal and the
-  // corrected lens, median 3.92 % / 4.70 %, 95th percentile 12.03 % / 12.69 %;
-  // ignoring the distortion 76, 3.60 % / 19.53 %. Bounds: the corrected within
-  // 1 point of the ideal (docs/vision.md), and ignoring it at least 2 points
-  // worse in the tail (measured 6.8).
-  ASSERT_GE(corrected.count(), 60u);
-  EXPECT_LT(corrected.quantile(0.5), ideal.quantile(0.5) + 0.01);
-  EXPECT_LT(corrected.quantile(0.95), ideal.quantile(0.95) + 0.01);
-  EXPECT_GT(ignored.quantile(0.95), corrected.quantile(0.95) + 0.02);
+  std::printf("distance errors on %d frames (640x480, k1 %.2f, k2 %.2f):\n", 3 * kFrames, kWebcamK1, kWebcamK2);
+  print_errors("ideal lens", ideal);
+  print_errors("webcam lens, image undone", image);
+  print_errors("webcam lens, points undone", points);
+  print_errors("webcam lens, ignored", ignored);
+  // Measured (these seeds; the frames are deterministic): ideal 521
+  // distances, |error| median 4.11 %, mean 5.00 %, p95 12.25 %; image undone
+  // 520: 4.53 / 5.37 / 13.05 %; points undone 543: 4.68 / 5.96 / 15.19 %;
+  // ignored 487: 3.81 / 5.46 / 19.80 % (its median is lower only because the
+  // barrel's error has the opposite sign of the ideal lens's bias, -4.1 %).
+  ASSERT_GE(ideal.count(), 500u);
+  ASSERT_GE(image.count(), 500u);
+  ASSERT_GE(points.count(), 500u);
+  // The claim (docs/camera_calibration.md): undoing the image is within 1
+  // percentage point of the ideal lens (measured +0.42 median, +0.37 mean),
+  // and the tail within 1.5 (measured +0.80).
+  EXPECT_LT(image.quantile(0.5) - ideal.quantile(0.5), 0.01);
+  EXPECT_LT(image.mean_abs() - ideal.mean_abs(), 0.01);
+  EXPECT_LT(image.quantile(0.95) - ideal.quantile(0.95), 0.015);
+  // Undoing the points only: within 1 point in the median (measured +0.57)
+  // and 1.2 in the mean (+0.96), but 3 worse in the tail (+2.94): less
+  // accurate, hence not the default.
+  EXPECT_LT(points.quantile(0.5) - ideal.quantile(0.5), 0.01);
+  EXPECT_LT(points.mean_abs() - ideal.mean_abs(), 0.012);
+  EXPECT_LT(points.quantile(0.95) - ideal.quantile(0.95), 0.035);
+  // Ignoring the distortion costs the tail (measured +6.75 points over image undone).
+  EXPECT_GT(ignored.quantile(0.95), image.quantile(0.95) + 0.05);
 }
 
 TEST(SimFrames, WithoutDistortionEveryLensCorrectionIsTheSame) {
