@@ -4,6 +4,7 @@
 // named and nothing written.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -55,6 +56,7 @@ TEST_F(CameraCalibrateCli, CalibratesNamesTheSkippedAndFeedsDetect) {
   const CliRun r = run("camera-calibrate --images " + q("boards/*.png") + " --board 9x6 --square 0.025 --out " +
                        q("cam.yaml"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::printf("%s", r.output.c_str());
   EXPECT_NE(r.output.find("RMS reprojection error"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("skipped 1 image(s), no 9x6 board found: " + path("boards/wall.png")), std::string::npos)
       << r.output;

@@ -1,7 +1,7 @@
 // Perception on frames rendered by the simulator, scored against the
 // renderer's per-pixel labels: a small version of `robocop vision-eval`
 // (docs/vision.md has the 2200-frame table). Guards against regressions.
-// Through a distorting lens (docs/vision.md, "Lens"): the distances to the
+// Through a distorting lens (docs/camera_calibration.md, "Lens correction"): the distances to the
 // targets found are as accurate as through an ideal one when the distortion
 // is undone, and much less so when it is ignored.
 #include <cstdio>
