@@ -91,12 +91,19 @@ TEST_F(CameraCalibrateCli, BadInputExitsTwoWithItsCauseAndWritesNothing) {
              "the chessboard was found in only 3 of the 3 images, expected at least 5");
   expect_bad("camera-calibrate --images " + q("nothing*.png") + out, "no file matches");
   expect_bad("camera-calibrate --images " + q("boards/*.png") + " --board 9" + out, "--board '9'");
+  expect_bad("camera-calibrate --images " + q("boards/*.png") + " --board 9x" + out, "--board '9x'");
+  expect_bad("camera-calibrate --images " + q("boards/*.png") + " --board 0x6" + out, "--board '0x6'");
   expect_bad("camera-calibrate --images " + q("boards/*.png") + " --square 0 --out " + q("out.yaml"), "--square");
+  expect_bad("camera-calibrate --images " + q("boards/*.png") + " --square -0.025 --out " + q("out.yaml"),
+             "--square: got -0.025");
   expect_bad("camera-calibrate --images " + q("boards/*.png") + " --square 0.025 --out " + q("no/such/out.yaml"),
              "does not exist");
   std::ofstream(path("broken.yaml")) << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\n";
   expect_bad("detect " + q("grey1.png") + " --camera-calib " + q("broken.yaml"), "broken.yaml: camera_matrix: missing");
   expect_bad("detect " + q("grey1.png") + " --camera-calib " + q("none.yaml"), "none.yaml: no such calibration file");
+  std::ofstream(path("garbled.yaml")) << "image_width: [640\n";
+  expect_bad("detect " + q("grey1.png") + " --camera-calib " + q("garbled.yaml"),
+             "garbled.yaml: not an OpenCV FileStorage YAML file");
   expect_bad("vision-eval --frames 2 --lens -0.25,x", "--lens '-0.25,x': expected up to five numbers");
   expect_bad("vision-eval --frames 2 --lens -1", "camera.k1: the radial distortion (k1, k2, k3) turns back");
   expect_bad("vision-eval --frames 2 --correct pixels", "--correct must be");
