@@ -15,12 +15,14 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "common/errors.h"
 #include "sim/arena_generator.h"
 #include "apps/vision_eval_lens.h"
 #include "sim/frame_sampler.h"
 #include "vision/camera_calibration.h"
+#include "vision/image_io.h"
 #include "vision/camera_model.h"
 #include "vision/colours_file.h"
 #include "vision/evaluation.h"
@@ -166,10 +168,10 @@ void dump_frame(const std::string& dir, const cv::Mat& bgr, std::span<const visi
   char name[256];
   std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_raw.png", dir.c_str(), at.ambient,
                 static_cast<unsigned long long>(at.arena_seed), at.frame);
-  cv::imwrite(name, bgr);
+  vision::save_image(bgr, name);
   std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_miss%ld_fp%ld.png", dir.c_str(), at.ambient,
                 static_cast<unsigned long long>(at.arena_seed), at.frame, s.visible - s.found, s.false_positives);
-  cv::imwrite(name, shot);
+  vision::save_image(shot, name);
 }
 
 // The relative distance errors of the correct detections whose distance
@@ -315,7 +317,7 @@ void add_vision_eval_command(CLI::App& root, int& exit_code) {
       "  robocop vision-eval --frames 110 --json      quick check, machine-readable");
   cmd->add_option("--frames", args->frames, "Number of frames in all")->capture_default_str();
   cmd->add_option("--levels", args->levels, "Darkness levels, evenly spaced from 0 to 1")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "Base seed of arenas and poses")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Base seed of arenas and poses")->check(u64_decimal())->capture_default_str();
   cmd->add_option("--width", args->width, "Frame width [px]")->capture_default_str();
   cmd->add_option("--height", args->height, "Frame height [px]")->capture_default_str();
   cmd->add_option("--min-px", args->min_px, "A target is visible with at least this many pixels")->capture_default_str();

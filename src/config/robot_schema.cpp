@@ -1,6 +1,7 @@
 #include "config/robot_schema.h"
 
 #include "robot/lens.h"
+#include <utility>
 
 namespace robocop::config {
 
@@ -12,10 +13,19 @@ using robot::LineSensorParams;
 using robot::RobotDescription;
 using robot::ShooterParams;
 
+// The largest image the simulator renders and vision reads: full HD, which
+// bounds the work per frame (a 4096 x 4096 camera took minutes a run).
+constexpr int kMaxWidth_px = 1920;
+constexpr int kMaxHeight_px = 1080;
+// 1 rad/s drives the default wheels at 3.5 cm/s; slower robots cannot finish
+// a room within any time limit the rules allow.
+constexpr double kMinWheelSpeed_radps = 1.0;
+
 const Field<RobotDescription> kBody[] = {
     {"wheel_radius_m", &RobotDescription::wheel_radius_m, positive(1.0), "m", "drive wheel radius"},
     {"wheel_separation_m", &RobotDescription::wheel_separation_m, positive(2.0), "m", "distance between the wheels' contact points"},
-    {"max_wheel_speed_radps", &RobotDescription::max_wheel_speed_radps, positive(1000.0), "rad/s", "wheel speed at full duty"},
+    {"max_wheel_speed_radps", &RobotDescription::max_wheel_speed_radps, closed(kMinWheelSpeed_radps, 1000.0), "rad/s",
+     "wheel speed at full duty"},
     {"motor_time_constant_s", &RobotDescription::motor_time_constant_s, positive(10.0), "s", "first-order lag of wheel speed"},
     {"slip_noise", &RobotDescription::slip_noise, closed(0.0, 1.0), "", "simulator: relative sigma of wheel slip per tick"},
     {"length_m", &RobotDescription::length_m, positive(2.0), "m", "footprint along the heading"},
@@ -24,8 +34,8 @@ const Field<RobotDescription> kBody[] = {
 };
 
 const Field<CameraParams> kCamera[] = {
-    {"width_px", &CameraParams::width_px, closed(1, 4096), "px", "image width"},
-    {"height_px", &CameraParams::height_px, closed(1, 4096), "px", "image height"},
+    {"width_px", &CameraParams::width_px, closed(1, kMaxWidth_px), "px", "image width"},
+    {"height_px", &CameraParams::height_px, closed(1, kMaxHeight_px), "px", "image height"},
     {"hfov_deg", &CameraParams::hfov_deg, open(0.0, 180.0), "deg", "horizontal field of view"},
     {"height_m", &CameraParams::height_m, positive(2.0), "m", "optical centre above the floor"},
     {"tilt_deg", &CameraParams::tilt_deg, open(-90.0, 90.0), "deg", "pitched down from horizontal"},
@@ -35,13 +45,18 @@ const Field<CameraParams> kCamera[] = {
     {"baseline_m", &CameraParams::baseline_m, positive(1.0), "m", "distance between the eyes of a stereo pair"},
     {"fx_px", &CameraParams::fx_px, closed(0.0, 100000.0), "px", "focal length in columns; 0: from hfov_deg"},
     {"fy_px", &CameraParams::fy_px, closed(0.0, 100000.0), "px", "focal length in rows; 0: equal to fx"},
-    {"cx_px", &CameraParams::cx_px, closed(0.0, 4096.0), "px", "principal point column, pixel centres at whole numbers (OpenCV's); 0: the image centre"},
-    {"cy_px", &CameraParams::cy_px, closed(0.0, 4096.0), "px", "principal point row, as cx_px; 0: the image centre"},
+    {"cx_px", &CameraParams::cx_px, closed(0.0, double{kMaxWidth_px}), "px", "principal point column, pixel centres at whole numbers (OpenCV's); 0: the image centre"},
+    {"cy_px", &CameraParams::cy_px, closed(0.0, double{kMaxHeight_px}), "px", "principal point row, as cx_px; 0: the image centre"},
     {"k1", &CameraParams::k1, closed(-100.0, 100.0), "", "lens distortion, radial, the r² term (OpenCV's k1); 0: none"},
     {"k2", &CameraParams::k2, closed(-100.0, 100.0), "", "lens distortion, radial, the r⁴ term (OpenCV's k2)"},
     {"p1", &CameraParams::p1, closed(-1.0, 1.0), "", "lens distortion, tangential (OpenCV's p1)"},
     {"p2", &CameraParams::p2, closed(-1.0, 1.0), "", "lens distortion, tangential (OpenCV's p2)"},
     {"k3", &CameraParams::k3, closed(-100.0, 100.0), "", "lens distortion, radial, the r⁶ term (OpenCV's k3)"},
+    {"auto_exposure", &CameraParams::auto_exposure, {}, "", "real camera: automatic exposure (off: fixed colour thresholds hold)"},
+    {"exposure", &CameraParams::exposure, closed(-1.0, 1e6), "backend units", "real camera: exposure with auto_exposure off (V4L2: 100 us steps); -1 leaves it"},
+    {"gain", &CameraParams::gain, closed(-1.0, 1e6), "backend units", "real camera: sensor gain; -1 leaves it"},
+    {"auto_white_balance", &CameraParams::auto_white_balance, {}, "", "real camera: automatic white balance (off: fixed colour thresholds hold)"},
+    {"white_balance_k", &CameraParams::white_balance_k, closed(-1.0, 1e5), "K", "real camera: white balance with auto_white_balance off; -1 leaves it"},
 };
 
 const Field<LineSensorParams> kLineSensors[] = {
@@ -112,6 +127,12 @@ std::optional<Issue> check_camera(const CameraParams& cam, const std::string& ca
                                             std::to_string(cam.height_px) + ")"};
   if (const auto why = robot::lens_issue(robot::lens_of(cam)))
     return Issue{join(camera, "k1"), *why + ", expected a lens model that rises across the image"};
+  // A camera value is either left alone (-1) or set (>= 0); nothing between.
+  const std::pair<const char*, double> settable[] = {
+      {"exposure", cam.exposure}, {"gain", cam.gain}, {"white_balance_k", cam.white_balance_k}};
+  for (const auto& [key, v] : settable)
+    if (v != -1.0 && v < 0.0)
+      return Issue{join(camera, key), "got " + num9(v) + ", expected -1 (leave as the camera has it) or a number >= 0"};
   return std::nullopt;
 }
 

@@ -18,7 +18,7 @@ namespace robocop::vision {
 
 namespace {
 
-constexpr int kMaxImagePx = 4096;          // the robot file's camera.width_px / height_px bound
+constexpr int kMaxImagePx = 4096;          // [px] image_width / height: no camera is larger (the robot file takes up to 1920x1080)
 constexpr double kMaxFocalPx = 100000.0;   // the robot file's camera.fx_px / fy_px bound
 constexpr double kMaxRadial = 100.0;       // the robot file's camera.k1, k2, k3 bound
 constexpr double kMaxTangential = 1.0;     // the robot file's camera.p1, p2 bound

@@ -29,7 +29,7 @@ cases = {
     "quoted_number": (edit("wheel_radius_m: 0.035", 'wheel_radius_m: "0.035"'), "wheel_radius_m: expected a number, got the quoted string"),
     "nan": (edit("  range_m: 2.5", "  range_m: .nan"), "shooter.range_m: expected a finite number"),
     "float_for_integer": (edit("  width_px: 320", "  width_px: 320.5"), "camera.width_px: expected an integer"),
-    "zero_width": (edit("  width_px: 320", "  width_px: 0"), "camera.width_px: got 0, expected an integer in [1, 4096]"),
+    "zero_width": (edit("  width_px: 320", "  width_px: 0"), "camera.width_px: got 0, expected an integer in [1, 1920]"),
     "hfov_180": (edit("  hfov_deg: 60", "  hfov_deg: 180"), "camera.hfov_deg: got 180, expected a number in (0, 180)"),
     "negative_wheel": (edit("wheel_radius_m: 0.035", "wheel_radius_m: -0.035"), "wheel_radius_m: got -0.035, expected a positive number up to 1"),
     "sensor_count": (edit("  count: 5", "  count: 4"), "line_sensors.count: got 4, expected exactly 5"),
@@ -38,6 +38,8 @@ cases = {
     "course_target": (edit("  target_height_m: 0.25", "  target_height_m: 0"), "course.target_height_m: got 0, expected a positive number"),
     "lens_folds": (edit("  k1: 0\n", "  k1: -1\n"), "camera.k1: the radial distortion (k1, k2, k3) turns back at"),
     "principal_point_outside": (edit("  cx_px: 0\n", "  cx_px: 320\n"), "camera.cx_px: got 320, expected less than width_px (320)"),
+    "exposure_between": (edit("  exposure: -1\n", "  exposure: -0.5\n"), "camera.exposure: got -0.5, expected -1 (leave as the camera has it) or a number >= 0"),
+    "auto_exposure_not_bool": (edit("  auto_exposure: false", "  auto_exposure: off"), "camera.auto_exposure: expected true or false"),
     "camera_not_map": ("robocop_robot: 1\ncamera: 5\n", "camera: expected a map, got '5'"),
     "second_document": (body + "---\nrobocop_robot: 1\n", "a second YAML document, expected one robot per file"),
 }

@@ -42,6 +42,11 @@ camera:
   p1: 0
   p2: 0
   k3: 0
+  auto_exposure: false
+  exposure: -1
+  gain: -1
+  auto_white_balance: false
+  white_balance_k: -1
 course:  # what the robot is told of the course (the rules)
   target_diameter_m: 0.1
   target_height_m: 0.25
