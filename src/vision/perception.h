@@ -48,8 +48,8 @@
 //    tests see the distorted pixels. Boxes stay in the frame's pixels.
 //  * None: the distortion is ignored (to measure what it costs).
 // bench_perception measures both (BM_LensImage, BM_LensPoints) and
-// docs/camera_calibration.md ("Lens correction") their accuracy. Without distortion every mode is
-// today's pipeline, bit for bit.
+// docs/camera_calibration.md ("Lens correction") their accuracy. Without
+// distortion every mode is the pipeline without a lens, bit for bit.
 // Guarantees: after the first frame of a given size, process() performs no heap
 // allocation (tested with a counting operator new, also while undistorting);
 // results depend only on the frame and the construction arguments. Input must be CV_8UC3 with the size in
