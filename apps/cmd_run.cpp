@@ -2,7 +2,7 @@
 //
 //   robocop run --robot robot.yaml --camera SRC --serial PORT [--baud B] [--colours FILE]
 //               [--camera-calib camera.yaml] [--dry-run [--sensors A,B,C,D,E]] [--seconds S] [--line L]
-//               [--model M] [--tackle] [--json]
+//               [--model M] [--tackle] [--json] [--record DIR] [--view]
 //   robocop run --robot robot.yaml --camera SRC --snapshot FILE      one frame to calibrate on
 //
 // Everything given is checked before anything moves: the robot file, the
@@ -29,6 +29,7 @@
 #include "apps/commands.h"
 #include "apps/controller_factory.h"
 #include "apps/output_paths.h"
+#include "apps/run_session.h"
 #include "apps/sensor_option.h"
 #include "common/errors.h"
 #include "config/robot_file.h"
@@ -57,6 +58,7 @@ struct RunArgs {
   double seconds = 0.0;
   std::string snapshot;
   bool json = false;
+  RunSessionOptions session;
   control::MissionSettings settings;
   bool model_given = false;
 };
@@ -158,6 +160,7 @@ int run_real(const RunArgs& a) {
   if (!a.dry_run && a.snapshot.empty() && a.serial.empty())
     throw InputError("--serial: required (or --dry-run to command nothing, or --snapshot)");
   if (!a.sensors.empty() && !a.dry_run) throw InputError("--sensors: only with --dry-run (the robot's own sensors are read)");
+  RunSession::check(a.session);
   const robot::RobotDescription robot = vision::calibrated_robot(
       config::load_robot_file(a.robot_file), a.camera_calib.empty() ? std::nullopt : std::optional(a.camera_calib));
   const std::unique_ptr<robot::Controller> mission = make_run_mission(a, robot);
@@ -172,8 +175,12 @@ int run_real(const RunArgs& a) {
                  a.camera_calib.c_str(), robot.camera.fx_px, robot.camera.fy_px, robot.camera.cx_px,
                  robot.camera.cy_px, robot.camera.k1, robot.camera.k2, robot.camera.p1, robot.camera.p2, robot.camera.k3);
   if (!a.snapshot.empty()) return take_snapshot(camera, a.snapshot);
+  RunSession session(*mission, robot, a.session);
   const double t0 = run::steady_s();
-  run::Log log = [t0](const std::string& what) { std::fprintf(stderr, "run: [%8.3f s] %s\n", run::steady_s() - t0, what.c_str()); };
+  run::Log log = [t0, &session](const std::string& what) {
+    std::fprintf(stderr, "run: [%8.3f s] %s\n", run::steady_s() - t0, what.c_str());
+    session.loop_event(what);
+  };
   std::unique_ptr<run::RobotChannel> channel;
   if (a.dry_run) {
     const LineSensorReadings fixed = a.sensors.empty() ? LineSensorReadings{} : parse_sensors(a.sensors);
@@ -189,11 +196,19 @@ int run_real(const RunArgs& a) {
   params.seconds = a.seconds;
   run::FrameFeed feed(camera);
   run::RunLoop loop(feed, *channel, *mission, params, log);
-  loop.stop_when([] { return g_stop != 0; });
+  loop.stop_when([&session]() -> std::string {
+    if (g_stop != 0) return "stop requested (signal)";
+    return session.quit() ? "stopped from the live view (q)" : "";
+  });
+  loop.on_step([&session](const run::StepRecord& s) { session.step(s); });
   const run::RunReport report = loop.run();
   channel.reset();  // closes the port
-  if (a.json) std::printf("%s\n", report_json(a, camera, report).dump().c_str());
+  const nlohmann::json summary = report_json(a, camera, report);
+  const std::vector<std::string> written =
+      session.finish(report, summary, a.camera, a.dry_run ? "dry run (no port)" : a.serial);
+  if (a.json) std::printf("%s\n", summary.dump().c_str());
   else print_report(report);
+  for (const std::string& w : written) std::fprintf(out, "wrote %s\n", w.c_str());
   return 0;
 }
 
@@ -243,6 +258,14 @@ void add_run_command(CLI::App& root, int& exit_code) {
                   "Save one camera frame (PNG), taken with the robot file's camera settings after about a second, "
                   "and exit: the image to calibrate colours on (robocop calibrate); no port is opened");
   cmd->add_flag("--json", args->json, "Print the summary as one JSON object on stdout (messages on stderr)");
+  cmd->add_option("--record", args->session.record_dir,
+                  "Record the run into this folder: report.html (summary, odometry path, plots of line error, "
+                  "wheel commands, detections and capture-to-command latency, events with their frames), "
+                  "video.avi (annotated frames), ticks.jsonl, events.jsonl, result.json (docs/recording.md)");
+  cmd->add_flag("--view", args->session.view,
+                "Show the annotated camera frames in a window as the run goes (needs a display); keys: space "
+                "pauses (the loop waits: the firmware's failsafe stops the motors, the mission resumes where it was), "
+                "s saves the frame, q stops the robot and ends the run");
   const MissionOptions m = add_mission_options(*cmd, args->settings);
   cmd->add_flag("--trace", args->settings.trace, "Mission prints its decisions to stderr");
   cmd->callback([args, m, &exit_code] {

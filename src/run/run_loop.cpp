@@ -41,7 +41,8 @@ RunReport RunLoop::run() {
 }
 
 void RunLoop::tick() {
-  if (stop_requested_ && stop_requested_()) return end("stop requested (signal)");
+  if (stop_requested_)
+    if (std::string why = stop_requested_(); !why.empty()) return end(why);
   if (p_.seconds > 0.0 && steady_s() - start_s_ >= p_.seconds) return end("--seconds reached");
   double capture_s = 0.0;
   const FrameFeed::Result got = feed_.next(frame_, capture_s, p_.poll_s);

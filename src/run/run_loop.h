@@ -26,7 +26,7 @@
 //    about its failsafe. While the loop waits for a late frame (up to
 //    frame_stall_s) the wheels keep the last command and heartbeats keep the
 //    failsafe fed;
-//  - stop_requested() (Ctrl-C, SIGTERM) or --seconds: a stop is sent and the
+//  - stop_when()'s reason (Ctrl-C, SIGTERM, the live view's q) or --seconds: a stop is sent and the
 //    run ends; the caller closes the port.
 // The mission clock is steady_clock since the start, less the time the
 // robot stood still because of a fault beyond the failsafe's delay (link
@@ -101,7 +101,9 @@ public:
   RunLoop(FrameFeed& feed, RobotChannel& robot, robot::Controller& controller, RunParams params, Log log);
 
   void on_step(std::function<void(const StepRecord&)> hook) { hook_ = std::move(hook); }
-  void stop_when(std::function<bool()> requested) { stop_requested_ = std::move(requested); }
+  // Asked before each tick: a non-empty answer ends the run with that reason
+  // (a stop is sent), e.g. "stop requested (signal)".
+  void stop_when(std::function<std::string()> reason) { stop_requested_ = std::move(reason); }
 
   RunReport run();
 
@@ -121,7 +123,7 @@ private:
   RunParams p_;
   Log log_;
   std::function<void(const StepRecord&)> hook_;
-  std::function<bool()> stop_requested_;
+  std::function<std::string()> stop_requested_;
   RunReport report_;
   cv::Mat frame_;
   bool have_frame_ = false;
