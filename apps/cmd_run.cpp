@@ -1,11 +1,15 @@
 // `robocop run`: the mission on the real robot (docs/real_robot.md).
 //
 //   robocop run --robot robot.yaml --camera SRC --serial PORT [--baud B] [--colours FILE]
-//               [--dry-run [--sensors A,B,C,D,E]] [--seconds S] [--line L] [--model M] [--tackle] [--json]
-//               [--record DIR] [--view]
+//               [--camera-calib camera.yaml] [--dry-run [--sensors A,B,C,D,E]] [--seconds S] [--line L]
+//               [--model M] [--tackle] [--json] [--record DIR] [--view]
 //   robocop run --robot robot.yaml --camera SRC --snapshot FILE      one frame to calibrate on
 //
 // Everything given is checked before anything moves: the robot file, the
+// camera calibration file (robocop camera-calibrate: laid over the robot
+// file's camera, so the mission's perception measures through its intrinsics
+// and undoes its lens distortion, as vision-eval --camera-calib does; one of
+// another resolution than the robot file's camera is refused), the
 // colours file, the mission's settings, the camera (it opens, its first frame
 // has the robot file's size) and the serial port (it exists, is free, and a
 // robot firmware answers); any of them wrong exits 2 with a message naming
@@ -17,6 +21,7 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -33,6 +38,7 @@
 #include "run/frame_feed.h"
 #include "run/robot_channel.h"
 #include "run/run_loop.h"
+#include "vision/camera_calibration.h"
 #include "vision/colours_file.h"
 #include "vision/image_io.h"
 
@@ -46,6 +52,7 @@ struct RunArgs {
   std::string serial;
   int baud = 115200;
   std::string colours;
+  std::string camera_calib;
   bool dry_run = false;
   std::string sensors;
   double seconds = 0.0;
@@ -154,7 +161,8 @@ int run_real(const RunArgs& a) {
     throw InputError("--serial: required (or --dry-run to command nothing, or --snapshot)");
   if (!a.sensors.empty() && !a.dry_run) throw InputError("--sensors: only with --dry-run (the robot's own sensors are read)");
   RunSession::check(a.session);
-  const robot::RobotDescription robot = config::load_robot_file(a.robot_file);
+  const robot::RobotDescription robot = vision::calibrated_robot(
+      config::load_robot_file(a.robot_file), a.camera_calib.empty() ? std::nullopt : std::optional(a.camera_calib));
   const std::unique_ptr<robot::Controller> mission = make_run_mission(a, robot);
   io::CameraSource camera(a.camera, robot.camera);
   FILE* out = a.json ? stderr : stdout;
@@ -162,6 +170,10 @@ int run_real(const RunArgs& a) {
                camera.backend().c_str(), robot.camera.width_px, robot.camera.height_px, camera.fps(),
                camera.live() ? "" : ", played at that rate");
   for (const auto& s : camera.settings()) std::fprintf(out, "  camera setting %s\n", setting_text(s).c_str());
+  if (!a.camera_calib.empty())
+    std::fprintf(out, "  camera calibration %s: fx %.2f fy %.2f cx %.2f cy %.2f px, k1 %.5f k2 %.5f p1 %.5f p2 %.5f k3 %.5f\n",
+                 a.camera_calib.c_str(), robot.camera.fx_px, robot.camera.fy_px, robot.camera.cx_px,
+                 robot.camera.cy_px, robot.camera.k1, robot.camera.k2, robot.camera.p1, robot.camera.p2, robot.camera.k3);
   if (!a.snapshot.empty()) return take_snapshot(camera, a.snapshot);
   RunSession session(*mission, robot, a.session);
   const double t0 = run::steady_s();
@@ -231,6 +243,10 @@ void add_run_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--serial", args->serial, "The robot's serial port, e.g. /dev/ttyUSB0 (or the pty of fw-sim)");
   cmd->add_option("--baud", args->baud, "Bit rate of the link (the robot firmware's is 115200)")->capture_default_str();
   cmd->add_option("--colours", args->colours, "Colours file from `robocop calibrate` (default: the model's built-in colours)");
+  cmd->add_option("--camera-calib", args->camera_calib,
+                  "Camera calibration file from `robocop camera-calibrate` (docs/camera_calibration.md), of the "
+                  "robot file's camera resolution: perception measures through its intrinsics and undoes its lens "
+                  "distortion (default: the pinhole from camera.hfov_deg)");
   auto* dry = cmd->add_flag("--dry-run", args->dry_run,
                             "Run perception and the mission and print what it would command; no port is opened");
   cmd->add_option("--sensors", args->sensors,

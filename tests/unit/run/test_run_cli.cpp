@@ -57,6 +57,16 @@ struct Rig {
   }
 };
 
+// A camera calibration file (robocop camera-calibrate's OpenCV FileStorage
+// YAML) of a w x h camera with a webcam's barrel distortion.
+void write_calibration(const fs::path& p, int w, int h) {
+  std::ofstream(p) << "%YAML:1.0\n---\nimage_width: " << w << "\nimage_height: " << h
+                   << "\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ " << 0.87 * w
+                   << ", 0., " << w / 2.0 - 0.5 << ", 0., " << 0.87 * w << ", " << h / 2.0 - 0.5
+                   << ", 0., 0., 1. ]\ndistortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n   dt: d\n"
+                   << "   data: [ -0.2, 0.05, 0., 0., 0. ]\nrms_px: 0.1\nboard: \"9x6\"\nsquare_m: 0.025\nimages_used: 15\n";
+}
+
 nlohmann::json parse_json(const ChildProcess& c) {
   try {
     return nlohmann::json::parse(c.out());
@@ -139,6 +149,9 @@ TEST(RunCli, BadInputExitsTwoBeforeAnythingMoves) {
   robocop::testing::write_test_video(big, 5, 0, kFps, 640, 480);
   const fs::path colours = rig.dir / "colours.yaml";
   std::ofstream(colours) << "format: robocop-colours\nversion: 1\nmodel: chroma\nsamples: 3\n";
+  const fs::path calib640 = rig.dir / "camera640.yaml", garbled = rig.dir / "garbled.yaml";
+  write_calibration(calib640, 640, 480);
+  std::ofstream(garbled) << "image_width: [640\n";
   const std::string broken_robot = std::string(ROBOCOP_SOURCE_DIR) + "/tests/data/robots/broken/hfov_180.yaml";
   int master = -1, slave = -1;
   ASSERT_EQ(::openpty(&master, &slave, nullptr, nullptr, nullptr), 0);  // a terminal where nobody answers
@@ -162,6 +175,12 @@ TEST(RunCli, BadInputExitsTwoBeforeAnythingMoves) {
       {{"--robot", kRobot, "--camera", video, "--serial", port, "--baud", "1234"}, "baud rate 1234 is not a standard rate"},
       {{"--robot", kRobot, "--camera", video}, "--serial: required"},
       {{"--robot", kRobot, "--camera", video, "--serial", port, "--line", "wobbly"}, "--line"},
+      {{"--robot", kRobot, "--camera", video, "--serial", port, "--camera-calib", calib640.string()},
+       "camera640.yaml: the calibration is of 640x480 images, the camera's are 320x240"},
+      {{"--robot", kRobot, "--camera", video, "--serial", port, "--camera-calib", garbled.string()},
+       "garbled.yaml: not an OpenCV FileStorage YAML file"},
+      {{"--robot", kRobot, "--camera", video, "--serial", port, "--camera-calib", (rig.dir / "none.yaml").string()},
+       "none.yaml: no such calibration file"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args{"run"};
@@ -196,12 +215,29 @@ TEST(RunCli, DryRunPrintsWhatItWouldCommand) {
   EXPECT_FALSE(rig.bench.ever_drove());
 }
 
+// --camera-calib of the robot file's camera resolution: taken (printed), and
+// the mission runs through it.
+TEST(RunCli, DryRunTakesACameraCalibrationOfTheCamerasResolution) {
+  Rig rig("calib");
+  const std::string video = rig.video("calib.avi", 20, 0);
+  const fs::path calib = rig.dir / "camera320.yaml";
+  write_calibration(calib, 320, 240);
+  ChildProcess run = rig.run({"run", "--robot", kRobot, "--camera", video, "--dry-run", "--sensors", "120,120,900,120,120",
+                              "--camera-calib", calib.string()});
+  ASSERT_EQ(run.wait(30.0), 0) << run.err();
+  const std::string out = run.out();
+  EXPECT_NE(out.find("camera calibration " + calib.string() + ": fx 278.40 fy 278.40 cx 159.50 cy 119.50 px, k1 -0.20000"),
+            std::string::npos) << out;
+  EXPECT_NE(out.find("would command: left"), std::string::npos) << out;
+  EXPECT_FALSE(rig.bench.ever_drove());
+}
+
 TEST(RunCli, HelpExplainsEveryOptionWithExamples) {
   Rig rig("help");
   ChildProcess run = rig.run({"run", "--help"});
   ASSERT_EQ(run.wait(10.0), 0);
   const std::string help = run.out();
-  for (const char* o : {"--robot", "--camera", "--serial", "--baud", "--colours", "--dry-run", "--sensors", "--snapshot",
+  for (const char* o : {"--robot", "--camera", "--serial", "--baud", "--colours", "--camera-calib", "--dry-run", "--sensors", "--snapshot",
                         "--seconds", "--json", "--line", "--model", "--tackle", "Examples", "fw-sim"})
     EXPECT_NE(help.find(o), std::string::npos) << o;
 }
