@@ -24,6 +24,7 @@
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/controller_factory.h"
+#include "apps/eval_record.h"
 #include "apps/eval_runner.h"
 #include "apps/output_paths.h"
 #include "common/errors.h"
@@ -57,6 +58,8 @@ struct EvalArgs {
   std::vector<std::string> merge;
   std::string resume;
   bool allow_missing = false;
+  std::string record_dir;
+  int record_worst = 0;
   CLI::Option* arenas_opt = nullptr;
   CLI::Option* seed_opt = nullptr;
 };
@@ -167,6 +170,8 @@ int run_into(const EvalArgs& a, eval::SweepReport report, const std::vector<int>
                  std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(indices.size(), 1))),
                  static_cast<double>(run.rows.size()) / std::max(wall_s, 1e-9));
   emit(a, report, out);
+  if (!run.interrupted && a.record_worst > 0)
+    record_worst_runs(report.sweep, report.runs, a.record_worst, a.record_dir, jobs);
   if (!run.interrupted) return 0;
   std::fprintf(stderr, "eval: interrupted with %zu of %zu runs not done; %s\n", indices.size() - run.rows.size(),
                indices.size(),
@@ -204,6 +209,7 @@ int run_eval(const EvalArgs& a) {
   eval::validate(report.sweep);
   report.shard = a.shard.empty() ? eval::Shard{} : eval::parse_shard(a.shard);
   const std::vector<int> indices = eval::shard_indices(report.sweep.arenas, report.shard);
+  check_record_worst(a.record_dir, a.record_worst, indices.size());
   return run_into(a, std::move(report), indices, a.out);
 }
 
@@ -222,6 +228,7 @@ void add_eval_command(CLI::App& root, int& exit_code) {
       "  robocop eval --arenas 200 --seed 1 --darkness 0.8:1 --json\n"
       "  robocop eval --arenas 1000 --seed 1 --shard 0/4 --out s0.json   # one machine's share\n"
       "  robocop eval --merge s0.json s1.json s2.json s3.json    # = the unsharded result\n"
+      "  robocop eval --arenas 50 --seed 1 --record worst/ --record-worst 3   # then open worst/index.html\n"
       "Ctrl-C or SIGTERM stops a sweep: the runs in progress finish, the finished ones are written to\n"
       "--out marked partial (exit code 130), and `robocop eval --resume FILE` completes them; a second\n"
       "Ctrl-C stops at once.\n"
@@ -253,6 +260,13 @@ void add_eval_command(CLI::App& root, int& exit_code) {
                                 "are of the same sweep, do not overlap, and none is missing)")
                     ->check(CLI::ExistingFile);
   cmd->add_flag("--allow-missing", a->allow_missing, "With --merge: accept missing runs (warns, lists them)");
+  auto* record = cmd->add_option("--record", a->record_dir,
+                                 "With --record-worst K: record the K worst runs again into this folder, each in "
+                                 "run-INDEX/ with its report.html; index.html lists them (docs/recording.md)");
+  auto* worst = cmd->add_option("--record-worst", a->record_worst,
+                                "How many of the sweep's worst runs by score to record (1..N; with --record)");
+  merge->excludes(record);
+  merge->excludes(worst);
   auto* resume = cmd->add_option("--resume", a->resume,
                                  "Complete the partial shard FILE that an interrupted sweep (Ctrl-C, SIGTERM) wrote "
                                  "with --out: runs what is missing, writes the whole shard back to FILE (or to --out)")
@@ -264,6 +278,8 @@ void add_eval_command(CLI::App& root, int& exit_code) {
   }
   merge->excludes(jobs);
   merge->excludes(resume);
+  resume->excludes(record);
+  resume->excludes(worst);
   cmd->callback([a, &exit_code] { exit_code = run_eval(*a); });
 }
 

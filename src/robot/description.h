@@ -1,13 +1,15 @@
 // The robot's description: what it is, independent of any world it runs in.
 //
 // Body and motors (differential drive: two wheels on one axle, a first-order
-// motor lag), footprint, the camera's mount and image, the five LED-LDR line
+// motor lag), footprint, the camera's mount, image and colour-tracking set-up, the five LED-LDR line
 // sensors, the fixed forward gun, and what the robot is told about the course
 // (the size of the cylinders it hunts, the wall height). The same description
 // serves the simulator (src/sim/ builds the body and sensors from it and adds
 // noise and slip) and the real robot (src/control/ plans with it). Read and
 // written by config/robot_file.h (`robot.yaml`, docs/robot.md); every field's
 // range, unit and meaning are in config/robot_schema.cpp, written once.
+// The camera's intrinsics and lens distortion are optional (0: an ideal
+// pinhole from the field of view; robot/lens.h resolves them).
 // Units: metres, seconds, degrees where the name says _deg.
 #pragma once
 
@@ -25,6 +27,25 @@ struct CameraParams {
   double rate_hz = 30.0;
   bool stereo = false;
   double baseline_m = 0.06;
+  // Intrinsics (robot/lens.h): 0 derives them as a pinhole with square
+  // pixels centred on the image, fx from hfov_deg. The principal point is in
+  // OpenCV's convention (pixel centres at whole numbers).
+  double fx_px = 0.0;                  // focal length in columns; 0: from hfov_deg
+  double fy_px = 0.0;                  // focal length in rows; 0: equal to fx
+  double cx_px = 0.0;                  // principal point column; 0: the image centre
+  double cy_px = 0.0;                  // principal point row; 0: the image centre
+  // Lens distortion, OpenCV's five coefficients (robot/lens.h); 0: none.
+  double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0, k3 = 0.0;
+  // A real camera set up for colour tracking (the simulator's camera has a
+  // fixed exposure and ignores these): automatic exposure, gain and white
+  // balance move the colours under fixed thresholds as the scene changes, so
+  // both automatic modes are off by default. -1 leaves a value as the camera
+  // has it. `robocop run` sets them and reports what the camera took.
+  bool auto_exposure = false;
+  double exposure = -1.0;              // backend units (V4L2: 100 us steps), used with auto_exposure off
+  double gain = -1.0;                  // backend units
+  bool auto_white_balance = false;
+  double white_balance_k = -1.0;       // colour temperature [K], used with auto_white_balance off
 };
 
 struct LineSensorParams {
