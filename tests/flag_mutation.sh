@@ -20,7 +20,8 @@
 # --resume on its own); `vision-eval` renders one 160x120 frame of a 1-room
 # arena; `serial` pings a port that does not exist (a real one would wait for
 # the robot); `fw-sim` names a firmware that does not exist (a valid one runs
-# until killed). `calibrate` uses its headless form (--at/--class).
+# until killed); `run` names a camera that does not exist (a real one runs until
+# the mission ends); `camera-calibrate` a glob that matches nothing. `calibrate` uses its headless form (--at/--class).
 #
 # Usage: tests/flag_mutation.sh ROBOCOP_EXE   (a ctest). Runs 2 at a time
 # (FLAG_MUTATION_JOBS); FLAG_MUTATION_PER_RUN_S changes the 5 s limit. By
@@ -59,6 +60,8 @@ declare -A base=(
   [vision-eval]="--frames 1 --levels 1 --rooms 1 --width 160 --height 120"
   [serial]="--port $tmp/no-such-port ping"
   [fw-sim]="$tmp/no-such.elf --pty"
+  [run]="--robot $tmp/robot.yaml --camera $tmp/no-such.avi --dry-run"
+  [camera-calibrate]="--images $tmp/no-such/*.png --board 9x6 --square 0.025 --out $tmp/camera.yaml"
 )
 
 # Flags whose base differs from their subcommand's ("SUB FLAG").
