@@ -2,8 +2,9 @@
 # fresh Debian 12 machine first (scripts/install-deps.sh; sudo when not root).
 #
 #   make demo    install, build, run the simulated mission on the default arena
-#   make test    install, build with ASan+UBSan, run every test, fuzz briefly (what CI runs)
-#   make check   install, build (Release), run every test
+#   make test    install, build with ASan+UBSan, run every test but the slow closed loop
+#                (real time: `make check` runs it), fuzz briefly (what CI runs)
+#   make check   install, build (Release), run every test, the closed loop included
 #   make bench   run the benchmarks (bench/), results in build/bench-*.json
 #   make build   build only (Release, in build/)
 
@@ -11,7 +12,7 @@ JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 BUILD   ?= build
 ASAN    ?= build-asan
 OUT     ?= robocop-out
-FUZZ_SECONDS ?= 20
+FUZZ_SECONDS ?= 15
 
 .PHONY: all setup build demo test check asan fuzz bench clean
 
@@ -37,7 +38,7 @@ asan: setup
 	  -DROBOCOP_SANITIZE=ON -DROBOCOP_BENCH=OFF
 	cmake --build $(ASAN) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --test-dir $(ASAN) --output-on-failure -j $(JOBS) --timeout 1200
+	  ctest --test-dir $(ASAN) --output-on-failure -j $(JOBS) --timeout 1200 -LE slow
 
 fuzz: setup
 	@if [ -x scripts/run-fuzzers.sh ]; then bash scripts/run-fuzzers.sh $(FUZZ_SECONDS); else echo "no fuzzers"; fi

@@ -1,6 +1,7 @@
 #include "vision/camera_calibration_file.h"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -8,6 +9,7 @@
 #include <stdexcept>
 
 #include <opencv2/core/persistence.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "common/errors.h"
 #include "config/atomic_file.h"
@@ -28,6 +30,12 @@ constexpr int kMaxImagesUsed = 1000000;    // a count, bounded only to stay an i
 
 const char* const kKeys[] = {"image_width", "image_height", "camera_matrix", "distortion_coefficients",
                              "rms_px", "board", "square_m", "images_used"};
+
+// OpenCV writes this first line; YAML parsers other than OpenCV's refuse it.
+constexpr const char* kFileStorageHeader = "%YAML:1.0";
+
+// The largest matrix the file holds: the 3x3 camera matrix, the 1x5 distortion.
+constexpr int kMaxMatrixSide = 5;
 
 // One file being read: its name for messages and its root.
 struct Reader {
@@ -64,9 +72,25 @@ struct Reader {
                                 config::num9(hi), "]"}));
     return v;
   }
+  // The matrix node's rows, cols and data are checked before OpenCV reads
+  // it: OpenCV allocates rows x cols as given (a garbled "rows" asked it for
+  // gigabytes).
+  void check_matrix_shape(const char* key, const cv::FileNode& n) const {
+    const cv::FileNode rows = n["rows"], cols = n["cols"], data = n["data"];
+    if (!rows.isInt() || !cols.isInt() || !data.isSeq() || !n["dt"].isString())
+      fail(key, "expected an !!opencv-matrix (rows, cols, dt, data)");
+    const int r = static_cast<int>(rows), c = static_cast<int>(cols);
+    if (r < 1 || c < 1 || r > kMaxMatrixSide || c > kMaxMatrixSide)
+      fail(key, "got a " + std::to_string(r) + "x" + std::to_string(c) + " matrix, expected at most " +
+                    std::to_string(kMaxMatrixSide) + "x" + std::to_string(kMaxMatrixSide));
+    if (data.size() != static_cast<std::size_t>(r) * static_cast<std::size_t>(c))
+      fail(key, "got " + std::to_string(data.size()) + " numbers in data, expected rows x cols = " +
+                    std::to_string(r * c));
+  }
   cv::Mat matrix(const char* key) const {
     const cv::FileNode n = node(key);
     cv::Mat m;
+    if (n.isMap()) check_matrix_shape(key, n);
     try {
       if (n.isMap()) n >> m;
     } catch (const cv::Exception& e) {
@@ -138,7 +162,61 @@ void save_camera_calibration(const CameraCalibration& calibration, const std::st
   }
 }
 
+namespace {
+
+// The file's shape checked with yaml-cpp before OpenCV's FileStorage parses
+// it: OpenCV 4.6's parser aborts the process on some malformed inputs (a
+// std::length_error thrown through a noexcept function, found by fuzzing),
+// so only a well-formed file of the expected shape reaches it: after the
+// "%YAML:1.0" line (OpenCV's, not YAML's own directive), a map of scalars
+// and of matrices (maps of scalars and one flat sequence of scalars).
+void check_shape(const std::string& text, const std::string& source) {
+  std::string body = text;
+  if (body.rfind(kFileStorageHeader, 0) == 0) body.erase(0, std::strlen(kFileStorageHeader));
+  YAML::Node root;
+  try {
+    root = YAML::Load(body);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": not an OpenCV FileStorage YAML file (" + e.msg + ")");
+  }
+  // Keys are lower-case names, values printable ASCII: what OpenCV writes.
+  const auto name = [](const YAML::Node& n) {
+    if (!n.IsScalar() || n.Scalar().empty()) return false;
+    for (const char ch : n.Scalar())
+      if (!((ch >= 'a' && ch <= 'z') || ch == '_')) return false;
+    return true;
+  };
+  const auto printable = [](const YAML::Node& n) {
+    for (const char ch : n.Scalar())
+      if (ch < 0x20 || ch > 0x7e) return false;
+    return true;
+  };
+  const auto flat = [&printable](const YAML::Node& n) {
+    if (n.IsScalar()) return printable(n);
+    if (!n.IsSequence()) return false;
+    for (const YAML::Node& e : n)
+      if (!e.IsScalar() || !printable(e)) return false;
+    return true;
+  };
+  const auto bad = [&source] {
+    throw InputError(source + ": not an OpenCV FileStorage YAML file, expected a map of the keys in docs/camera_calibration.md");
+  };
+  if (!root.IsMap()) bad();
+  for (const auto& kv : root) {
+    if (!name(kv.first)) bad();
+    if (kv.second.IsMap()) {
+      for (const auto& m : kv.second)
+        if (!name(m.first) || !flat(m.second)) bad();
+    } else if (!kv.second.IsScalar() || !printable(kv.second)) {
+      bad();
+    }
+  }
+}
+
+}  // namespace
+
 CameraCalibration parse_camera_calibration(const std::string& text, const std::string& source) {
+  check_shape(text, source);
   cv::FileStorage fs;
   try {
     fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);

@@ -68,6 +68,18 @@ const Fixed kFixed[] = {
     {"line_sensors.count", "the firmware reads exactly five sensors: 5 is the only valid value"},
 };
 
+// Keys only a real camera takes (io::CameraSource sets them through
+// cv::VideoCapture properties and reports what the camera accepted; the
+// simulator renders a camera without automatic controls). Tested in
+// tests/unit/io/test_camera_source.cpp and by `robocop run`'s report.
+const Fixed kRealCameraOnly[] = {
+    {"camera.auto_exposure", "a real camera's automatic exposure (VideoCapture CAP_PROP_AUTO_EXPOSURE)"},
+    {"camera.exposure", "a real camera's manual exposure (CAP_PROP_EXPOSURE)"},
+    {"camera.gain", "a real camera's gain (CAP_PROP_GAIN)"},
+    {"camera.auto_white_balance", "a real camera's automatic white balance (CAP_PROP_AUTO_WB)"},
+    {"camera.white_balance_k", "a real camera's white balance temperature (CAP_PROP_WB_TEMPERATURE)"},
+};
+
 template <class T>
 const T* find_by_suffix(std::span<const T> list, const std::string& key) {
   for (const T& e : list) {
@@ -176,6 +188,10 @@ void expect_every_key_matters(const std::string& prefix, std::span<const Field<S
     const Fixed* fixed = find_by_suffix<Fixed>(kFixed, key);
     if (valid == 0 && fixed) {
       std::printf("  %-40s fixed: %s\n", key.c_str(), fixed->reason);
+      continue;
+    }
+    if (const Fixed* real = find_by_suffix<Fixed>(kRealCameraOnly, key)) {
+      std::printf("  %-40s real camera only: %s\n", key.c_str(), real->reason);
       continue;
     }
     ADD_FAILURE() << key << " changes nothing: " << (valid ? "tried" + tried : "no other valid value found")

@@ -9,4 +9,6 @@ find_program(SOCAT_PROGRAM socat)
 if(SOCAT_PROGRAM)
   target_compile_definitions(test_io PRIVATE ROBOCOP_SOCAT="${SOCAT_PROGRAM}")
 endif()
-gtest_discover_tests(test_io PROPERTIES LABELS io)
+# OpenCV probing for cameras leaks in libusb and libgphoto2 (lsan_camera.supp).
+gtest_discover_tests(test_io PROPERTIES LABELS io ENVIRONMENT
+                     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_camera.supp:fast_unwind_on_malloc=0")
