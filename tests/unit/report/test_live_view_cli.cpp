@@ -42,6 +42,22 @@ private:
   std::unique_ptr<Background> server_;
 };
 
+// The first of the tools the GUI tests drive the window with that is missing ("" : none).
+std::string missing_gui_tool() {
+  for (const char* tool : {"Xvfb", "xdotool", "import"})
+    if (!on_path(tool)) return tool;
+  return "";
+}
+
+// This process and the robocop it starts show their windows on `display`.
+// Under ASan: Qt's own leak at exit is not ours (lsan_gui.supp); the process must still exit 0.
+void use_display(const VirtualDisplay& display) {
+  ::setenv("DISPLAY", display.name().c_str(), 1);
+  ::setenv("QT_QPA_PLATFORM", "xcb", 1);
+  ::setenv("LSAN_OPTIONS", ("suppressions=" + std::string(ROBOCOP_SOURCE_DIR) + "/tests/unit/report/lsan_gui.supp").c_str(),
+           0);
+}
+
 std::vector<fs::path> saved_views(const fs::path& dir) {
   std::vector<fs::path> out;
   for (const auto& e : fs::directory_iterator(dir))
@@ -58,16 +74,12 @@ double mean_abs_diff(const cv::Mat& a, const cv::Mat& b) {
 }
 
 TEST(LiveView, SpaceSAndQUnderXvfb) {
-  for (const char* tool : {"Xvfb", "xdotool", "import"})
-    if (!on_path(tool)) GTEST_SKIP() << tool << " is not installed (scripts/install-deps.sh installs it)";
+  if (const std::string missing = missing_gui_tool(); !missing.empty())
+    GTEST_SKIP() << missing << " is not installed (scripts/install-deps.sh installs it)";
   const fs::path work = fresh_dir("live_view");
   const VirtualDisplay display(work / "xvfb.log");
   ASSERT_FALSE(display.name().empty()) << read_text(work / "xvfb.log");
-  ::setenv("DISPLAY", display.name().c_str(), 1);
-  ::setenv("QT_QPA_PLATFORM", "xcb", 1);
-  // Under ASan: Qt's own leak at exit is not ours (lsan_gui.supp); the process must still exit 0.
-  ::setenv("LSAN_OPTIONS", ("suppressions=" + std::string(ROBOCOP_SOURCE_DIR) + "/tests/unit/report/lsan_gui.supp").c_str(),
-           0);
+  use_display(display);
   const fs::path dir = work / "run";
   Background sim({kExe, "sim", "--arena", kArena, "--view", "--record", dir.string(), "--no-video", "--frame-every",
                   "0"},
@@ -121,15 +133,12 @@ TEST(LiveView, SpaceSAndQUnderXvfb) {
 // `robocop run --view` on a video, dry: the window shows the annotated
 // frame at the origin, and q ends the run with the robot stopped.
 TEST(LiveView, RunViewQuitsOnQUnderXvfb) {
-  for (const char* tool : {"Xvfb", "xdotool", "import"})
-    if (!on_path(tool)) GTEST_SKIP() << tool << " is not installed (scripts/install-deps.sh installs it)";
+  if (const std::string missing = missing_gui_tool(); !missing.empty())
+    GTEST_SKIP() << missing << " is not installed (scripts/install-deps.sh installs it)";
   const fs::path work = fresh_dir("run_view");
   const VirtualDisplay display(work / "xvfb.log");
   ASSERT_FALSE(display.name().empty()) << read_text(work / "xvfb.log");
-  ::setenv("DISPLAY", display.name().c_str(), 1);
-  ::setenv("QT_QPA_PLATFORM", "xcb", 1);
-  ::setenv("LSAN_OPTIONS", ("suppressions=" + std::string(ROBOCOP_SOURCE_DIR) + "/tests/unit/report/lsan_gui.supp").c_str(),
-           0);
+  use_display(display);
   write_test_video(work / "camera.avi", 600, 0, 30.0);  // 20 s: q comes first
   ASSERT_EQ(run_cli(kExe, "robot --default --out '" + (work / "robot.yaml").string() + "'").exit_code, 0);
   Background run({kExe, "run", "--robot", (work / "robot.yaml").string(), "--camera", (work / "camera.avi").string(),
