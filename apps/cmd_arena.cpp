@@ -46,6 +46,7 @@ struct ArenaArgs {
   int rooms = 4;
   double ambient = 0.10;
   bool no_distractors = false;
+  std::string variety = "classic";
   double scale = 250.0;
   bool keys = false;
 };
@@ -75,6 +76,7 @@ void run_generate(const ArenaArgs& args) {
   options.rooms = args.rooms;
   options.ambient = args.ambient;
   options.distractors = !args.no_distractors;
+  options.variety = *sim::parse_variety(args.variety);  // checked by the flag
   const sim::Arena arena = sim::generate_arena(args.seed, options);
   if (const auto issue = sim::find_arena_issue(arena))  // a generator bug, not the user's fault
     throw std::runtime_error("generated arena (seed " + std::to_string(args.seed) + ") is invalid: " +
@@ -123,6 +125,7 @@ void add_arena_command(CLI::App& root, int& exit_code) {
       "arena",
       "Make, check and draw arena files (format: docs/arena.md).\n"
       "  robocop arena --seed 7 --out a.yaml          generate a random valid arena (same seed, same file)\n"
+"  robocop arena --seed 7 --variety wide --out a.yaml   ... with varied paints, gloss and camera\n"
       "  robocop arena --default --out a.yaml         write the built-in default arena\n"
       "  robocop arena --check a.yaml                 validate a file: 'ok: ...' or the error, exit 2\n"
       "  robocop arena --map a.yaml --out map.png     draw the top-down map ('--map default' for the built-in)\n"
@@ -136,6 +139,11 @@ void add_arena_command(CLI::App& root, int& exit_code) {
   auto* ambient = cmd->add_option("--ambient", args->ambient, "With --seed: ambient light, 0 (dark) .. 1 (lit)")
                       ->capture_default_str();
   auto* nodis = cmd->add_flag("--no-distractors", args->no_distractors, "With --seed: no wall patches or red light");
+  auto* variety = cmd->add_option("--variety", args->variety,
+                                  "With --seed: classic (one paint, matte, raw frames) or wide (paints from wide bands, "
+                                  "glossy cylinders, floor sheen, MJPEG, auto exposure and white balance, motion blur)")
+                      ->check(CLI::IsMember({"classic", "wide"}))
+                      ->capture_default_str();
   auto* keys = cmd->add_flag("--keys", args->keys, "Print every key of the format with its type, default, range and meaning "
                                        "(Markdown tables, as in docs/arena.md)");
   auto* scale = cmd->add_option("--scale", args->scale, "With --map: pixels per metre, 20..1000")->capture_default_str();
@@ -144,7 +152,7 @@ void add_arena_command(CLI::App& root, int& exit_code) {
   check->excludes(map, out, keys);
   map->excludes(keys);
   keys->excludes(out);
-  for (auto* o : {rooms, ambient, nodis}) o->needs(seed);
+  for (auto* o : {rooms, ambient, nodis, variety}) o->needs(seed);
   scale->needs(map);
   cmd->callback([args, seed, def, check, map, keys, &exit_code] {
     if (*keys) {

@@ -46,6 +46,7 @@ struct EvalArgs {
   int arenas = 0;
   std::uint64_t seed = 0;
   std::string darkness = "0:1";
+  std::string variety = "classic";
   std::optional<int> jobs;  // default: one per core
   std::string shard;
   std::string controller = "mission";
@@ -205,6 +206,7 @@ int run_eval(const EvalArgs& a) {
   report.sweep.seed = a.seed;
   eval::parse_darkness(a.darkness, report.sweep.darkness_lo, report.sweep.darkness_hi);
   report.sweep.rooms = a.rooms;
+  report.sweep.variety = *sim::parse_variety(a.variety);  // checked by the flag
   report.sweep.controller = {a.controller, a.mission};
   eval::validate(report.sweep);
   report.shard = a.shard.empty() ? eval::Shard{} : eval::parse_shard(a.shard);
@@ -244,6 +246,11 @@ void add_eval_command(CLI::App& root, int& exit_code) {
                          ->capture_default_str();
   const MissionOptions mission = add_mission_options(*cmd, a->mission);
   auto* rooms = cmd->add_option("--rooms", a->rooms, "Rooms per generated arena, 1..8")->capture_default_str();
+  auto* variety = cmd->add_option("--variety", a->variety,
+                                  "Arenas' look: classic (one paint, matte, raw frames) or wide (paints from wide "
+                                  "bands, glossy cylinders, MJPEG, auto exposure; robocop arena --help)")
+                      ->check(CLI::IsMember({"classic", "wide"}))
+                      ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print one JSON object (sweep, shard, aggregate, by_darkness, runs)");
   cmd->add_option("--out", a->out, "Also write the JSON object to this file (atomically); a shard's file is "
                                    "what --merge reads");
@@ -272,7 +279,7 @@ void add_eval_command(CLI::App& root, int& exit_code) {
                                  "with --out: runs what is missing, writes the whole shard back to FILE (or to --out)")
                      ->check(CLI::ExistingFile);
   for (CLI::Option* o : {a->arenas_opt, a->seed_opt, darkness, shard, controller, mission.line, mission.model,
-                         mission.tackle, rooms}) {
+                         mission.tackle, rooms, variety}) {
     merge->excludes(o);
     resume->excludes(o);
   }

@@ -20,6 +20,7 @@
 #include "common/errors.h"
 #include "sim/arena_generator.h"
 #include "apps/vision_eval_lens.h"
+#include "apps/vision_eval_look.h"
 #include "sim/frame_sampler.h"
 #include "vision/camera_calibration.h"
 #include "vision/image_io.h"
@@ -57,6 +58,7 @@ struct EvalArgs {
   std::string correct = "image";
   bool distances = false;
   std::optional<robot::CameraParams> render_lens;  // from lens and camera_calib (vision_eval_lens.h)
+  FrameLook look;                                   // paints, camera response, gloss, JPEG, blur
 };
 
 // For each missed target, the largest blob on it and why it was not a target.
@@ -226,8 +228,10 @@ void evaluate_arena(const EvalArgs& a, std::vector<Model>& models, int level, in
   go.distractors = !a.no_distractors;
   const std::uint64_t arena_seed =
       a.seed * 1000003ull + static_cast<std::uint64_t>(level) * 1009ull + static_cast<std::uint64_t>(f0);
-  sim::FrameSampler sampler(sim::generate_arena(arena_seed, go),
-                            {a.width, a.height, a.max_yaw_deg, arena_seed ^ 0x5eedULL, a.render_lens});
+  sim::Arena arena = sim::generate_arena(arena_seed, go);
+  apply_look(a.look, arena, arena_seed);
+  sim::FrameSampler sampler(std::move(arena), {a.width, a.height, a.max_yaw_deg, arena_seed ^ 0x5eedULL, a.render_lens,
+                                               a.look.yaw_rate_radps()});
   const vision::CameraModel cm = a.camera_calib.empty() ? vision::camera_model_of(sampler.robot())
                                                         : vision::camera_model_from(sampler.robot(), a.camera_calib);
   const vision::PerceptionOptions po = perception_options(a);
@@ -344,6 +348,7 @@ void add_vision_eval_command(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--distances", args->distances,
                 "Also report the relative error of the distances to the targets found (median, 95th percentile)");
+  add_look_options(*cmd, args->look);
   cmd->add_flag("--explain", args->explain, "Print, for each missed target, the blob on it and the verdict on the whole blob or each part it was cut into");
   cmd->callback([args, &exit_code] {
     if (args->frames_per_arena < 1) throw InputError("vision-eval: --frames-per-arena must be >= 1");

@@ -15,6 +15,7 @@ sim::Arena eval_arena(const eval::RunSpec& spec) {
   go.rooms = spec.rooms;
   go.ambient = spec.ambient;
   go.distractors = spec.distractors;
+  go.variety = spec.variety;
   return sim::generate_arena(spec.arena_seed, go);
 }
 

@@ -52,11 +52,17 @@ const Field<CameraParams> kCamera[] = {
     {"p1", &CameraParams::p1, closed(-1.0, 1.0), "", "lens distortion, tangential (OpenCV's p1)"},
     {"p2", &CameraParams::p2, closed(-1.0, 1.0), "", "lens distortion, tangential (OpenCV's p2)"},
     {"k3", &CameraParams::k3, closed(-100.0, 100.0), "", "lens distortion, radial, the r⁶ term (OpenCV's k3)"},
-    {"auto_exposure", &CameraParams::auto_exposure, {}, "", "real camera: automatic exposure (off: fixed colour thresholds hold)"},
+    {"srgb", &CameraParams::srgb, {}, "", "the camera encodes sRGB (every webcam); false: the power law gamma"},
+    {"gamma", &CameraParams::gamma, closed(1.0, 3.0), "", "with srgb false: level = linear^(1/gamma); 1 is a linear sensor"},
+    {"auto_exposure", &CameraParams::auto_exposure, {}, "", "automatic exposure and gain (off: fixed colour thresholds hold); simulated with its lag"},
     {"exposure", &CameraParams::exposure, closed(-1.0, 1e6), "backend units", "real camera: exposure with auto_exposure off (V4L2: 100 us steps); -1 leaves it"},
     {"gain", &CameraParams::gain, closed(-1.0, 1e6), "backend units", "real camera: sensor gain; -1 leaves it"},
-    {"auto_white_balance", &CameraParams::auto_white_balance, {}, "", "real camera: automatic white balance (off: fixed colour thresholds hold)"},
+    {"auto_white_balance", &CameraParams::auto_white_balance, {}, "", "automatic (grey-world) white balance (off: fixed colour thresholds hold); simulated with its lag"},
     {"white_balance_k", &CameraParams::white_balance_k, closed(-1.0, 1e5), "K", "real camera: white balance with auto_white_balance off; -1 leaves it"},
+    {"exposure_lag_s", &CameraParams::exposure_lag_s, closed(0.0, 60.0), "s", "simulator: time constant of auto exposure's adjustment"},
+    {"white_balance_lag_s", &CameraParams::white_balance_lag_s, closed(0.0, 60.0), "s", "simulator: time constant of auto white balance"},
+    {"jpeg_quality", &CameraParams::jpeg_quality, closed(0, 100), "", "simulator: frames arrive JPEG-compressed at this quality, as MJPEG webcams stream; 0: raw"},
+    {"exposure_time_s", &CameraParams::exposure_time_s, closed(0.0, 1.0), "s", "simulator: shutter time, for motion blur while turning; 0: none"},
 };
 
 const Field<LineSensorParams> kLineSensors[] = {

@@ -24,6 +24,7 @@ std::string sweep_difference(const SweepSpec& a, const SweepSpec& b) {
            ":" + describe(b.darkness_hi);
   if (a.rooms != b.rooms) return "rooms " + std::to_string(a.rooms) + " vs " + std::to_string(b.rooms);
   if (a.distractors != b.distractors) return "distractors differ";
+  if (a.variety != b.variety) return "varieties differ";
   const ControllerChoice &x = a.controller, &y = b.controller;
   if (x.name != y.name) return "controller " + x.name + " vs " + y.name;
   const control::MissionSettings &mx = x.mission, &my = y.mission;

@@ -1,3 +1,4 @@
+#include "sim/arena_variety.h"
 #include "eval/report_table.h"
 
 #include <cstdio>
@@ -29,9 +30,9 @@ std::string row(const std::string& label, const Aggregate& a) {
 std::string format_table(const SweepReport& r, int bins) {
   const SweepSpec& s = r.sweep;
   std::string out;
-  out += fmt("sweep: %d arenas from seed %llu, darkness %g..%g, %d rooms, distractors %s\n", s.arenas,
+  out += fmt("sweep: %d arenas from seed %llu, darkness %g..%g, %d rooms, distractors %s, variety %s\n", s.arenas,
              static_cast<unsigned long long>(s.seed), s.darkness_lo, s.darkness_hi, s.rooms,
-             s.distractors ? "on" : "off");
+             s.distractors ? "on" : "off", sim::variety_name(s.variety));
   out += "controller: " + s.controller.name + " (line " + s.controller.mission.line + ", model " + s.controller.mission.model + ", " +
          (s.controller.mission.tackle ? "tackle" : "shoot") + ")\n";
   if (r.shard.count > 1)

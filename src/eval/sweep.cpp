@@ -50,6 +50,7 @@ RunSpec run_spec(const SweepSpec& sweep, int index) {
   r.ambient = 1.0 - r.darkness;
   r.rooms = sweep.rooms;
   r.distractors = sweep.distractors;
+  r.variety = sweep.variety;
   r.controller = sweep.controller;
   return r;
 }

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "control/mission_factory.h"
+#include "sim/arena_variety.h"
 
 namespace robocop::eval {
 
@@ -41,6 +42,7 @@ struct SweepSpec {
   double darkness_hi = 1.0;
   int rooms = 4;               // rooms per generated arena, 1..8
   bool distractors = true;     // wall patches and a red light in every arena
+  sim::Variety variety = sim::Variety::Classic;  // paints, finishes, camera (sim/arena_variety.h)
   ControllerChoice controller;
   bool operator==(const SweepSpec&) const = default;
 };
@@ -54,6 +56,7 @@ struct RunSpec {
   double ambient = 1.0;        // 1 - darkness, the arena's lighting.ambient
   int rooms = 4;
   bool distractors = true;
+  sim::Variety variety = sim::Variety::Classic;
   ControllerChoice controller;
 };
 

@@ -120,6 +120,8 @@ nlohmann::ordered_json report_to_json(const SweepReport& r, int bins) {
                   {"line", s.controller.mission.line},
                   {"model", s.controller.mission.model},
                   {"tackle", s.controller.mission.tackle}}}};
+  // Written only when not the classic look, so that classic sweeps' files stay as they were.
+  if (s.variety != sim::Variety::Classic) j["sweep"]["variety"] = sim::variety_name(s.variety);
   j["shard"] = {{"index", r.shard.index}, {"count", r.shard.count}};
   if (r.partial) j["partial"] = true;
   j["aggregate"] = aggregate_fields(aggregate(r.runs));
@@ -150,6 +152,11 @@ SweepSpec sweep_from_json(const Reader& rd, const json& j) {
   sweep.darkness_hi = rd.number(d, "sweep.darkness", "hi");
   sweep.rooms = rd.integer(s, "sweep", "rooms");
   sweep.distractors = rd.boolean(s, "sweep", "distractors");
+  if (s.contains("variety")) {
+    const auto v = sim::parse_variety(rd.str(s, "sweep", "variety"));
+    if (!v) rd.fail("sweep.variety", "expected \"classic\" or \"wide\"");
+    sweep.variety = *v;
+  }
   const json& c = rd.field(s, "sweep", "controller");
   sweep.controller.name = rd.str(c, "sweep.controller", "name");
   sweep.controller.mission.line = rd.str(c, "sweep.controller", "line");

@@ -36,16 +36,24 @@ struct CameraParams {
   double cy_px = 0.0;                  // principal point row; 0: the image centre
   // Lens distortion, OpenCV's five coefficients (robot/lens.h); 0: none.
   double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0, k3 = 0.0;
-  // A real camera set up for colour tracking (the simulator's camera has a
-  // fixed exposure and ignores these): automatic exposure, gain and white
-  // balance move the colours under fixed thresholds as the scene changes, so
-  // both automatic modes are off by default. -1 leaves a value as the camera
-  // has it. `robocop run` sets them and reports what the camera took.
+  // Colour set-up. The response is how the camera encodes light into levels
+  // (every webcam: sRGB); vision undoes it before classifying colours, and the
+  // simulator encodes with it. Automatic exposure, gain and white balance move
+  // the colours under fixed thresholds as the scene changes, so both are off
+  // by default; the simulator models them (with their lag) when on, and
+  // `robocop run` sets them on a real camera and reports what it took. -1
+  // leaves a real camera's value as it has it.
+  bool srgb = true;                    // the sRGB curve; false: the power law `gamma`
+  double gamma = 1.0;                  // with srgb false: level = linear^(1/gamma); 1: a linear sensor
   bool auto_exposure = false;
   double exposure = -1.0;              // backend units (V4L2: 100 us steps), used with auto_exposure off
   double gain = -1.0;                  // backend units
   bool auto_white_balance = false;
   double white_balance_k = -1.0;       // colour temperature [K], used with auto_white_balance off
+  double exposure_lag_s = 0.5;         // simulator: time constant of auto exposure's adjustment [s]
+  double white_balance_lag_s = 1.0;    // simulator: time constant of auto white balance [s]
+  int jpeg_quality = 0;                // simulator: frames arrive JPEG-compressed at this quality (MJPEG); 0: raw
+  double exposure_time_s = 0.0;        // simulator: shutter time, for motion blur while turning [s]; 0: none
 };
 
 struct LineSensorParams {

@@ -36,6 +36,7 @@ enum class TargetKind { Criminal, Hostage };
 struct Target {
   TargetKind kind = TargetKind::Criminal;
   Vec2 position_m;  // centre of the cylinder's base, world frame
+  bool glossy = false;  // shiny plastic: a specular highlight under the headlight (Lighting::specular)
 };
 
 enum class PatchKind { RedPatch, GreenPatch, RedLight };
@@ -71,6 +72,22 @@ struct Lighting {
   double shot_noise_gain = 0.6;        // shot-noise variance per level [DN]
   std::array<double, 3> colour_cast{1.0, 1.0, 1.0};  // per-channel gain, B G R
   double vignetting = 0.0;             // relative fall-off at the image corner, 0..1
+  // Blinn-Phong highlights of the headlight (it sits at the camera, so the
+  // half vector is the view direction): a glossy cylinder adds
+  // specular · headlight irradiance · cos^shininess, uncoloured, to its diffuse
+  // shading; the floor adds floor_sheen · the same with floor_shininess.
+  double specular = 0.6;               // glossy cylinders' highlight strength (of a white albedo)
+  double shininess = 30.0;             // Blinn-Phong exponent of the cylinders' highlight
+  double floor_sheen = 0.0;            // the floor's highlight strength (0: a matte floor)
+  double floor_shininess = 6.0;        // Blinn-Phong exponent of the floor's sheen
+};
+
+// The cylinders' paints, as linear reflectances (albedo) B, G, R in [0, 1]:
+// what a colour picker shows is the sRGB encoding of these (docs/arena.md).
+// The wall patches are painted with the same paints.
+struct Paints {
+  std::array<double, 3> criminal{0.08, 0.09, 0.72};
+  std::array<double, 3> hostage{0.12, 0.58, 0.14};
 };
 
 struct Rules {
@@ -93,6 +110,7 @@ struct Arena {
   double door_frame_m = 0.08;          // painted door-colour frame beside each opening
   std::vector<Room> rooms;
   Lighting lighting;
+  Paints paints;
   // The robot this arena is run with: the built-in robot, or the robot file
   // the arena names (`robot_file`), with the arena's `robot` and `camera`
   // sections laid over it; `robot_base` is that robot before the overrides

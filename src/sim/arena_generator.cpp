@@ -242,6 +242,7 @@ Arena generate_arena(std::uint64_t seed, const GeneratorOptions& options) {
     Room& lit = arena.rooms[static_cast<size_t>(rng.uniform_int(0, options.rooms - 1))];
     lit.patches.push_back(random_patch(rng, arena, lit, PatchKind::RedLight));
   }
+  apply_variety(arena, options.variety, seed);
   return arena;
 }
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "sim/arena.h"
+#include "sim/arena_variety.h"
 
 namespace robocop::sim {
 
@@ -20,6 +21,7 @@ struct GeneratorOptions {
   double ambient = 0.10;         // lighting.ambient of the result
   bool distractors = true;       // wall patches and a red light
   bool allow_turns = true;       // the chain of rooms may turn north
+  Variety variety = Variety::Classic;  // paints, finishes and camera (arena_variety.h)
 };
 
 Arena generate_arena(std::uint64_t seed, const GeneratorOptions& options = {});

@@ -41,6 +41,15 @@ const Field<Lighting> kLighting[] = {
     {"shot_noise_gain", &Lighting::shot_noise_gain, at_least(0.0), "", "shot-noise variance per level"},
     {"colour_cast", &Lighting::colour_cast, closed(0.0, 4.0), "", "per-channel gain, B G R"},
     {"vignetting", &Lighting::vignetting, closed(0.0, 1.0), "", "relative fall-off at the image corner"},
+    {"specular", &Lighting::specular, closed(0.0, 4.0), "", "glossy cylinders' highlight strength (Blinn-Phong, of a white albedo)"},
+    {"shininess", &Lighting::shininess, closed(1.0, 1000.0), "", "Blinn-Phong exponent of the cylinders' highlight (higher: narrower)"},
+    {"floor_sheen", &Lighting::floor_sheen, closed(0.0, 4.0), "", "the floor's highlight under the headlight (0: matte)"},
+    {"floor_shininess", &Lighting::floor_shininess, closed(1.0, 1000.0), "", "Blinn-Phong exponent of the floor's sheen"},
+};
+
+const Field<Paints> kPaints[] = {
+    {"criminal", &Paints::criminal, closed(0.0, 1.0), "", "the criminals' (and red patches') paint: linear reflectance B G R"},
+    {"hostage", &Paints::hostage, closed(0.0, 1.0), "", "the hostages' (and green patches') paint: linear reflectance B G R"},
 };
 
 const Field<Rules> kRules[] = {
@@ -70,6 +79,7 @@ const Field<WallPatch> kPatch[] = {
 
 std::span<const Field<Arena>> geometry_fields() { return kGeometry; }
 std::span<const Field<Lighting>> lighting_fields() { return kLighting; }
+std::span<const Field<Paints>> paints_fields() { return kPaints; }
 std::span<const Field<Rules>> rules_fields() { return kRules; }
 std::span<const Field<Door>> door_fields() { return kDoor; }
 std::span<const Field<WallPatch>> patch_fields() { return kPatch; }
@@ -83,6 +93,7 @@ std::string arena_keys_markdown() {
   };
   section("geometry", config::keys_table(a, geometry_fields()));
   section("lighting", config::keys_table(a.lighting, lighting_fields()));
+  section("paints", config::keys_table(a.paints, paints_fields()));
   section("camera", config::keys_table(r.camera, config::camera_fields()));
   section("robot", config::keys_table(r, config::robot_body_fields()));
   section("robot.line_sensors", config::keys_table(r.line_sensors, config::line_sensor_fields()));

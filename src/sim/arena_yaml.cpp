@@ -1,5 +1,6 @@
 #include "sim/arena_yaml.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -10,6 +11,7 @@
 #include "config/yaml_strict.h"
 #include "sim/arena_schema.h"
 #include "sim/arena_validate.h"
+#include "sim/paints.h"
 
 namespace robocop::sim {
 
@@ -47,11 +49,12 @@ Door read_door(Ctx& c, const YAML::Node& n, const std::string& path) {
 }
 
 Target read_target(Ctx& c, const YAML::Node& n, const std::string& path) {
-  const MapView t(c, n, path, {"kind", "at"});
+  const MapView t(c, n, path, {"kind", "at", "glossy"});
   Target target;
   target.kind = config::read_enum(c, t.require("kind", "criminal or hostage"), t.path("kind"), kTargetNames);
   target.position_m = config::read_point(c, t.require("at", "the cylinder's centre [x, y] in m"), t.path("at"),
                                          "the cylinder's centre [x, y] in m");
+  if (const YAML::Node* g = t.find("glossy")) target.glossy = config::read_bool(c, *g, t.path("glossy"));
   return target;
 }
 
@@ -129,14 +132,15 @@ Arena read_arena(Ctx& c, const YAML::Node& root, const ArenaReadOptions& opt) {
   if (!root.IsMap())
     fail(c, root.Mark(), "", "expected a YAML map at the top level (with robocop_arena and rooms), got " +
                                  config::describe(root));
-  const MapView m(c, root, "", {"robocop_arena", "name", "seed", "robot_file", "geometry", "lighting", "camera",
-                                "robot", "rules", "rooms"});
+  const MapView m(c, root, "", {"robocop_arena", "name", "seed", "robot_file", "geometry", "lighting", "paints",
+                                "camera", "robot", "rules", "rooms"});
   config::check_version(m, "robocop_arena", kArenaFormatVersion);
   Arena a;
   if (const YAML::Node* n = m.find("name")) a.name = config::read_string(c, *n, "name");
   if (const YAML::Node* n = m.find("seed")) a.seed = config::read_u64(c, *n, "seed");
   if (const YAML::Node* n = m.find("geometry")) read_section(c, *n, "geometry", a, geometry_fields());
   if (const YAML::Node* n = m.find("lighting")) read_section(c, *n, "lighting", a.lighting, lighting_fields());
+  if (const YAML::Node* n = m.find("paints")) read_section(c, *n, "paints", a.paints, paints_fields());
   read_robot(c, m, opt, a);
   if (const YAML::Node* n = m.find("rules")) read_section(c, *n, "rules", a.rules, rules_fields());
   const char* rooms = "a list of 1 to 8 rooms";
@@ -160,7 +164,8 @@ void write_room(std::ostringstream& o, const Room& room, size_t i) {
     << "    line:" << (room.line_m.empty() ? " []" : "") << "\n";
   for (const Vec2& p : room.line_m) o << "      - " << point(p) << "\n";
   o << "    targets:" << (room.targets.empty() ? " []" : "") << "\n";
-  for (const Target& t : room.targets) o << "      - {kind: " << to_string(t.kind) << ", at: " << point(t.position_m) << "}\n";
+  for (const Target& t : room.targets) o << "      - {kind: " << to_string(t.kind) << ", at: " << point(t.position_m)
+                                           << (t.glossy ? ", glossy: true" : "") << "}\n";
   o << "    patches:" << (room.patches.empty() ? " []" : "") << "\n";
   for (const WallPatch& p : room.patches)
     o << "      - {kind: " << to_string(p.kind) << ", wall: " << to_string(p.wall)
@@ -194,6 +199,15 @@ Arena load_arena_file(const std::string& path, const robot::RobotDescription* ro
   return parse_arena_yaml(config::read_text_file(path, "arena", kMaxArenaFileBytes), path, options);
 }
 
+// "criminal looks sRGB #dd5550 (hue 2 deg, saturation 0.64, value 0.87)": the paint as a colour picker shows it.
+std::string paint_comment(const char* name, const std::array<double, 3>& albedo_bgr) {
+  const PaintLook look = paint_look(albedo_bgr);
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%s looks sRGB %s (hue %.0f deg, saturation %.2f, value %.2f)", name,
+                look.hex.c_str(), look.hue_deg, look.saturation, look.value);
+  return buf;
+}
+
 std::string arena_to_yaml(const Arena& a) {
   std::ostringstream o;
   o << "# robocop arena file (format reference: docs/arena.md). Units: m, s, deg.\n";
@@ -203,6 +217,8 @@ std::string arena_to_yaml(const Arena& a) {
   if (!a.robot_file.empty()) o << "robot_file: " << config::quoted(a.robot_file) << "\n";
   o << "geometry:\n" << config::write_fields(2, a, geometry_fields());
   o << "lighting:\n" << config::write_fields(2, a.lighting, lighting_fields());
+  o << "paints:  # " << paint_comment("criminal", a.paints.criminal) << ", " << paint_comment("hostage", a.paints.hostage)
+    << "\n" << config::write_fields(2, a.paints, paints_fields());
   const std::string camera = config::write_fields(2, a.robot.camera, config::camera_fields(), &a.robot_base.camera);
   if (!camera.empty()) o << "camera:  # over the robot's camera\n" << camera;
   const std::string body = config::write_body(2, a.robot, &a.robot_base);

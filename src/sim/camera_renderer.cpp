@@ -45,7 +45,8 @@ CameraRenderer::CameraRenderer(const World& world, const robot::CameraParams& ca
       eye_offset_m_(eye_offset_m),
       width_(camera.width_px),
       height_(camera.height_px),
-      lens_(robot::lens_of(camera)) {
+      lens_(robot::lens_of(camera)),
+      sensor_(camera, light_) {
   if (const auto why = robot::lens_issue(lens_)) throw std::invalid_argument("CameraRenderer: " + *why);
   focal_px_ = lens_.fx;
   tilt_rad_ = camera.tilt_deg * kDegToRad;
@@ -92,10 +93,13 @@ CameraRenderer::CameraRenderer(const World& world, const robot::CameraParams& ca
         const double d = t * std::sqrt(1.0 + slope * slope);  // 3-D distance
         const double e_head = cone * camera_.height_m / (d * d * d);
         ray.floor_scale = static_cast<float>(255.0 * vignette * (light_.ambient + e_head));
+        // The half vector is the way back to the eye: its cosine with the floor's normal is h / d.
+        ray.floor_sheen = static_cast<float>(255.0 * vignette * light_.floor_sheen * cone / (d * d) *
+                                             std::pow(camera_.height_m / d, light_.floor_shininess));
       } else {
         ray.floor_dist = kInf;
         ray.floor_x = ray.floor_y = 0;
-        ray.floor_scale = 0;
+        ray.floor_scale = ray.floor_sheen = 0;
       }
       const double az = std::atan2(left, fwd);
       const int bin = static_cast<int>(std::floor((az - azimuth_min_) / azimuth_step_));
@@ -254,7 +258,8 @@ void CameraRenderer::cast_cylinder(const TargetInstance& target, size_t i, Vec2 
     if (perp2 >= r * r || along <= 0) continue;
     const double t = along - std::sqrt(r * r - perp2);
     if (t <= 0) continue;
-    const CylinderHit hit{static_cast<float>(t), static_cast<float>(std::sqrt(1.0 - perp2 / (r * r)) / (t * t)), top,
+    const double cos_in = std::sqrt(1.0 - perp2 / (r * r));
+    const CylinderHit hit{static_cast<float>(t), static_cast<float>(cos_in / (t * t)), top, static_cast<float>(cos_in),
                           static_cast<std::uint16_t>(i)};
     insert_cylinder(bins_[static_cast<size_t>(k)], hit, kMaxCylindersPerBin);
   }
@@ -293,6 +298,7 @@ void CameraRenderer::shade_surfaces(const Pose& pose, const std::vector<TargetIn
         const Albedo& al = albedo_of(mat, targets[hit.target].kind);
         const float e = ray->gain * (ambient + ray->vertical_light * hit.light);
         for (int ch = 0; ch < 3; ++ch) lum[ch] = al[static_cast<size_t>(ch)] * e * cast[ch];
+        if (targets[hit.target].glossy) add_highlight(*ray, hit, lum);
         label = static_cast<std::uint8_t>(1 + hit.target);
         done = true;
         break;
@@ -323,7 +329,7 @@ void CameraRenderer::shade_surfaces(const Pose& pose, const std::vector<TargetIn
         if (ray->floor_dist < kInf) {
           const float wx = px + fc * ray->floor_x - fs * ray->floor_y;
           const float wy = py + fs * ray->floor_x + fc * ray->floor_y;
-          const float e = floor.level(wx, wy) * (1.0f / 255.0f) * ray->floor_scale;
+          const float e = floor.level(wx, wy) * (1.0f / 255.0f) * ray->floor_scale + ray->floor_sheen;
           for (int ch = 0; ch < 3; ++ch) lum[ch] = e * cast[ch];
         } else {
           for (int ch = 0; ch < 3; ++ch) lum[ch] = sky * ray->gain * cast[ch];
@@ -335,27 +341,29 @@ void CameraRenderer::shade_surfaces(const Pose& pose, const std::vector<TargetIn
   }
 }
 
-ROBOCOP_MULTIVERSION
+void CameraRenderer::add_highlight(const PixelRay& ray, const CylinderHit& hit, float* lum) const {
+  // Headlight irradiance facing the light (cos(incidence) / t² over its cosine) times cos^shininess.
+  const float facing = ray.vertical_light * hit.light / std::max(hit.cos_in, 1e-3f);
+  const float spec = ray.gain * static_cast<float>(light_.specular) * facing *
+                     std::pow(hit.cos_in, static_cast<float>(light_.shininess));
+  const auto& cast = light_.colour_cast;
+  for (size_t ch = 0; ch < 3; ++ch) lum[ch] += spec * static_cast<float>(cast[ch]);
+}
+
 void CameraRenderer::add_noise_and_quantise(Rng& rng, std::uint8_t* out) {
-  const float read2 = static_cast<float>(light_.read_noise_dn * light_.read_noise_dn);
-  const float shot = static_cast<float>(light_.shot_noise_gain);
-  const int n = width_ * 3;
-  const float* lum = luminance_.data();
   const float* noise = &noise_[static_cast<size_t>(rng.uniform_int(0, kNoiseTableSize - 1))];
-  for (int i = 0; i < n; ++i) {
-    const float l = lum[i];
-    const float value = l + std::sqrt(read2 + shot * std::max(l, 0.0f)) * noise[i] + 0.5f;
-    out[i] = static_cast<std::uint8_t>(std::clamp(value, 0.0f, 255.0f));
-  }
+  sensor_.quantise_row(luminance_.data(), noise, out, width_ * 3);
 }
 
 void CameraRenderer::render(const Pose& pose, const std::vector<TargetInstance>& targets, Rng& rng,
-                            cv::Mat& bgr, cv::Mat* labels) {
+                            cv::Mat& bgr, cv::Mat* labels, double yaw_rate_radps) {
   if (bgr.rows != height_ || bgr.cols != width_ || bgr.type() != CV_8UC3) bgr.create(height_, width_, CV_8UC3);
   if (labels && (labels->rows != height_ || labels->cols != width_ || labels->type() != CV_8UC1))
     labels->create(height_, width_, CV_8UC1);
   cast_bins(pose, targets);
   shade_surfaces(pose, targets, rng, bgr, labels);
+  sensor_.end_frame(static_cast<long>(width_) * height_);
+  sensor_.finish(bgr, yaw_rate_radps, focal_px_);
 }
 
 }  // namespace robocop::sim

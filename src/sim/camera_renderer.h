@@ -17,8 +17,10 @@
 // Lambert's cosine, and a cone that is full out to 70 % of its half-angle and
 // fades smoothly to nothing at the half-angle. A pixel's level is
 // 255 · albedo · irradiance · colour cast · vignetting (+ emission for the red
-// light), plus noise of variance read² + shot_gain · level, rounded and
-// clamped to 8 bits.
+// light; + the headlight's Blinn-Phong highlight on glossy cylinders and the
+// floor's sheen, uncoloured); the sensor (camera_sensor.h) then applies
+// exposure and white balance, noise of variance read² + shot_gain · level,
+// the camera's response into 8 bits, motion blur and JPEG.
 //
 // Horizontal ray directions are quantised into `3 × width` azimuth bins, which
 // the walls and cylinders are ray-cast against once per frame; each pixel then
@@ -35,6 +37,7 @@
 
 #include "common/rng.h"
 #include "robot/lens.h"
+#include "sim/camera_sensor.h"
 #include "sim/world.h"
 
 namespace robocop::sim {
@@ -44,6 +47,7 @@ struct TargetInstance {
   Vec2 position_m;
   TargetKind kind = TargetKind::Criminal;
   bool fallen = false;
+  bool glossy = false;  // shiny plastic: a headlight highlight (Lighting::specular)
 };
 
 class CameraRenderer {
@@ -53,9 +57,10 @@ public:
 
   // Renders into `bgr` (CV_8UC3, reallocated only if its size differs). If
   // `labels` is given, it gets CV_8UC1 ground truth: 0 = no target, 1 + i for
-  // flat target i.
+  // flat target i. `yaw_rate_radps`: how fast the robot turns during the
+  // shutter time (motion blur, camera_sensor.h).
   void render(const Pose& pose, const std::vector<TargetInstance>& targets, Rng& rng,
-              cv::Mat& bgr, cv::Mat* labels = nullptr);
+              cv::Mat& bgr, cv::Mat* labels = nullptr, double yaw_rate_radps = 0.0);
 
   // Where a world point appears, by the pinhole equations and the lens's
   // distortion; nullopt if behind.
@@ -73,10 +78,12 @@ private:
     float floor_scale;       // 255 · (ambient + headlight on that floor point) · vignetting
     float vertical_light;    // headlight on a vertical surface: E = this · cos / t²
     float gain;              // 255 · vignetting
+    float floor_sheen;       // 255 · vignetting · the floor's headlight highlight there
     std::uint16_t bin;
   };
   struct CylinderHit {
     float t, light, top_z;   // light = cos(incidence) / t²
+    float cos_in;            // cos(incidence), horizontally
     std::uint16_t target;
   };
   static constexpr int kMaxCylindersPerBin = 4;
@@ -99,6 +106,8 @@ private:
   void shade_surfaces(const Pose& pose, const std::vector<TargetInstance>& targets, Rng& rng,
                       cv::Mat& bgr, cv::Mat* labels);
   void add_noise_and_quantise(Rng& rng, std::uint8_t* out_row);
+  // The Blinn-Phong highlight of a glossy cylinder hit, added to every channel.
+  void add_highlight(const PixelRay& ray, const CylinderHit& hit, float* lum) const;
   Vec2 eye_position(const Pose& pose) const;
   // Ideal normalised ray (x right, y down) of pixel (u, v)'s centre.
   std::array<double, 2> pixel_ray(int u, int v) const;
@@ -122,6 +131,7 @@ private:
   std::vector<float> luminance_;            // one row: 3 floats per pixel, noise-free level
   std::vector<float> noise_;                // standard normal table
   std::vector<std::vector<int>> wall_patches_;  // per wall segment: indices into patches
+  CameraSensor sensor_;
 };
 
 }  // namespace robocop::sim

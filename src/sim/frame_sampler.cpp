@@ -29,8 +29,9 @@ int SampledFrame::target_pixels() const {
 
 FrameSampler::FrameSampler(Arena arena, const FrameSamplerOptions& options)
     : world_(std::move(arena)), robot_(robot_with_image(world_.arena(), options)), renderer_(world_, robot_.camera),
-      rng_(options.seed), max_yaw_deg_(options.max_yaw_deg) {
-  for (const auto& t : world_.targets()) standing_.push_back({t.target.position_m, t.target.kind, false});
+      rng_(options.seed), motion_rng_(options.seed ^ 0x6d6f74696f6eull), max_yaw_deg_(options.max_yaw_deg),
+      max_yaw_rate_radps_(options.max_yaw_rate_radps) {
+  for (const auto& t : world_.targets()) standing_.push_back({t.target.position_m, t.target.kind, false, t.target.glossy});
 }
 
 void FrameSampler::count_truth(const cv::Mat& labels, std::vector<TargetTruth>& truth) {
@@ -65,7 +66,8 @@ void FrameSampler::next(SampledFrame& out) {
   const double heading =
       std::atan2(q.y - p.y, q.x - p.x) + rng_.uniform(-max_yaw_deg_, max_yaw_deg_) * std::numbers::pi / 180.0;
   out.pose = Pose{p.x, p.y, heading};
-  renderer_.render(out.pose, standing_, rng_, out.bgr, &out.labels);
+  out.yaw_rate_radps = max_yaw_rate_radps_ > 0.0 ? motion_rng_.uniform(-max_yaw_rate_radps_, max_yaw_rate_radps_) : 0.0;
+  renderer_.render(out.pose, standing_, rng_, out.bgr, &out.labels, out.yaw_rate_radps);
   count_truth(out.labels, out.targets);
   const Vec2 eye = Vec2{p.x, p.y} + unit(heading) * robot_.camera.forward_m;
   for (std::size_t t = 0; t < out.targets.size(); ++t)

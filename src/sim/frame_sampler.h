@@ -34,6 +34,7 @@ struct TargetTruth {
 
 struct SampledFrame {
   Pose pose;                         // the robot's, in the world frame
+  double yaw_rate_radps = 0.0;       // how fast it turned while the shutter was open
   cv::Mat bgr;                       // CV_8UC3
   cv::Mat labels;                    // CV_8UC1: 0 = no target, 1 + i = target i
   std::vector<TargetTruth> targets;  // target i's ground truth
@@ -48,6 +49,10 @@ struct FrameSamplerOptions {
   // The camera's intrinsics and lens distortion (robot/lens.h), laid over the
   // arena robot's camera when given: only its fx_px … k3 are taken.
   std::optional<robot::CameraParams> lens = std::nullopt;
+  // Each frame is taken turning at a yaw rate drawn uniformly within ± this
+  // [rad/s] (motion blur, with the camera's exposure_time_s), from a stream of
+  // its own so that the poses and the noise stay those of a still camera.
+  double max_yaw_rate_radps = 0.0;
 };
 
 class FrameSampler {
@@ -76,7 +81,9 @@ private:
   CameraRenderer renderer_;
   std::vector<TargetInstance> standing_;
   Rng rng_;
+  Rng motion_rng_;
   double max_yaw_deg_;
+  double max_yaw_rate_radps_;
   std::vector<Corners> corners_;
 };
 

@@ -28,4 +28,16 @@ inline const Materials& default_materials() {
   return m;
 }
 
+// The default surfaces with the arena's paints on its cylinders and on the
+// wall patches painted like them.
+template <class PaintsT>
+Materials materials_of(const PaintsT& paints) {
+  Materials m;
+  for (size_t k = 0; k < 3; ++k) {
+    m.criminal[k] = m.red_patch[k] = static_cast<float>(paints.criminal[k]);
+    m.hostage[k] = m.green_patch[k] = static_cast<float>(paints.hostage[k]);
+  }
+  return m;
+}
+
 }  // namespace robocop::sim

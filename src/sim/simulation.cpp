@@ -41,7 +41,7 @@ Simulation::Simulation(Arena arena, SimOptions options)
   }
   pose_ = start_pose(a, world_.line());
   for (const FlatTarget& t : world_.targets())
-    targets_.push_back({t.target.position_m, t.target.kind, false});
+    targets_.push_back({t.target.position_m, t.target.kind, false, t.target.glossy});
   record_.target_states.assign(targets_.size(), TargetState::Standing);
   rounds_left_ = a.robot.shooter.magazine;
 }
@@ -160,8 +160,9 @@ bool Simulation::tick(robot::Controller& controller, Actuation& actuation, TickI
   const bool frozen = options_.camera_freezes_at_s >= 0 && t >= options_.camera_freezes_at_s && !frame_.empty();
   if (options_.render && !stopped && frame_due()) {
     if (!frozen) {
-      left_eye_->render(pose_, targets_, camera_rng_, frame_);
-      if (right_eye_) right_eye_->render(pose_, targets_, camera_rng_, frame_right_);
+      const double yaw_rate = robot::body_velocity(world_.arena().robot, wheels_).omega_radps;
+      left_eye_->render(pose_, targets_, camera_rng_, frame_, nullptr, yaw_rate);
+      if (right_eye_) right_eye_->render(pose_, targets_, camera_rng_, frame_right_, nullptr, yaw_rate);
     }
     frame_time_s_ = t;
     ++frames_;

@@ -23,9 +23,9 @@ std::vector<PlacedPatch> place_patches(const Arena& arena, const std::vector<Wal
 }
 }  // namespace
 
-World::World(Arena arena, const Materials& materials)
+World::World(Arena arena)
     : arena_(std::move(arena)),
-      materials_(materials),
+      materials_(materials_of(arena_.paints)),
       line_(build_dense_line(arena_)),
       walls_(build_walls(arena_)),
       patches_(place_patches(arena_, walls_)),

@@ -22,7 +22,7 @@ struct PlacedPatch {
 
 class World {
 public:
-  explicit World(Arena arena, const Materials& materials = default_materials());
+  explicit World(Arena arena);  // its materials: default_materials() with the arena's paints
 
   const Arena& arena() const { return arena_; }
   const DenseLine& line() const { return line_; }

@@ -1,0 +1,102 @@
+#include "sim/camera_sensor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace robocop::sim {
+
+namespace {
+
+constexpr int kEncodeSteps = 16;            // table entries per linear level
+constexpr int kEncodeSize = 256 * kEncodeSteps;
+// Auto exposure aims the frame's mean linear level at middle grey (18 % of
+// full scale, 118 in sRGB), as webcams' metering does.
+constexpr double kExposureTarget_levels = 0.18 * 255.0;
+// A webcam's exposure and gain reach about 8x above a room-lit setting (beyond
+// that a dark room stays dark and noisy) and 1/8 below it.
+constexpr double kMaxExposureGain = 8.0;
+constexpr double kMinExposureGain = 0.125;
+// Grey-world white balance corrects a cast of up to 2x either way.
+constexpr double kMaxBalanceGain = 2.0;
+
+double lag_step(double lag_s, double rate_hz) {
+  return lag_s <= 0.0 ? 1.0 : 1.0 - std::exp(-1.0 / (rate_hz * lag_s));
+}
+
+}  // namespace
+
+CameraSensor::CameraSensor(const robot::CameraParams& camera, const Lighting& light)
+    : camera_(camera),
+      read2_(static_cast<float>(light.read_noise_dn * light.read_noise_dn)),
+      shot_(static_cast<float>(light.shot_noise_gain)),
+      encode_(kEncodeSize) {
+  const Response response{camera.srgb, camera.gamma};
+  linear_ = response.linear();
+  for (int i = 0; i < kEncodeSize; ++i) {
+    const double level = std::round(255.0 * encode(response, (i + 0.5) / kEncodeSteps / 255.0));
+    encode_[static_cast<size_t>(i)] = static_cast<std::uint8_t>(std::clamp(level, 0.0, 255.0));
+  }
+}
+
+void CameraSensor::quantise_row(const float* linear, const float* noise, std::uint8_t* out, int n) {
+  double sum[3] = {0.0, 0.0, 0.0};
+  constexpr float kTop = static_cast<float>(kEncodeSize - 1);
+  for (int i = 0; i < n; i += 3)
+    for (int ch = 0; ch < 3; ++ch) {
+      const float l = linear[i + ch], g = gains_[static_cast<size_t>(ch)];
+      sum[ch] += l;
+      const float value = g * (l + std::sqrt(read2_ + shot_ * std::max(l, 0.0f)) * noise[i + ch]);
+      if (linear_) {  // the old renderer's rounding, bit for bit
+        out[i + ch] = static_cast<std::uint8_t>(std::clamp(value + 0.5f, 0.0f, 255.0f));
+      } else {
+        const float index = std::clamp(value * static_cast<float>(kEncodeSteps), 0.0f, kTop);
+        out[i + ch] = encode_[static_cast<size_t>(index)];
+      }
+    }
+  for (size_t ch = 0; ch < 3; ++ch) sums_[ch] += sum[ch];
+}
+
+void CameraSensor::end_frame(long pixels) {
+  if (pixels <= 0) return;
+  const double mean[3] = {sums_[0] / static_cast<double>(pixels), sums_[1] / static_cast<double>(pixels),
+                          sums_[2] / static_cast<double>(pixels)};
+  sums_ = {0.0, 0.0, 0.0};
+  const double grey = (mean[0] + mean[1] + mean[2]) / 3.0;
+  if (camera_.auto_exposure) {
+    const double want = grey > 0.0 ? std::clamp(kExposureTarget_levels / grey, kMinExposureGain, kMaxExposureGain)
+                                   : kMaxExposureGain;
+    const double a = lag_step(camera_.exposure_lag_s, camera_.rate_hz);
+    exposure_ = std::exp(std::log(exposure_) + a * (std::log(want) - std::log(exposure_)));
+  }
+  if (camera_.auto_white_balance) {
+    const double a = lag_step(camera_.white_balance_lag_s, camera_.rate_hz);
+    for (size_t ch = 0; ch < 3; ++ch) {
+      const double want =
+          mean[ch] > 0.0 ? std::clamp(grey / mean[ch], 1.0 / kMaxBalanceGain, kMaxBalanceGain) : 1.0;
+      balance_[ch] = std::exp(std::log(balance_[ch]) + a * (std::log(want) - std::log(balance_[ch])));
+    }
+  }
+  update_gains();
+}
+
+void CameraSensor::update_gains() {
+  for (size_t ch = 0; ch < 3; ++ch) gains_[ch] = static_cast<float>(exposure_ * balance_[ch]);
+}
+
+void CameraSensor::finish(cv::Mat& bgr, double yaw_rate_radps, double focal_px) {
+  const double blur_px = std::fabs(yaw_rate_radps) * camera_.exposure_time_s * focal_px;
+  const int kernel = static_cast<int>(std::lround(blur_px));
+  if (kernel >= 2) {
+    cv::blur(bgr, blurred_, cv::Size(kernel, 1), cv::Point(-1, -1), cv::BORDER_REPLICATE);
+    blurred_.copyTo(bgr);
+  }
+  if (camera_.jpeg_quality > 0) {
+    cv::imencode(".jpg", bgr, jpeg_, {cv::IMWRITE_JPEG_QUALITY, camera_.jpeg_quality});
+    cv::imdecode(jpeg_, cv::IMREAD_COLOR, &bgr);
+  }
+}
+
+}  // namespace robocop::sim
