@@ -173,8 +173,8 @@ void run_gui(const CalibrateArgs& a, const cv::Mat& img, vision::SampleStat stat
   cv::setMouseCallback(window, on_mouse, &g);
   std::printf("window open: click a pixel, then press c (criminal), h (hostage), l (line) or d (door)\n");
   std::fflush(stdout);
-  const double step = g.set.model == vision::ModelKind::Chroma ? 0.01 : 1.0;
-  const double max_tol = g.set.model == vision::ModelKind::Chroma ? 1.0 : 255.0;
+  const double step = g.set.model == vision::ModelKind::Tutorial ? 1.0 : 0.01;
+  const double max_tol = g.set.model == vision::ModelKind::Tutorial ? 255.0 : 1.0;
   for (;;) {
     if (g.dirty) {
       redraw(g, window);

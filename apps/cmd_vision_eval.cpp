@@ -130,6 +130,7 @@ std::vector<Model> make_models(const EvalArgs& a) {
   if (!a.colours.empty()) {
     models.push_back({"file", vision::load_colours_file(a.colours), {}, {}, {}});
   } else {
+    models.push_back({"bands", vision::default_colours(vision::ModelKind::Bands), {}, {}, {}});
     models.push_back({"chroma", vision::default_colours(vision::ModelKind::Chroma), {}, {}, {}});
     models.push_back({"tutorial", vision::default_colours(vision::ModelKind::Tutorial), {}, {}, {}});
   }
@@ -194,7 +195,7 @@ void add_distance_errors(std::span<const vision::Target> found, const std::vecto
 // misses and false detections are explained or dumped when asked.
 void score_models(const EvalArgs& a, std::vector<Model>& models, const sim::SampledFrame& frame,
                   std::span<const vision::ColourClass> kinds, std::size_t level, const FrameOrigin& at,
-                  long& dumped) {
+                  int min_level_raw, long& dumped) {
   for (auto& m : models) {
     const bool first = &m == &models.front();
     const auto found = m.perception->process(frame.bgr);
@@ -206,7 +207,7 @@ void score_models(const EvalArgs& a, std::vector<Model>& models, const sim::Samp
     const cv::Mat& bgr = undistorted ? *undistorted : frame.bgr;
     std::vector<int> missed, falses, correct_on;
     const vision::Score s = vision::score_frame(found, *m.perception, labels, kinds, a.min_px, &missed, &falses, &bgr,
-                                                a.min_level, &correct_on);
+                                                min_level_raw, &correct_on);
     if (a.distances) add_distance_errors(found, correct_on, frame, m.distance_errors);
     if (a.explain && first) print_false_detections(found, falses, at);
     m.by_level[level] += s;
@@ -243,9 +244,14 @@ void evaluate_arena(const EvalArgs& a, std::vector<Model>& models, int level, in
   for (const auto& t : sampler.world().targets())
     kinds.push_back(t.target.kind == sim::TargetKind::Criminal ? vision::ColourClass::Criminal
                                                                : vision::ColourClass::Hostage);
+  // --min-level is a linear level (the sensor's noise is in linear levels): the raw level it encodes to.
+  const int min_level_raw =
+      a.min_level <= 0 ? 0
+                       : static_cast<int>(std::ceil(255.0 * encode(cm.response, a.min_level / 255.0) - 1e-9));
   for (int f = f0; f < std::min(per_level, f0 + a.frames_per_arena); ++f) {
     sampler.next(frame);
-    score_models(a, models, frame, kinds, static_cast<std::size_t>(level), {ambient, arena_seed, f}, dumped);
+    score_models(a, models, frame, kinds, static_cast<std::size_t>(level), {ambient, arena_seed, f}, min_level_raw,
+                 dumped);
   }
 }
 
@@ -268,27 +274,29 @@ void report(const EvalArgs& a, const std::vector<Model>& models) {
     if (!a.json) {
       std::printf("model %s (%dx%d, visible = at least %d px%s)\n", m.name.c_str(), a.width, a.height, a.min_px,
                   a.min_level > 0 ? (" at level >= " + std::to_string(a.min_level)).c_str() : "");
-      std::printf("  darkness  frames  visible  recall    detections  precision  confusions  false\n");
+      std::printf("  darkness  frames  visible  recall    hostages  detections  precision  confusions  false\n");
     }
     for (int level = 0; level < a.levels; ++level) {
       const auto& s = m.by_level[static_cast<std::size_t>(level)];
       total += s;
       const double darkness = a.levels == 1 ? 1.0 : static_cast<double>(level) / (a.levels - 1);
       if (!a.json)
-        std::printf("  %8.2f  %6ld  %7ld  %6.2f %%  %10ld  %7.2f %%  %10ld  %5ld\n", darkness, s.frames, s.visible,
-                    100.0 * s.recall(), s.detections, 100.0 * s.precision(), s.confusions, s.false_positives);
+        std::printf("  %8.2f  %6ld  %7ld  %6.2f %%  %6.2f %%  %10ld  %7.2f %%  %10ld  %5ld\n", darkness, s.frames,
+                    s.visible, 100.0 * s.recall(), 100.0 * s.hostage_recall(), s.detections, 100.0 * s.precision(),
+                    s.confusions, s.false_positives);
       rows.push_back({{"darkness", darkness}, {"frames", s.frames}, {"visible", s.visible}, {"found", s.found},
                       {"detections", s.detections}, {"correct", s.correct}, {"duplicates", s.duplicates},
                       {"confusions", s.confusions}, {"false_positives", s.false_positives},
-                      {"recall", s.recall()}, {"precision", s.precision()}});
+                      {"recall", s.recall()}, {"hostage_recall", s.hostage_recall()}, {"precision", s.precision()}});
     }
     if (!a.json)
-      std::printf("  %8s  %6ld  %7ld  %6.2f %%  %10ld  %7.2f %%  %10ld  %5ld\n", "all", total.frames, total.visible,
-                  100.0 * total.recall(), total.detections, 100.0 * total.precision(), total.confusions,
-                  total.false_positives);
+      std::printf("  %8s  %6ld  %7ld  %6.2f %%  %6.2f %%  %10ld  %7.2f %%  %10ld  %5ld\n", "all", total.frames,
+                  total.visible, 100.0 * total.recall(), 100.0 * total.hostage_recall(), total.detections,
+                  100.0 * total.precision(), total.confusions, total.false_positives);
     out[m.name] = {{"levels", rows},
                    {"total", {{"frames", total.frames}, {"visible", total.visible}, {"found", total.found},
-                              {"recall", total.recall()}, {"precision", total.precision()},
+                              {"recall", total.recall()}, {"hostage_recall", total.hostage_recall()},
+                              {"hostages_visible", total.hostages_visible}, {"precision", total.precision()},
                               {"confusions", total.confusions}, {"false_positives", total.false_positives},
                               {"duplicates", total.duplicates}}}};
     if (a.distances) report_distances(a, m, out[m.name]);
@@ -319,7 +327,8 @@ void add_vision_eval_command(CLI::App& root, int& exit_code) {
       "Measure target detection on rendered frames against the renderer's ground truth.\n"
       "Frames are spread evenly over darkness levels 0 (lit) .. 1 (pitch dark), with a new random\n"
       "arena every --frames-per-arena frames, the camera on the line facing along it ± --max-yaw.\n"
-      "Without --colours both the chroma model and the tutorial's BGR ± 10 box run on the same frames.\n"
+      "Without --colours the bands model (default), the chroma model and the tutorial's BGR ± 10 box run\n"
+      "on the same frames.\n"
       "  robocop vision-eval --frames 2200            the table in docs/vision.md\n"
       "  robocop vision-eval --frames 110 --json      quick check, machine-readable");
   cmd->add_option("--frames", args->frames, "Number of frames in all")->capture_default_str();
@@ -329,7 +338,8 @@ void add_vision_eval_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--height", args->height, "Frame height [px]")->capture_default_str();
   cmd->add_option("--min-px", args->min_px, "A target is visible with at least this many pixels")->capture_default_str();
   cmd->add_option("--min-level", args->min_level,
-                  "Count only target pixels whose brightest channel reaches this level towards visibility")
+                  "Count only target pixels whose brightest channel reaches this linear level (the camera's response "
+                  "undone) towards visibility")
       ->capture_default_str();
   cmd->add_option("--rooms", args->rooms, "Rooms per generated arena")->capture_default_str();
   cmd->add_option("--frames-per-arena", args->frames_per_arena, "Frames rendered in each arena")->capture_default_str();

@@ -17,7 +17,7 @@ namespace robocop::cli {
 
 struct FrameLook {
   std::string paints = "classic";  // classic | wide
-  std::string camera = "srgb";     // srgb | linear | auto-exposure
+  std::string camera = "linear";   // srgb | linear | auto-exposure (linear: the classic frames)
   double specular = 0.0;           // fraction of cylinders that are glossy [0, 1]
   int jpeg = 0;                    // MJPEG quality 1..100; 0: raw frames
   bool blur = false;               // turning at up to kBlurYawRate during a 1/30 s shutter

@@ -43,7 +43,7 @@ struct CameraParams {
   // by default; the simulator models them (with their lag) when on, and
   // `robocop run` sets them on a real camera and reports what it took. -1
   // leaves a real camera's value as it has it.
-  bool srgb = true;                    // the sRGB curve; false: the power law `gamma`
+  bool srgb = false;                   // the sRGB curve (webcams); false: the power law `gamma`
   double gamma = 1.0;                  // with srgb false: level = linear^(1/gamma); 1: a linear sensor
   bool auto_exposure = false;
   double exposure = -1.0;              // backend units (V4L2: 100 us steps), used with auto_exposure off

@@ -136,14 +136,18 @@ void BlobSplitter::count_edge_votes(const cv::Mat& bgr, std::span<const Run> run
   for (const Run& r : runs) {
     if (r.y < band.row0 || r.y >= band.row1 || (r.y - band.row0) % band.stride != 0) continue;
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
-    int prev = std::max({p[0], p[1], p[2]});
+    const auto level = [this](const std::uint8_t* q) {
+      const std::uint8_t m = std::max({q[0], q[1], q[2]});
+      return linearise_ ? int{linear_[m]} : int{m};
+    };
+    int prev = level(p);
     const double scale = row_scale_[static_cast<std::size_t>(r.y - blob_y_)];
     // u(x) − origin + ½ = at + x·scale; truncation rounds it where it counts
     // (below 0 the clamp takes over).
     const double at = cx_ - cx_ * scale - profile_.origin + 0.5;
     for (int x = r.x0 + 1; x < r.x1; ++x) {
       p += 3;
-      const int v = std::max({p[0], p[1], p[2]});
+      const int v = level(p);
       if (std::abs(v - prev) * kFixedOne > frac * std::max(v, prev) + offset) {
         // The step between pixels x−1 and x: at upright column u(x).
         const auto k = static_cast<long>(at + x * scale);

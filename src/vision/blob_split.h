@@ -32,6 +32,7 @@
 // the span is valid until the next cut().
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -50,6 +51,12 @@ namespace robocop::vision {
 class BlobSplitter {
 public:
   void reserve(int width_px, int height_px);
+  // The camera's raw level -> linear level table (256 entries), which the
+  // occlusion-edge steps are judged on; none: the levels are linear.
+  void set_linear_levels(const std::array<std::uint8_t, 256>& table) {
+    linear_ = table;
+    linearise_ = true;
+  }
   std::span<const std::size_t> cut(const cv::Mat& bgr, const Blob& blob, std::span<const Run> runs,
                                    const CameraModel& camera, const TargetOptions& options);
   // First pixel column of row `row` (within the last cut blob) at or right of
@@ -64,6 +71,8 @@ public:
   const ColumnProfiles& profiles() const { return profile_; }
 
 private:
+  std::array<std::uint8_t, 256> linear_{};  // a copy: the splitter may move with its owner
+  bool linearise_ = false;
   // The blob's row scales and its upright columns' origin and count.
   void bin_columns(const Blob& b, std::span<const Run> runs, const CameraModel& camera);
   // Bins a run covers: those whose centre its upright span holds (at least one).

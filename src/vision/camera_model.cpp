@@ -59,6 +59,7 @@ CameraModel camera_model_of(const robot::RobotDescription& robot) {
   cam.cx_px = c.cx_px > 0.0 ? robot::from_opencv_cx(c.cx_px) : 0.0;
   cam.cy_px = c.cy_px > 0.0 ? robot::from_opencv_cx(c.cy_px) : 0.0;
   cam.distortion = {c.k1, c.k2, c.p1, c.p2, c.k3};
+  cam.response = {c.srgb, c.gamma};
   return cam;
 }
 

@@ -24,6 +24,7 @@
 #include <array>
 #include <optional>
 
+#include "common/colour_space.h"
 #include "robot/description.h"
 #include "robot/lens.h"
 
@@ -41,6 +42,10 @@ struct CameraModel {
   // (fx from hfov_deg, fy = fx, the image centre).
   double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0;
   std::array<double, 5> distortion{};  // k1, k2, p1, p2, k3 (OpenCV's order)
+  // How the camera encodes light (common/colour_space.h): vision undoes it
+  // before judging colours and brightness. Linear here; camera_model_of()
+  // takes the robot's (sRGB by default, as every webcam).
+  Response response{false, 1.0};
 
   // Focal length in columns (fx) and in rows (fy) [px].
   double focal_px() const;

@@ -12,13 +12,14 @@
 
 namespace robocop::vision {
 
-void ColourLut::build(const ColourSet& set) {
+void ColourLut::build(const ColourSet& set, const Response& response) {
   table_.assign(static_cast<std::size_t>(kCells) + 4, 0);
+  const ColourSet linear = linearised(set, response);
   int dark = 256;
   for (int qb = 0; qb < 64; ++qb)
     for (int qg = 0; qg < 64; ++qg)
       for (int qr = 0; qr < 64; ++qr) {
-        const std::uint8_t bit = classify_reference(set, (qb << 2) | 2, (qg << 2) | 2, (qr << 2) | 2);
+        const std::uint8_t bit = classify_linearised(linear, response, (qb << 2) | 2, (qg << 2) | 2, (qr << 2) | 2);
         table_[static_cast<std::size_t>((qb << 12) | (qg << 6) | qr)] = bit;
         if (bit) dark = std::min(dark, std::max({qb, qg, qr}) << 2);
       }

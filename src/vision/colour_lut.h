@@ -2,7 +2,8 @@
 //
 // The table has one byte (a one-hot class bit or 0) per cell of BGR quantised
 // to 6 bits a channel (2^18 cells, 256 KiB). Each cell holds
-// classify_reference() evaluated at the cell's representative colour
+// classify_reference() evaluated at the cell's representative colour, through
+// the camera's response
 // (each channel v -> (v & ~3) | 2), so lookup(b,g,r) equals
 // classify_reference(rep(b), rep(g), rep(r)) exactly; tests check every one of
 // the 2^24 colours against that and measure how often it differs from the
@@ -31,9 +32,11 @@ public:
   static constexpr int kCells = 1 << (3 * kBits);
 
   ColourLut() = default;
-  explicit ColourLut(const ColourSet& set) { build(set); }
+  explicit ColourLut(const ColourSet& set, const Response& response = kLinearResponse) { build(set, response); }
 
-  void build(const ColourSet& set);
+  // Each cell: classify_reference(set, rep(b), rep(g), rep(r), response) — the
+  // camera's response undone inside the table, so it costs nothing per pixel.
+  void build(const ColourSet& set, const Response& response = kLinearResponse);
 
   static constexpr int index(int b, int g, int r) {
     return ((b >> 2) << 12) | ((g >> 2) << 6) | (r >> 2);

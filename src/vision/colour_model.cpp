@@ -4,12 +4,14 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "vision/colour_bands.h"
 
 namespace robocop::vision {
 
 namespace {
 constexpr ModelInfo kModels[] = {
     {ModelKind::Chroma, "chroma", "chromaticity bounds around calibrated samples, noise-aware (default)"},
+    {ModelKind::Bands, "bands", "hue and saturation bands covering ordinary red and green paints, on linear light"},
     {ModelKind::Tutorial, "tutorial", "the tutorial's BGR box of +- 10 levels around each sample"},
 };
 }  // namespace
@@ -28,7 +30,7 @@ std::optional<ModelKind> parse_model(const std::string& name) {
   return std::nullopt;
 }
 
-double default_tolerance(ModelKind m) { return m == ModelKind::Chroma ? 0.07 : 10.0; }
+double default_tolerance(ModelKind m) { return m == ModelKind::Tutorial ? 10.0 : 0.07; }
 
 ColourSet default_colours(ModelKind model) {
   ColourSet set;
@@ -40,7 +42,9 @@ ColourSet default_colours(ModelKind model) {
   // The line and the walls are both neutral grey; the line's higher min_value
   // keeps most of the dim walls out, and a line follower should look at the
   // floor rows of the image anyway.
-  if (model == ModelKind::Chroma) {
+  if (model == ModelKind::Bands) {
+    set.bands = default_bands();
+  } else if (model == ModelKind::Chroma) {
     set.samples = {
         {ColourClass::Criminal, {20.0, 23.0, 184.0}, std::nullopt, std::nullopt},
         {ColourClass::Hostage, {31.0, 148.0, 36.0}, std::nullopt, std::nullopt},
@@ -90,9 +94,9 @@ constexpr double kGreyMargin = 0.5;
 // whose colour would leave that channel well below the clip level did not clip it.
 constexpr double kClippedImpliedFrac = 0.9;
 
-std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
-  const int v[3] = {b, g, r};
-  const int brightest = std::max({b, g, r});
+std::uint8_t classify_chroma(const ColourSet& set, const int v[3], const double lin[3]) {
+  // (raw levels v for clipping, linear levels lin for colour)
+  const double brightest = std::max({lin[0], lin[1], lin[2]});
   if (brightest < set.min_value) return 0;
   int clipped = 0, clipped_channel = -1;
   for (int k = 0; k < 3; ++k)
@@ -102,7 +106,7 @@ std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
     }
   if (clipped == 2) return 0;  // one exact channel says nothing about the colour
   const double bl = set.black_level;
-  const double x[3] = {std::max(b - bl, 0.0), std::max(g - bl, 0.0), std::max(r - bl, 0.0)};
+  const double x[3] = {std::max(lin[0] - bl, 0.0), std::max(lin[1] - bl, 0.0), std::max(lin[2] - bl, 0.0)};
   // Sum over the channels that carry exact values.
   double sum = 0.0;
   for (int k = 0; k < 3; ++k)
@@ -156,17 +160,68 @@ std::uint8_t classify_chroma(const ColourSet& set, int b, int g, int r) {
   return bit;
 }
 
+double linear_level(const Response& response, double level) {
+  return response.linear() ? level : 255.0 * decode(response, level / 255.0);
+}
+
 }  // namespace
 
-std::uint8_t classify_reference(const ColourSet& set, int b, int g, int r) {
-  return set.model == ModelKind::Chroma ? classify_chroma(set, b, g, r) : classify_tutorial(set, b, g, r);
+ColourSet linearised(const ColourSet& set, const Response& response) {
+  ColourSet out = set;
+  if (response.linear() || set.model == ModelKind::Tutorial) return out;  // the tutorial's box is on raw levels
+  for (ColourSample& s : out.samples)
+    for (double& c : s.bgr) c = linear_level(response, c);
+  out.black_level = linear_level(response, set.black_level);
+  return out;
 }
+
+std::uint8_t classify_linearised(const ColourSet& linear_set, const Response& response, int b, int g, int r) {
+  if (linear_set.model == ModelKind::Tutorial) return classify_tutorial(linear_set, b, g, r);
+  const int raw[3] = {b, g, r};
+  const double lin[3] = {linear_level(response, b), linear_level(response, g), linear_level(response, r)};
+  return linear_set.model == ModelKind::Chroma ? classify_chroma(linear_set, raw, lin)
+                                               : classify_bands(linear_set, raw, lin);
+}
+
+std::uint8_t classify_reference(const ColourSet& set, int b, int g, int r, const Response& response) {
+  return classify_linearised(linearised(set, response), response, b, g, r);
+}
+
+
+namespace {
+
+template <class Bad>
+void validate_bands(const ColourSet& set, const Bad& bad) {
+  if (set.bands.empty()) bad("no colour bands (expected at least one under 'bands')");
+  if (!std::isfinite(set.min_chroma) || set.min_chroma < 0.0 || set.min_chroma > 255.0)
+    bad("min_chroma = " + std::to_string(set.min_chroma) + " is out of range (expected 0..255)");
+  for (std::size_t i = 0; i < set.bands.size(); ++i) {
+    const ColourBand& b = set.bands[i];
+    const std::string where = "bands[" + std::to_string(i) + "]";
+    auto in = [&](double v, double lo, double hi, const char* key) {
+      if (!std::isfinite(v) || v < lo || v > hi)
+        bad(where + "." + key + " = " + std::to_string(v) + " is out of range (expected " + std::to_string(lo) +
+            ".." + std::to_string(hi) + ")");
+    };
+    in(b.hue_lo_deg, 0.0, 360.0, "hue_lo_deg");
+    in(b.hue_hi_deg, 0.0, 360.0, "hue_hi_deg");
+    in(b.saturation_min, 0.0, 1.0, "saturation_min");
+    in(b.saturation_max, b.saturation_min, 1.0, "saturation_max");
+    in(b.min_value, 0.0, 255.0, "min_value");
+  }
+}
+
+}  // namespace
 
 void validate_colours(const ColourSet& set, const std::string& what) {
   auto bad = [&](const std::string& msg) { throw InputError(what + ": " + msg); };
   auto finite = [](double v) { return std::isfinite(v); };
-  if (set.samples.empty()) bad("no colour samples (expected at least one under 'samples')");
-  const double max_tol = set.model == ModelKind::Chroma ? 1.0 : 255.0;
+  if (set.model == ModelKind::Bands) {
+    validate_bands(set, bad);
+  } else if (set.samples.empty()) {
+    bad("no colour samples (expected at least one under 'samples')");
+  }
+  const double max_tol = set.model == ModelKind::Tutorial ? 255.0 : 1.0;
   auto check_tol = [&](double t, const std::string& where) {
     if (!finite(t) || t < 0.0 || t > max_tol)
       bad(where + " = " + std::to_string(t) + " is out of range (expected 0.." +

@@ -5,7 +5,10 @@
 // several allowed). classify_reference() is the exact, slow definition of the
 // model; ColourLut (colour_lut.h) compiles it into a table for the hot path.
 //
-// Two models:
+// Three models:
+//  * Bands (default) — ColourBand below: hue and saturation bands that cover
+//    the paints a team may meet out of the box (reds crimson to vermilion,
+//    greens olive-yellowish to bluish), on linear light.
 //  * Tutorial — the tutorial's box: a pixel matches a sample when each of B, G,
 //    R is within ±tolerance (default 10) of the sample's value.
 //  * Chroma — darkness-robust: with S = B+G+R (after subtracting black_level),
@@ -37,11 +40,12 @@
 #include <string>
 #include <vector>
 
+#include "common/colour_space.h"
 #include "vision/colour_class.h"
 
 namespace robocop::vision {
 
-enum class ModelKind { Chroma, Tutorial };
+enum class ModelKind { Bands, Chroma, Tutorial };
 
 // The colour models, one registry: {kind, name, help}; the CLI's --model
 // choices and help come from it.
@@ -62,6 +66,17 @@ struct ColourSample {
   std::optional<double> min_value;           // chroma: overrides the set's min_value
 };
 
+// Bands model: a class is a band of hue and saturation (HSV of the pixel's
+// linear levels re-encoded by the power 1/2.2, so brightness changes neither)
+// above a darkest brightest-channel level. Hue bounds may wrap through 0
+// (hue_lo_deg > hue_hi_deg, e.g. 340..20).
+struct ColourBand {
+  ColourClass cls = ColourClass::Criminal;
+  double hue_lo_deg = 0.0, hue_hi_deg = 360.0;  // [deg]
+  double saturation_min = 0.0, saturation_max = 1.0;
+  double min_value = 10.0;  // [linear levels] darkest max(B,G,R) given this class
+};
+
 struct ColourSet {
   ModelKind model = ModelKind::Chroma;
   // Tutorial: half-width of the BGR box [levels]. Chroma: L∞ half-width in
@@ -73,8 +88,16 @@ struct ColourSet {
   double black_level = 0.0;   // Chroma: sensor offset subtracted first [levels]
   double saturation = 252.0;  // Chroma: a channel at or above this is clipped [levels]
                               // (252: the LUT cell 252..255 as a whole counts as clipped)
-  std::vector<ColourSample> samples;
+  std::vector<ColourSample> samples;  // chroma and tutorial models
+  std::vector<ColourBand> bands;      // bands model
+  // Bands: the least max − min of a pixel's linear levels that carries colour
+  // (6 σ of the simulated camera's read noise spread over three channels: a
+  // dim grey floor's noise does not reach it).
+  double min_chroma = 7.0;            // [linear levels]
 };
+
+// What every caller passes for a camera already linear (the old renderer).
+inline constexpr Response kLinearResponse{false, 1.0};
 
 // Default tolerance of each model (tutorial: 10 levels; chroma: 0.07).
 double default_tolerance(ModelKind m);
@@ -83,8 +106,15 @@ double default_tolerance(ModelKind m);
 // line, door frames), for the given model.
 ColourSet default_colours(ModelKind model = ModelKind::Chroma);
 
-// The model's definition: class_bit() of the winning class, or 0.
-std::uint8_t classify_reference(const ColourSet& set, int b, int g, int r);
+// The model's definition: class_bit() of the winning class, or 0, for the raw
+// pixel (b, g, r) of a camera with `response`: the pixel and the samples are
+// linearised first (the tutorial's box stays on raw levels, as the tutorial does it).
+std::uint8_t classify_reference(const ColourSet& set, int b, int g, int r, const Response& response = kLinearResponse);
+
+// The set with its samples' levels linearised through `response` once, and
+// classify_reference() on such a set (what ColourLut::build() uses).
+ColourSet linearised(const ColourSet& set, const Response& response);
+std::uint8_t classify_linearised(const ColourSet& linear_set, const Response& response, int b, int g, int r);
 
 // Throws InputError naming `what` if the set is unusable (no samples, a
 // tolerance or value out of range, a non-finite number).

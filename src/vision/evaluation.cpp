@@ -11,6 +11,8 @@ Score& Score::operator+=(const Score& o) {
   frames += o.frames;
   visible += o.visible;
   found += o.found;
+  hostages_visible += o.hostages_visible;
+  hostages_found += o.hostages_found;
   detections += o.detections;
   correct += o.correct;
   duplicates += o.duplicates;
@@ -68,8 +70,14 @@ Score score_frame(std::span<const Target> detections, const Perception& percepti
   for (std::size_t i = 1; i <= n; ++i) {
     if (pixels[i] < min_visible_px) continue;
     ++s.visible;
-    if (hits[i] > 0) ++s.found;
-    else if (missed) missed->push_back(static_cast<int>(i - 1));
+    const bool hostage = kinds[i - 1] == ColourClass::Hostage;
+    s.hostages_visible += hostage;
+    if (hits[i] > 0) {
+      ++s.found;
+      s.hostages_found += hostage;
+    } else if (missed) {
+      missed->push_back(static_cast<int>(i - 1));
+    }
   }
   return s;
 }

@@ -30,12 +30,17 @@ struct Score {
   long frames = 0;
   long visible = 0;          // visible targets
   long found = 0;            // visible targets with a correct detection
+  long hostages_visible = 0; // of them hostages (those the fire interlock must see)
+  long hostages_found = 0;
   long detections = 0;
   long correct = 0;
   long duplicates = 0;
   long confusions = 0;
   long false_positives = 0;
   double recall() const { return visible ? static_cast<double>(found) / static_cast<double>(visible) : 1.0; }
+  double hostage_recall() const {
+    return hostages_visible ? static_cast<double>(hostages_found) / static_cast<double>(hostages_visible) : 1.0;
+  }
   double precision() const {
     const long counted = detections - duplicates;
     return counted ? static_cast<double>(correct) / static_cast<double>(counted) : 1.0;

@@ -35,7 +35,7 @@ std::optional<LensCorrection> lens_correction(const std::string& name) {
 }
 
 Perception::Perception(const ColourSet& colours, const CameraModel& camera, const PerceptionOptions& options)
-    : lut_(colours), camera_(camera), options_(options), part_options_(options.targets),
+    : lut_(colours, camera.response), camera_(camera), options_(options), part_options_(options.targets),
       min_value_(colours.min_value), lens_(camera.lens()) {
   const bool distorted = lens_.distorted();
   remap_ = distorted && options.lens == LensCorrection::Image;
@@ -44,6 +44,10 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
     map_ = make_undistort_map(lens_);
     undistorted_.create(camera.height_px, camera.width_px, CV_8UC3);
   }
+  for (int v = 0; v < 256; ++v)
+    linear_[static_cast<std::size_t>(v)] = static_cast<std::uint8_t>(
+        camera.response.linear() ? v : std::lround(255.0 * decode(camera.response, v / 255.0)));
+  if (!camera.response.linear()) splitter_.set_linear_levels(linear_);
   part_options_.narrow_solidity = options.targets.part_narrow_solidity;
   part_options_.min_width_frac = options.targets.part_min_width_frac;
   segmenter_.reserve(camera.width_px, camera.height_px);
@@ -167,7 +171,7 @@ bool Perception::top_in_dark(const cv::Mat& bgr, const Blob& b, std::span<const 
   for (const Run& r : runs) {
     if (r.y >= b.y + o.dark_top_rows) break;  // runs come in raster order
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
-    for (int x = r.x0; x < r.x1; ++x, p += 3) own += std::max({p[0], p[1], p[2]});
+    for (int x = r.x0; x < r.x1; ++x, p += 3) own += linear_[std::max({p[0], p[1], p[2]})];
     own_n += r.x1 - r.x0;
   }
   if (own_n == 0 || static_cast<double>(own) >= o.dark_top_fade * min_value_ * static_cast<double>(own_n))
@@ -175,7 +179,7 @@ bool Perception::top_in_dark(const cv::Mat& bgr, const Blob& b, std::span<const 
   const std::uint8_t* above = bgr.ptr<std::uint8_t>(b.y - o.dark_top_above_rows) + 3 * b.x;
   int dark = 0;
   const double dim = o.dark_top_above * min_value_;
-  for (int x = 0; x < b.w; ++x, above += 3) dark += std::max({above[0], above[1], above[2]}) < dim;
+  for (int x = 0; x < b.w; ++x, above += 3) dark += linear_[std::max({above[0], above[1], above[2]})] < dim;
   return dark >= o.dark_top_above_frac * b.w;
 }
 
@@ -215,14 +219,14 @@ bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<
     for (int y = std::max(t.y, foot - kOwnRowsAboveFoot); y <= foot; ++y) {
       const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x;
       if (cls.ptr<std::uint8_t>(y)[x] == bit) {
-        own += std::max({p[0], p[1], p[2]});
+        own += linear_[std::max({p[0], p[1], p[2]})];
         ++own_n;
       }
     }
     for (int y = foot + kFloorGapRows; y < std::min(foot + kFloorEndRows, camera_.height_px); ++y) {
       const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x;
       if (!(cls.ptr<std::uint8_t>(y)[x] & in_front_bits)) {
-        ++histogram[std::max({p[0], p[1], p[2]})];
+        ++histogram[linear_[std::max({p[0], p[1], p[2]})]];
         ++below_n;
       }
     }

@@ -150,6 +150,7 @@ private:
              bool behind_neighbour = false);
 
   ColourLut lut_;
+  std::array<std::uint8_t, 256> linear_{};  // raw level -> linear level (the camera's response undone)
   CameraModel camera_;
   PerceptionOptions options_;
   TargetOptions part_options_;  // for split parts: part_narrow_solidity and part_min_width_frac in force

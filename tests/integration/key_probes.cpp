@@ -1,5 +1,6 @@
 #include "key_probes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -177,12 +178,20 @@ std::uint64_t probe_scrape(const Arena& arena) {
 }
 
 constexpr int kTourHeadings = 8;
-// Frames from each room's centre in kTourHeadings headings, standing targets.
-std::vector<cv::Mat> tour_frames(const Arena& arena) {
-  const sim::World world(arena);
-  sim::CameraRenderer camera(world, sim::robot_as_run(arena).camera);
+// The tour's second pass sees the headlight's highlights: every other
+// cylinder glossy and the floor with at least this sheen, so that the
+// highlight keys (specular, shininess, floor_shininess) show.
+constexpr double kTourFloorSheen = 0.3;
+// Frames from each room's centre in kTourHeadings headings, standing targets
+// (glossy as the arena says; in the glossy pass, every other one as well).
+std::vector<cv::Mat> tour_frames(const Arena& arena, bool glossy_pass = false) {
+  Arena shown = arena;
+  if (glossy_pass) shown.lighting.floor_sheen = std::max(arena.lighting.floor_sheen, kTourFloorSheen);
+  const sim::World world(shown);
+  sim::CameraRenderer camera(world, sim::robot_as_run(shown).camera);
   std::vector<sim::TargetInstance> targets;
-  for (const sim::FlatTarget& t : world.targets()) targets.push_back({t.target.position_m, t.target.kind, false});
+  for (const sim::FlatTarget& t : world.targets())
+    targets.push_back({t.target.position_m, t.target.kind, false, t.target.glossy || (glossy_pass && targets.size() % 2)});
   std::vector<cv::Mat> frames;
   Rng rng(1);
   for (const sim::Room& room : arena.rooms)
@@ -197,7 +206,8 @@ std::vector<cv::Mat> tour_frames(const Arena& arena) {
 
 std::uint64_t probe_tour(const Arena& arena) {
   Digest d;
-  for (const cv::Mat& f : tour_frames(arena)) d.mat(f);
+  for (const bool glossy : {false, true})
+    for (const cv::Mat& f : tour_frames(arena, glossy)) d.mat(f);
   return d.h;
 }
 

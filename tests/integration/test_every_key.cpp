@@ -53,6 +53,10 @@ const Mode kModes[] = {
      "the as_given probe (vision's ranging)",
      nullptr},
     {"course.target_height_m", "as course.target_diameter_m: the as_given probe (vision's ranging)", nullptr},
+    {"camera.exposure_lag_s", "how fast simulated auto exposure adjusts: checked with camera.auto_exposure on",
+     [](RobotDescription& r) { r.camera.auto_exposure = true; }},
+    {"camera.white_balance_lag_s", "how fast simulated white balance adjusts: checked with camera.auto_white_balance on",
+     [](RobotDescription& r) { r.camera.auto_white_balance = true; }},
     {"course.wall_height_m",
      "as course.target_diameter_m, and only the door follower (--line door) uses it, to range a door strip by its "
      "top: the as_given probe's door-follower approach to a door",
@@ -70,13 +74,11 @@ const Fixed kFixed[] = {
 
 // Keys only a real camera takes (io::CameraSource sets them through
 // cv::VideoCapture properties and reports what the camera accepted; the
-// simulator renders a camera without automatic controls). Tested in
+// simulator models the automatic modes, not these backend values). Tested in
 // tests/unit/io/test_camera_source.cpp and by `robocop run`'s report.
 const Fixed kRealCameraOnly[] = {
-    {"camera.auto_exposure", "a real camera's automatic exposure (VideoCapture CAP_PROP_AUTO_EXPOSURE)"},
     {"camera.exposure", "a real camera's manual exposure (CAP_PROP_EXPOSURE)"},
     {"camera.gain", "a real camera's gain (CAP_PROP_GAIN)"},
-    {"camera.auto_white_balance", "a real camera's automatic white balance (CAP_PROP_AUTO_WB)"},
     {"camera.white_balance_k", "a real camera's white balance temperature (CAP_PROP_WB_TEMPERATURE)"},
 };
 
@@ -375,6 +377,18 @@ TEST(EveryKey, ColoursFile) {
     ASSERT_TRUE(diff) << e.key << ": the changed file does not load";
     EXPECT_EQ(*diff, "perception") << e.key << " changes nothing";
   }
+}
+
+// The bands model's keys, on a bands file: its min_chroma and each band's keys.
+TEST(EveryKey, BandsColoursFile) {
+  const vision::ColourSet base = vision::default_colours(vision::ModelKind::Bands);
+  const std::function<Judge<vision::ColourSet>(const vision::ColourSet&)> judge = colour_judge;
+  const Judge<vision::ColourSet> j = colour_judge(base);
+  expect_every_key_matters<vision::ColourSet, vision::ColourSet>(
+      "", vision::bands_set_fields(), base, [](vision::ColourSet& s) -> vision::ColourSet& { return s; }, j, judge);
+  expect_every_key_matters<vision::ColourSet, vision::ColourBand>(
+      "bands[0].", vision::band_fields(), base, [](vision::ColourSet& s) -> vision::ColourBand& { return s.bands[0]; },
+      j, judge);
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ TEST(ColoursFile, RejectsBadInputWithPositionAndExpectation) {
   EXPECT_NE(error_of("model: chroma\n" + ok_sample + "colour: 3\n").find("c.yaml:4:1: colour: unknown key"), std::string::npos);
   EXPECT_NE(error_of("model: chroma\nmodel: chroma\n" + ok_sample).find("duplicate"), std::string::npos);
   EXPECT_NE(error_of(ok_sample).find("model: missing"), std::string::npos);
-  EXPECT_NE(error_of("model: hsv\n" + ok_sample).find("model: got 'hsv', expected chroma or tutorial"), std::string::npos);
+  EXPECT_NE(error_of("model: hsv\n" + ok_sample).find("model: got 'hsv', expected bands, chroma or tutorial"), std::string::npos);
   EXPECT_NE(error_of("model: chroma\n").find("samples: missing"), std::string::npos);
   EXPECT_NE(error_of("model: chroma\nsamples: []\n").find("no colour samples"), std::string::npos);
   EXPECT_NE(error_of("model: chroma\nsamples:\n  - {class: thief, bgr: [1, 2, 3]}\n").find("samples[0].class"), std::string::npos);

@@ -1,0 +1,73 @@
+#include "vision/colour_bands.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace robocop::vision {
+
+namespace {
+
+// The power that re-encodes linear light for hue and saturation: a display's
+// gamma, so that bands read as the paint's HSV in an image editor.
+constexpr double kPerceptualGamma = 2.2;
+// Margins of the default bands beyond the paints' bands [deg, fraction].
+constexpr double kHueMargin_deg = 5.0;
+constexpr double kSaturationMargin = 0.15;
+// The paints' bands (sim/paints.h's kWideReds and kWideGreens).
+constexpr double kRedHalfWidth_deg = 15.0;
+constexpr double kGreenLo_deg = 90.0, kGreenHi_deg = 160.0;
+constexpr double kPaintSaturationMin = 0.5;
+// The door frames' blue (rendered hue about 204°) and the line's white.
+constexpr double kBlueLo_deg = 185.0, kBlueHi_deg = 255.0;
+constexpr double kBlueSaturationMin = 0.35;
+constexpr double kDoorMinValue = 24.0;        // [linear levels] the darkest the door follower was tuned with
+constexpr double kLineSaturationMax = 0.15;   // white: nearly equal channels
+constexpr double kLineMinValue = 120.0;       // [linear levels] brighter than the walls a line follower sees
+constexpr double kTargetMinValue = 6.0;       // [linear levels] 3 σ of the simulated camera's read noise
+constexpr int kClipLevel = 252;               // [raw levels] a channel here has lost its value
+
+bool hue_in(double hue, double lo, double hi) {
+  return lo <= hi ? hue >= lo && hue <= hi : hue >= lo || hue <= hi;
+}
+
+}  // namespace
+
+std::vector<ColourBand> default_bands() {
+  const double sat = kPaintSaturationMin - kSaturationMargin;
+  return {
+      {ColourClass::Criminal, 360.0 - kRedHalfWidth_deg - kHueMargin_deg, kRedHalfWidth_deg + kHueMargin_deg, sat, 1.0,
+       kTargetMinValue},
+      {ColourClass::Hostage, kGreenLo_deg - kHueMargin_deg, kGreenHi_deg + kHueMargin_deg, sat, 1.0, kTargetMinValue},
+      {ColourClass::Door, kBlueLo_deg, kBlueHi_deg, kBlueSaturationMin, 1.0, kDoorMinValue},
+      {ColourClass::Line, 0.0, 360.0, 0.0, kLineSaturationMax, kLineMinValue},
+  };
+}
+
+Hsv band_hsv(const double lin[3]) {
+  auto p = [](double x) { return std::pow(std::max(x, 0.0) / 255.0, 1.0 / kPerceptualGamma); };
+  return hsv_of_rgb(p(lin[2]), p(lin[1]), p(lin[0]));
+}
+
+std::uint8_t classify_bands(const ColourSet& set, const int raw[3], const double lin[3]) {
+  int clipped = 0;
+  for (int k = 0; k < 3; ++k) clipped += raw[k] >= kClipLevel;
+  const double brightest = std::max({lin[0], lin[1], lin[2]});
+  const double chroma = brightest - std::min({lin[0], lin[1], lin[2]});
+  const Hsv hsv = band_hsv(lin);
+  for (const ColourBand& band : set.bands) {
+    if (brightest < band.min_value) continue;
+    const bool neutral = band.saturation_min <= 0.0;
+    if (clipped == 3) {
+      if (neutral) return class_bit(band.cls);
+      continue;
+    }
+    if (clipped == 2 && !neutral) continue;
+    if (!neutral && chroma < set.min_chroma) continue;
+    if (hsv.saturation < band.saturation_min || hsv.saturation > band.saturation_max) continue;
+    if (!neutral && !hue_in(hsv.hue_deg, band.hue_lo_deg, band.hue_hi_deg)) continue;
+    return class_bit(band.cls);
+  }
+  return 0;
+}
+
+}  // namespace robocop::vision
