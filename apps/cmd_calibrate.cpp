@@ -34,7 +34,18 @@ struct CalibrateArgs {
   int radius = 3;
   std::optional<double> tolerance;
   bool replace = false;
+  std::string response = "srgb";  // how the image's camera encoded it
 };
+
+Response image_response(const CalibrateArgs& a) { return {a.response == "srgb", 1.0}; }
+
+// A clicked colour in the set's samples' levels (those of the camera they were measured through).
+std::array<double, 3> in_set_levels(const vision::ColourSet& set, const Response& image, std::array<double, 3> bgr) {
+  const Response to = set.samples_response();
+  if (to.srgb == image.srgb && to.gamma == image.gamma) return bgr;
+  for (double& c : bgr) c = 255.0 * encode(to, decode(image, c / 255.0));
+  return bgr;
+}
 
 std::pair<int, int> parse_point(const std::string& s) {
   const auto comma = s.find(',');
@@ -64,6 +75,7 @@ vision::ColourSet starting_set(const CalibrateArgs& a) {
   vision::ColourSet set;
   set.model = *model;
   set.tolerance = vision::default_tolerance(*model);
+  set.samples_srgb = image_response(a).srgb;  // clicked samples are in the image's levels
   return set;
 }
 
@@ -90,7 +102,7 @@ void run_headless(const CalibrateArgs& a, const cv::Mat& img, vision::SampleStat
   std::vector<bool> replaced(vision::kNumClasses, false);
   for (const auto& [c, bgr] : picks) {
     const bool first = !replaced[static_cast<std::size_t>(c)];
-    vision::add_sample(set, c, bgr, a.replace && first);
+    vision::add_sample(set, c, in_set_levels(set, image_response(a), bgr), a.replace && first);
     replaced[static_cast<std::size_t>(c)] = true;
   }
   vision::validate_colours(set, "calibrate");
@@ -118,6 +130,7 @@ struct Gui {
   std::optional<std::array<double, 3>> last;
   int last_x = -1, last_y = -1;
   bool dirty = true, changed = false;
+  Response response;  // the image's camera's
 };
 
 void on_mouse(int event, int x, int y, int, void* user) {
@@ -137,7 +150,7 @@ void redraw(const Gui& g, const char* window) {
   cv::Mat view = g.image.clone();
   // Show what the current colours classify, as a tint over the image.
   if (!g.set.samples.empty()) {
-    const vision::ColourLut lut(g.set);
+    const vision::ColourLut lut(g.set, g.response);
     cv::Mat cls;
     lut.classify_image(g.image, cls);
     for (int y = 0; y < view.rows; ++y) {
@@ -161,6 +174,7 @@ void run_gui(const CalibrateArgs& a, const cv::Mat& img, vision::SampleStat stat
   Gui g;
   g.image = img;
   g.set = starting_set(a);
+  g.response = image_response(a);
   if (a.tolerance) g.set.tolerance = *a.tolerance;
   g.stat = stat;
   g.radius = a.radius;
@@ -205,7 +219,7 @@ void run_gui(const CalibrateArgs& a, const cv::Mat& img, vision::SampleStat stat
       if (!g.last) {
         std::printf("no sample yet: click a pixel first\n");
       } else {
-        vision::add_sample(g.set, c, *g.last, a.replace);
+        vision::add_sample(g.set, c, in_set_levels(g.set, image_response(a), *g.last), a.replace);
         print_sample("assigned", c, g.last_x, g.last_y, *g.last);
         g.changed = true;
       }
@@ -251,6 +265,11 @@ void add_calibrate_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--stat", args->stat, "Neighbourhood statistic: mean or mode (per channel)")->capture_default_str();
   cmd->add_option("--radius", args->radius, "Neighbourhood half-size [px], 0..50 (3 = 7x7)")->capture_default_str();
   cmd->add_option("--tolerance", args->tolerance, "Tolerance (chroma: 0..1 chromaticity; tutorial: 0..255 levels)");
+  cmd->add_option("--response", args->response,
+                  "How the image's camera encoded it: srgb (webcams, photos, the simulator's default camera) or "
+                  "linear (a linear sensor, camera.srgb false); the samples are stored with it")
+      ->check(CLI::IsMember({"srgb", "linear"}))
+      ->capture_default_str();
   cmd->add_flag("--replace", args->replace, "A new sample replaces the class's earlier samples instead of adding");
   cmd->callback([args, &exit_code] {
     if (args->stat != "mean" && args->stat != "mode")

@@ -168,10 +168,18 @@ double linear_level(const Response& response, double level) {
 
 ColourSet linearised(const ColourSet& set, const Response& response) {
   ColourSet out = set;
-  if (response.linear() || set.model == ModelKind::Tutorial) return out;  // the tutorial's box is on raw levels
+  const Response from = set.samples_response();
+  if (set.model == ModelKind::Tutorial) {  // the tutorial's box is on the camera's raw levels
+    if (from.srgb == response.srgb && from.gamma == response.gamma) return out;
+    for (ColourSample& s : out.samples)
+      for (double& c : s.bgr) c = 255.0 * encode(response, linear_level(from, c) / 255.0);
+    return out;
+  }
   for (ColourSample& s : out.samples)
-    for (double& c : s.bgr) c = linear_level(response, c);
-  out.black_level = linear_level(response, set.black_level);
+    for (double& c : s.bgr) c = linear_level(from, c);
+  out.black_level = linear_level(from, set.black_level);
+  out.samples_srgb = false;
+  out.samples_gamma = 1.0;
   return out;
 }
 

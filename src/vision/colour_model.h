@@ -89,6 +89,12 @@ struct ColourSet {
   double saturation = 252.0;  // Chroma: a channel at or above this is clipped [levels]
                               // (252: the LUT cell 252..255 as a whole counts as clipped)
   std::vector<ColourSample> samples;  // chroma and tutorial models
+  // The response the samples' levels were measured through: linear for the
+  // built-in defaults (the paints' levels under full light), the camera's for
+  // samples clicked on its images (robocop calibrate --response).
+  bool samples_srgb = false;
+  double samples_gamma = 1.0;
+  Response samples_response() const { return {samples_srgb, samples_gamma}; }
   std::vector<ColourBand> bands;      // bands model
   // Bands: the least max − min of a pixel's linear levels that carries colour
   // (6 σ of the simulated camera's read noise spread over three channels: a
@@ -111,8 +117,10 @@ ColourSet default_colours(ModelKind model = ModelKind::Chroma);
 // linearised first (the tutorial's box stays on raw levels, as the tutorial does it).
 std::uint8_t classify_reference(const ColourSet& set, int b, int g, int r, const Response& response = kLinearResponse);
 
-// The set with its samples' levels linearised through `response` once, and
-// classify_reference() on such a set (what ColourLut::build() uses).
+// The set made ready for a camera with `response`, once: the samples'
+// levels linearised through samples_response() (the tutorial's: re-encoded
+// into the camera's raw levels); and classify_reference() on such a set (what
+// ColourLut::build() uses).
 ColourSet linearised(const ColourSet& set, const Response& response);
 std::uint8_t classify_linearised(const ColourSet& linear_set, const Response& response, int b, int g, int r);
 

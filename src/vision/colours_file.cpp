@@ -28,6 +28,8 @@ const config::Field<ColourSet> kSetFields[] = {
     {"min_value", &ColourSet::min_value, config::closed(0.0, 255.0), "levels", "chroma: darkest max(B,G,R) given a class"},
     {"black_level", &ColourSet::black_level, config::closed(0.0, 254.0), "levels", "chroma: sensor offset"},
     {"saturation", &ColourSet::saturation, config::closed(1.0, 255.0), "levels", "chroma: clipped from this level"},
+    {"samples_srgb", &ColourSet::samples_srgb, {}, "", "the samples were measured through an sRGB camera"},
+    {"samples_gamma", &ColourSet::samples_gamma, config::closed(1.0, 3.0), "", "with samples_srgb false: through level = linear^(1/gamma)"},
 };
 
 const config::Field<ColourSet> kBandsSetFields[] = {
@@ -127,7 +129,7 @@ ColourSet read_colours(Ctx& c, const YAML::Node& root) {
     throw InputError(c.source + (c.blank ? ": the file is empty" : ": the file holds no YAML value") + ", expected " + kHint);
   if (!root.IsMap()) config::fail(c, root.Mark(), "", std::string("expected ") + kHint + ", got " + config::describe(root));
   const MapView m(c, root, "", {"format", "version", "model", "tolerance", "noise_margin", "min_value", "black_level",
-                                "saturation", "min_chroma", "samples", "bands"});
+                                "saturation", "samples_srgb", "samples_gamma", "min_chroma", "samples", "bands"});
   ColourSet set;
   read_header(c, m, set);
   const bool bands = set.model == ModelKind::Bands;
