@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "vision/highlight_join.h"
 #include "vision/lens_correction.h"
 
 namespace robocop::vision {
@@ -10,13 +11,9 @@ namespace robocop::vision {
 namespace {
 constexpr int kMinSplitWidthPx = 6;          // [px] a narrower blob holds no two cylinders' parts: judged whole
 constexpr std::size_t kMinPartColumns = 2;   // [upright columns] a narrower part is not tried
-constexpr int kFootEndDivisor = 5;           // a fifth of the columns off each side: the foot's middle three fifths
-constexpr int kFootBandMinRows = 3;          // [rows] a foot within this of the bottom stands on it…
-constexpr int kFootBandDivisor = 30;         // …or within this part of the target's height (a lower foot arc)
-constexpr int kOwnRowsAboveFoot = 4;         // [rows] the target's own brightness: its foot row and these above
-constexpr int kFloorGapRows = 2;             // [rows] the floor from this far below the foot (the edge blurs)…
-constexpr int kFloorEndRows = 5;             // …to before this far: close enough to be what it stands on
-constexpr int kFloorQuantileDivisor = 4;     // the darker quarter below the foot must be floor-dark
+constexpr int kNoJoin = -1;                  // join_: a blob judged on its own…
+constexpr int kJoinedRight = -2;             // …the right one of a joined pair…
+constexpr int kJoinedDone = -3;              // …or one of a pair that made a target
 }  // namespace
 
 const char* lens_correction_name(LensCorrection c) {
@@ -52,13 +49,16 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
   targets_.reserve(pixels / static_cast<std::size_t>(std::max(options.targets.min_area, 1)) + 1);
   for (auto& v : by_class_) v.reserve(pixels / static_cast<std::size_t>(std::max(options.segment.min_area, 1)) + 1);
   target_runs_.reserve(pixels);
+  joined_runs_.reserve(pixels / 2 + 1);  // two blobs' runs: at most one in two pixels of a row
+  filled_runs_.reserve(pixels / 2 + 1);
+  join_.reserve(by_class_[0].capacity());
+  target_blobs_.reserve(by_class_[0].capacity());
   splitter_.reserve(camera.width_px, camera.height_px);
   foot_row_.reserve(static_cast<std::size_t>(camera.width_px));
   candidates_.reserve(targets_.capacity());
 }
 
-bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index) {
-  const auto runs = segmenter_.runs_of(b);
+bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index) {
   const auto cuts = splitter_.cut(bgr, b, runs, camera_, options_.targets);
   if (cuts.size() <= 2) return false;  // no split point: nothing new to try
   bool any = false;
@@ -73,34 +73,14 @@ bool Perception::split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_
       if (ra < re) target_runs_.push_back(Run{r.y, ra, re, r.bit});
     }
     keep_main_rows(first);
-    Blob sub;
-    sub.cls = b.cls;
-    std::int64_t sx = 0, sy = 0;
-    int y0 = b.y + b.h, y1 = b.y - 1, sx0 = b.x + b.w, sx1 = b.x;
-    for (std::size_t k = first; k < target_runs_.size(); ++k) {
-      const Run& r = target_runs_[k];
-      const int len = r.x1 - r.x0;
-      sub.area += len;
-      sx += static_cast<std::int64_t>(len) * (r.x0 + r.x1 - 1) / 2;
-      sy += static_cast<std::int64_t>(len) * r.y;
-      y0 = std::min(y0, r.y);
-      y1 = std::max(y1, r.y);
-      sx0 = std::min(sx0, r.x0);
-      sx1 = std::max(sx1, r.x1);
-    }
+    const std::span<const Run> own{target_runs_.data() + first, target_runs_.size() - first};
+    const Blob sub = blob_of_runs(b.cls, own);
     if (sub.area < options_.targets.min_area) {
       target_runs_.resize(first);
       continue;
     }
-    sub.x = sx0;
-    sub.w = sx1 - sx0;
-    sub.y = y0;
-    sub.h = y1 - y0 + 1;
-    sub.cx = static_cast<double>(sx) / sub.area;
-    sub.cy = static_cast<double>(sy) / sub.area;
     const bool behind = splitter_.behind_neighbour(s, options_.targets.behind_rows);
-    if (judge(bgr, sub, {target_runs_.data() + first, target_runs_.size() - first}, blob_index, static_cast<int>(first),
-              behind))
+    if (judge(bgr, sub, own, blob_index, static_cast<int>(first), true, behind))
       any = true;
     else
       target_runs_.resize(first);
@@ -132,7 +112,7 @@ void Perception::keep_main_rows(std::size_t first) {
 }
 
 bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, int runs_first,
-                       bool behind_neighbour) {
+                       bool part, bool behind_neighbour) {
   const MeasuredBox box = undistort_points_ ? undistorted_box(b, runs, lens_) : box_of(b);
   Shape shape;
   if (options_.targets.filter == ShapeFilter::Cylinder) shape = shapes_.analyse(b, runs, options_.targets.shape);
@@ -140,14 +120,24 @@ bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> r
   BlobSurroundings around;
   if (options_.targets.filter == ShapeFilter::Cylinder) around.top_in_dark = top_in_dark(bgr, b, runs);
   around.behind_neighbour = behind_neighbour;
-  bool ok = evaluate_target(b, shape, camera_, runs_first >= 0 ? part_options_ : options_.targets, t, around, &box);
+  const TargetOptions& to = part ? part_options_ : options_.targets;
+  bool ok = evaluate_target(b, shape, camera_, to, t, around, &box);
+  // Rejected, perhaps for a foot hidden behind something nearer: judged
+  // again, with that known, from its top (targets.h).
+  if (!ok && options_.targets.filter == ShapeFilter::Cylinder && options_.targets.hidden_foot &&
+      foot_hidden(bgr, b, runs, box)) {
+    around.foot_hidden = true;
+    ok = evaluate_target(b, shape, camera_, to, t, around, &box);
+  }
   const char* verdict = t.rejected ? t.rejected : "accepted";
-  if (ok && options_.targets.filter == ShapeFilter::Cylinder && !stands_on_floor(bgr, t, runs)) {
+  // A hidden foot stands on no floor in view: foot_hidden() checked what hides it.
+  if (ok && options_.targets.filter == ShapeFilter::Cylinder && t.distance_source != DistanceSource::Top &&
+      !stands_on_floor(bgr, t, runs)) {
     ok = false;
     verdict = "brighter below its foot than a floor";
   }
   if (record_) {
-    candidates_.push_back({blob_index, b.x, b.y, b.w, b.h, runs_first >= 0, verdict, candidate_runs_.size(), runs.size()});
+    candidates_.push_back({blob_index, b.x, b.y, b.w, b.h, part, verdict, candidate_runs_.size(), runs.size()});
     candidate_runs_.insert(candidate_runs_.end(), runs.begin(), runs.end());
   }
   if (!ok) return false;
@@ -160,79 +150,62 @@ bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> r
   return true;
 }
 
-bool Perception::top_in_dark(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs) const {
+void Perception::find_highlight_joins(const cv::Mat& bgr) {
+  const auto blobs = segmenter_.blobs();
+  join_.assign(blobs.size(), kNoJoin);
+  if (options_.targets.filter != ShapeFilter::Cylinder || !options_.targets.highlight.join) return;
+  target_blobs_.clear();
+  for (std::size_t i = 0; i < blobs.size(); ++i)
+    if (blobs[i].cls == ColourClass::Criminal || blobs[i].cls == ColourClass::Hostage) target_blobs_.push_back(static_cast<int>(i));
   const TargetOptions& o = options_.targets;
-  if (b.y < o.dark_top_above_rows) return false;
-  long own = 0, own_n = 0;
-  for (const Run& r : runs) {
-    if (r.y >= b.y + o.dark_top_rows) break;  // runs come in raster order
-    const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
-    for (int x = r.x0; x < r.x1; ++x, p += 3) own += std::max({p[0], p[1], p[2]});
-    own_n += r.x1 - r.x0;
+  for (const int i : target_blobs_) {
+    if (join_[static_cast<std::size_t>(i)] != kNoJoin) continue;
+    const Blob& left = blobs[static_cast<std::size_t>(i)];
+    int best = -1;  // the widest pair the highlight joins: blobs inside its gap (its core's specks) go with it
+    for (const int k : target_blobs_) {
+      const Blob& right = blobs[static_cast<std::size_t>(k)];
+      if (k == i || join_[static_cast<std::size_t>(k)] != kNoJoin || right.cls != left.cls || right.x <= left.x ||
+          (best >= 0 && right.x + right.w <= blobs[static_cast<std::size_t>(best)].x + blobs[static_cast<std::size_t>(best)].w))
+        continue;
+      if (split_by_highlight(bgr, classes(), left, segmenter_.runs_of(left), right, segmenter_.runs_of(right), camera_,
+                             o.highlight, o.width_tol, o.size_slack_px))
+        best = k;
+    }
+    if (best < 0) continue;
+    join_[static_cast<std::size_t>(i)] = best;
+    join_[static_cast<std::size_t>(best)] = kJoinedRight;
   }
-  if (own_n == 0 || static_cast<double>(own) >= o.dark_top_fade * min_value_ * static_cast<double>(own_n))
-    return false;  // a lit top: the silhouette's own
-  const std::uint8_t* above = bgr.ptr<std::uint8_t>(b.y - o.dark_top_above_rows) + 3 * b.x;
-  int dark = 0;
-  const double dim = o.dark_top_above * min_value_;
-  for (int x = 0; x < b.w; ++x, above += 3) dark += std::max({above[0], above[1], above[2]}) < dim;
-  return dark >= o.dark_top_above_frac * b.w;
 }
 
-bool Perception::stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<const Run> runs) {
-  if (t.y + t.h >= camera_.height_px) return true;  // its foot is out of view: no evidence
-  // The foot: in each of the middle three fifths of the target's columns, its
-  // lowest pixel; the columns whose lowest pixel lies within a few rows of the
-  // target's bottom stand on its floor contact (the others end at an occluder
-  // or at the foot arc's raised sides).
-  const int x0 = t.x + t.w / kFootEndDivisor, x1 = std::max(x0 + 1, t.x + t.w - t.w / kFootEndDivisor);
-  const int bottom = t.y + t.h;  // first row below the target
-  const int foot_band = std::max(kFootBandMinRows, t.h / kFootBandDivisor);
-  foot_row_.assign(static_cast<std::size_t>(x1 - x0), -1);
-  for (const Run& r : runs) {
-    if (r.y < bottom - foot_band) continue;  // only feet in the bottom band count
-    for (int x = std::max(r.x0, x0); x < std::min(r.x1, x1); ++x) {
-      int& f = foot_row_[static_cast<std::size_t>(x - x0)];
-      f = std::max(f, r.y);
-    }
+void Perception::mark_inside(const Blob& joined) {
+  for (const int k : target_blobs_) {
+    const Blob& b = segmenter_.blobs()[static_cast<std::size_t>(k)];
+    if (b.cls == joined.cls && join_[static_cast<std::size_t>(k)] == kNoJoin && b.x >= joined.x && b.y >= joined.y &&
+        b.x + b.w <= joined.x + joined.w && b.y + b.h <= joined.y + joined.h)
+      join_[static_cast<std::size_t>(k)] = kJoinedDone;
   }
-  const cv::Mat& cls = classes();
-  const std::uint8_t bit = class_bit(t.kind);
-  const std::uint8_t in_front_bits =
-      class_bit(ColourClass::Criminal) | class_bit(ColourClass::Hostage) | class_bit(ColourClass::Door);
-  // Brightest channel of the target's own pixels just above its foot, and of
-  // what lies just below it: the dark floor for a cylinder, the wall for a
-  // painted patch. Pixels of either target colour or of a door frame there
-  // are something standing in front, not evidence; the white line may cross
-  // below a foot, so the test asks only that the darker quarter of what is
-  // left be floor-dark.
-  long own = 0, own_n = 0;
-  std::array<int, 256> histogram{};
-  int below_n = 0;
-  for (int x = x0; x < x1; ++x) {
-    const int foot = foot_row_[static_cast<std::size_t>(x - x0)];
-    if (foot < bottom - foot_band) continue;
-    for (int y = std::max(t.y, foot - kOwnRowsAboveFoot); y <= foot; ++y) {
-      const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x;
-      if (cls.ptr<std::uint8_t>(y)[x] == bit) {
-        own += std::max({p[0], p[1], p[2]});
-        ++own_n;
-      }
-    }
-    for (int y = foot + kFloorGapRows; y < std::min(foot + kFloorEndRows, camera_.height_px); ++y) {
-      const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x;
-      if (!(cls.ptr<std::uint8_t>(y)[x] & in_front_bits)) {
-        ++histogram[std::max({p[0], p[1], p[2]})];
-        ++below_n;
-      }
-    }
-  }
-  if (own_n == 0 || below_n == 0) return true;
-  int quartile = 0;
-  for (int seen = histogram[0]; kFloorQuantileDivisor * seen < below_n;
-       seen += histogram[static_cast<std::size_t>(++quartile)]) {
-  }
-  return quartile < options_.targets.floor_contrast * static_cast<double>(own) / static_cast<double>(own_n);
+}
+
+bool Perception::evaluate_highlighted(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index,
+                                      bool joined) {
+  const TargetOptions& o = options_.targets;
+  const auto limit =
+      highlight_gap_limit(camera_, b.x, b.x + b.w, b.y, b.y + b.h, o.highlight, o.width_tol, o.size_slack_px);
+  filled_runs_.clear();
+  int filled = 0;
+  if (limit) filled = append_filled_runs(bgr, classes(), runs, *limit, o.highlight, filled_runs_);
+  else filled_runs_.assign(runs.begin(), runs.end());
+  if (!joined && filled == 0) return false;
+  const Blob f = blob_of_runs(b.cls, filled_runs_);
+  const bool full_height = f.y <= 0 && f.y + f.h >= camera_.height_px;
+  if (f.w >= kMinSplitWidthPx && !full_height && split_and_evaluate(bgr, f, filled_runs_, blob_index)) return true;
+  // Whole: its runs kept with the parts' (runs_of()).
+  const std::size_t first = target_runs_.size();
+  target_runs_.insert(target_runs_.end(), filled_runs_.begin(), filled_runs_.end());
+  if (judge(bgr, f, {target_runs_.data() + first, filled_runs_.size()}, blob_index, static_cast<int>(first), false))
+    return true;
+  target_runs_.resize(first);
+  return false;
 }
 
 std::span<const Target> Perception::process(const cv::Mat& frame) {
@@ -247,20 +220,40 @@ std::span<const Target> Perception::process(const cv::Mat& frame) {
   candidate_runs_.clear();
   for (auto& v : by_class_) v.clear();
   const auto blobs = segmenter_.blobs();
+  // A glossy cylinder split in two by its highlight is judged as one; when
+  // no target comes of the pair, each is judged on its own.
+  find_highlight_joins(bgr);
+  for (std::size_t i = 0; i < blobs.size(); ++i) {
+    const int right = join_[i];
+    if (right < 0) continue;
+    joined_runs_.clear();
+    append_joined_runs(segmenter_.runs_of(blobs[i]), segmenter_.runs_of(blobs[static_cast<std::size_t>(right)]),
+                       joined_runs_);
+    const Blob joined = blob_of_runs(blobs[i].cls, joined_runs_);
+    const bool done = evaluate_highlighted(bgr, joined, joined_runs_, static_cast<int>(i), true);
+    join_[i] = join_[static_cast<std::size_t>(right)] = done ? kJoinedDone : kNoJoin;
+    if (done) mark_inside(joined);
+  }
   for (std::size_t i = 0; i < blobs.size(); ++i) {
     const Blob& b = blobs[i];
     by_class_[static_cast<std::size_t>(b.cls)].push_back(b);
     if (b.cls != ColourClass::Criminal && b.cls != ColourClass::Hostage) continue;
-    if (b.area < options_.targets.min_area) continue;
+    if (b.area < options_.targets.min_area || join_[i] == kJoinedDone) continue;
     // Same-coloured targets side by side merge into one blob: try the parts
     // blob_split.h cuts it into; the whole blob counts only when no part does.
     // A blob running off both the top and the bottom shows no feet or tops to
     // cut at: it is judged whole.
-    const bool full_height = b.y <= 0 && b.y + b.h >= camera_.height_px;
-    if (options_.targets.filter == ShapeFilter::Cylinder && b.w >= kMinSplitWidthPx && !full_height &&
-        split_and_evaluate(bgr, b, static_cast<int>(i)))
+    // One whose highlight left holes (its core of the blob's colour) is
+    // judged with them filled, when that makes a target.
+    const bool cylinder = options_.targets.filter == ShapeFilter::Cylinder;
+    if (cylinder && options_.targets.highlight.join &&
+        evaluate_highlighted(bgr, b, segmenter_.runs_of(b), static_cast<int>(i), false))
       continue;
-    judge(bgr, b, segmenter_.runs_of(b), static_cast<int>(i), -1);
+    const bool full_height = b.y <= 0 && b.y + b.h >= camera_.height_px;
+    if (cylinder && b.w >= kMinSplitWidthPx && !full_height &&
+        split_and_evaluate(bgr, b, segmenter_.runs_of(b), static_cast<int>(i)))
+      continue;
+    judge(bgr, b, segmenter_.runs_of(b), static_cast<int>(i), -1, false);
   }
   std::sort(targets_.begin(), targets_.end(), [](const Target& a, const Target& b) {
     return a.cx != b.cx ? a.cx < b.cx : a.cy < b.cy;

@@ -135,19 +135,37 @@ public:
   std::span<const Run> candidate_runs(const Candidate& c) const { return {candidate_runs_.data() + c.runs_first, c.runs_count}; }
 
 private:
-  bool split_and_evaluate(const cv::Mat& bgr, const Blob& b, int blob_index);
+  // Cuts a blob (or two joined across a highlight) into parts and judges
+  // each; whether any was accepted.
+  bool split_and_evaluate(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index);
   // Keeps, of the part runs from target_runs_[first] on, only its body: the
   // block of consecutive rows with the most pixels. Rows cut off from it by an
   // empty row are stray edge pixels of a neighbouring cylinder inside the cut.
   void keep_main_rows(std::size_t first);
-  bool stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<const Run> runs);
-  // BlobSurroundings::top_in_dark (targets.h) of a blob or part.
-  bool top_in_dark(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs) const;
-  // Judges one blob (or part) as a target; appends it when accepted.
-  // `runs_first`: where a part's runs start in target_runs_ (-1: the whole blob).
+  // Pairs of blobs that are one cylinder split by a highlight
+  // (highlight_join.h) into join_ (the left one holds the right one's index).
+  void find_highlight_joins(const cv::Mat& bgr);
+  // Marks the blobs of its colour inside a joined pair's box (specks of its
+  // highlight's core) as judged with it.
+  void mark_inside(const Blob& joined);
+  // Judges a blob (`joined`: two joined across a highlight) with the holes
+  // its highlight leaves filled, split or whole; whether any target came of
+  // it. A blob on its own with no such hole is left to the usual path (false).
+  bool evaluate_highlighted(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, bool joined);
+  // Judges one blob (or part, or joined pair) as a target; appends it when
+  // accepted. `runs_first`: where its runs start in target_runs_ (-1: the
+  // whole blob's own runs). `part`: a split part (part_options_ in force).
   // `behind_neighbour`: BlobSurroundings::behind_neighbour of a part.
-  bool judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, int runs_first,
+  bool judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, int blob_index, int runs_first, bool part,
              bool behind_neighbour = false);
+  // Measurements of the frame around a blob (perception_surroundings.cpp):
+  // the floor test, BlobSurroundings::top_in_dark and ::foot_hidden.
+  bool stands_on_floor(const cv::Mat& bgr, const Target& t, std::span<const Run> runs);
+  bool top_in_dark(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs) const;
+  bool foot_hidden(const cv::Mat& bgr, const Blob& b, std::span<const Run> runs, const MeasuredBox& box);
+  // Each column's lowest pixel over [x0, x1) into foot_row_ (-1: none), of
+  // the runs from row `from_row` on.
+  void lowest_rows(std::span<const Run> runs, int x0, int x1, int from_row);
 
   ColourLut lut_;
   CameraModel camera_;
@@ -160,7 +178,11 @@ private:
   std::array<std::vector<Blob>, kNumClasses> by_class_;
   BlobSplitter splitter_;
   std::vector<int> foot_row_;     // stands_on_floor(): lowest row of each column
-  std::vector<Run> target_runs_;  // the runs of split parts, accepted or being judged
+  std::vector<Run> target_runs_;  // the runs of split parts and joined pairs, accepted or being judged
+  std::vector<int> join_;         // per blob: the right one's index for a left one, else a kJoin… mark
+  std::vector<int> target_blobs_; // find_highlight_joins(): the indices of the target-coloured blobs
+  std::vector<Run> joined_runs_;  // the runs of the joined pair being judged…
+  std::vector<Run> filled_runs_;  // …and of the blob or pair with its highlight's holes filled
   bool record_ = false;
   std::vector<Candidate> candidates_;
   std::vector<Run> candidate_runs_;

@@ -8,6 +8,18 @@ namespace robocop::vision {
 
 const char* shape_filter_name(ShapeFilter f) { return f == ShapeFilter::Cylinder ? "cylinder" : "any"; }
 
+const char* distance_source_name(DistanceSource s) {
+  switch (s) {
+    case DistanceSource::Height: return "height";
+    case DistanceSource::Floor: return "floor";
+    case DistanceSource::Width: return "width";
+    case DistanceSource::Bound: return "bound";
+    case DistanceSource::None: return "none";
+    case DistanceSource::Top: return "top";
+  }
+  return "?";
+}
+
 namespace {
 
 constexpr double kWidthNearestM = 0.01;     // [m] the width distance's bracket: nearer than any target seen…
@@ -16,6 +28,7 @@ constexpr int kBisectionSteps = 32;         // ratio error 10⁴^(2^-32): far be
 constexpr double kBoundAgreement = 0.5;     // a distance that only bounds the target counts half
 constexpr double kAgreementDrop = 0.5;      // agreement falls by this from equal distances to distance_tol's edge
 constexpr double kDarkTopAgreement = 0.5;   // a top lost in the dark: the height's distance not confirmed
+constexpr double kHiddenFootAgreement = 0.5;  // a foot hidden: top and width agree, the floor does not confirm
 constexpr double kWorstAngleErrorDeg = 90.0;  // [deg] the largest |angle − 90°|: confidence 0 there
 
 // Which borders of the image cut the blob.
@@ -25,7 +38,7 @@ struct BorderCuts {
 
 // The near-surface distances the blob's outline implies [m].
 struct Distances {
-  std::optional<double> floor, height, width;
+  std::optional<double> floor, height, width, top;
 };
 
 // One blob being judged, and what has been found out about it so far.
@@ -57,15 +70,26 @@ void describe(const Blob& blob, const MeasuredBox& box, const Shape& shape, cons
   out.shape = shape;
 }
 
-// Inverts width_rows_at() by bisection (it decreases with distance).
-std::optional<double> distance_from_width(const CameraModel& camera, double width_px) {
+// Inverts a width that decreases with distance by bisection.
+template <class WidthAt>
+std::optional<double> invert_width(WidthAt width_at, double width_px) {
   double lo = kWidthNearestM, hi = kWidthFarthestM;
-  if (!(camera.width_rows_at(hi) < width_px && camera.width_rows_at(lo) > width_px)) return std::nullopt;
+  if (!(width_at(hi) < width_px && width_at(lo) > width_px)) return std::nullopt;
   for (int i = 0; i < kBisectionSteps; ++i) {
     const double mid = std::sqrt(lo * hi);
-    (camera.width_rows_at(mid) > width_px ? lo : hi) = mid;
+    (width_at(mid) > width_px ? lo : hi) = mid;
   }
   return std::sqrt(lo * hi);
+}
+
+// Inverts width_rows_at().
+std::optional<double> distance_from_width(const CameraModel& camera, double width_px) {
+  return invert_width([&camera](double near) { return camera.width_rows_at(near); }, width_px);
+}
+
+// Inverts box_width_at() for the box: its off-axis stretch and lean included.
+std::optional<double> distance_from_box_width(const CameraModel& camera, const MeasuredBox& box) {
+  return invert_width([&](double near) { return camera.box_width_at(near, box.x + box.w / 2.0, box.h); }, box.w);
 }
 
 Distances measure_distances(const MeasuredBox& box, const CameraModel& camera, const BorderCuts& cut) {
@@ -73,6 +97,7 @@ Distances measure_distances(const MeasuredBox& box, const CameraModel& camera, c
   if (!cut.bottom) d.floor = camera.distance_from_floor(box.y + box.h);
   if (!cut.top && !cut.bottom) d.height = camera.distance_from_height(box.h);
   if (!cut.side && box.w > 0) d.width = distance_from_width(camera, box.w);
+  if (!cut.top) d.top = camera.distance_from_top(box.y);
   return d;
 }
 
@@ -133,6 +158,24 @@ void take_floor_distance(Judgement& j) {
   j.out.distance_m = j.near + j.camera.target_diameter_m / 2.0;
 }
 
+// The foot hidden behind something nearer (BlobSurroundings::foot_hidden):
+// the top row gives the distance when the whole width agrees with it and
+// enough of the height shows; whether it was taken.
+bool take_top_distance(Judgement& j) {
+  const TargetOptions& o = j.options;
+  if (!j.around.foot_hidden || j.around.top_in_dark || !j.d.top || j.cut.side) return false;
+  const auto from_width = distance_from_box_width(j.camera, j.box);
+  if (!from_width) return false;
+  const double err = std::abs(std::log(*j.d.top / *from_width));
+  const double tol = std::log(1.0 + o.hidden_foot_tol);
+  if (err > tol || j.box.h < o.hidden_foot_min_height_frac * j.camera.height_rows_at(*j.d.top)) return false;
+  j.near = *j.d.top;
+  j.out.distance_source = DistanceSource::Top;
+  j.out.distance_m = j.near + j.camera.target_diameter_m / 2.0;
+  j.agreement = kHiddenFootAgreement * (1.0 - kAgreementDrop * err / tol);
+  return true;
+}
+
 // Why the floor and height distances rule the blob out, or nullptr; settles
 // the distance in use and the agreement.
 const char* check_distances(Judgement& j) {
@@ -156,10 +199,10 @@ const char* check_distances(Judgement& j) {
       // the dark.
       take_floor_distance(j);
       j.agreement = kDarkTopAgreement;
-    } else {
+    } else if (!take_top_distance(j)) {
       return "height does not match the floor distance";
     }
-  } else if (!j.cut.bottom && !j.d.floor) {
+  } else if (!j.cut.bottom && !j.d.floor && !take_top_distance(j)) {
     return "bottom above the horizon: not on the floor";
   }
   return nullptr;

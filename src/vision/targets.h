@@ -23,6 +23,12 @@
 // A blob shorter than a cylinder at its floor distance whose top fades into
 // darkness (BlobSurroundings) has lost its top, not its floor contact: it
 // takes the floor distance and needs cut_min_height_frac of the height there.
+// A blob whose foot is hidden behind something nearer (BlobSurroundings::
+// foot_hidden: below it, down to where a cylinder with its top would stand,
+// lies no floor and nothing of its colour) and whose floor and height
+// distances therefore disagree takes its distance from its top row
+// (DistanceSource::Top) when the distance its width gives agrees within
+// hidden_foot_tol, and needs hidden_foot_min_height_frac of the height there.
 // Distance: from the 0.25 m height when the whole height is seen, else from
 // the floor contact, else from the width, else (cut at top and bottom, too
 // near for either) the floor distance of the bottom row as an upper bound;
@@ -37,6 +43,7 @@
 
 #include "vision/blobs.h"
 #include "vision/camera_model.h"
+#include "vision/highlight_join.h"
 #include "vision/shapes.h"
 
 namespace robocop::vision {
@@ -46,7 +53,11 @@ const char* shape_filter_name(ShapeFilter f);
 
 // Bound: cut at both the top and the bottom, the target is nearer than the
 // floor seen at the image's bottom row; distance_m is that upper bound.
-enum class DistanceSource { Height, Floor, Width, Bound, None };
+// Top: the foot hidden behind something nearer, from the top row (checked
+// against the width). New sources go last: vision-eval prints the number.
+enum class DistanceSource { Height, Floor, Width, Bound, None, Top };
+// "height", "floor", "width", "bound", "none", "top".
+const char* distance_source_name(DistanceSource s);
 
 struct TargetOptions {
   ShapeFilter filter = ShapeFilter::Cylinder;
@@ -84,6 +95,19 @@ struct TargetOptions {
   int dark_top_rows = 3;              // [rows] a mean over a few rows, all of them the top's own
   int dark_top_above_rows = 2;        // [rows] skipping the row right above, which may hold the top's dim edge
   double dark_top_above_frac = 0.75;  // [of the blob's columns] most, not all: a few lit pixels are no lit background
+  // Hidden foot (BlobSurroundings::foot_hidden, measured by Perception):
+  bool hidden_foot = true;        // false: a blob whose distances disagree is rejected, whatever lies below it
+  double hidden_foot_tol = 0.15;  // allowed |ln(d_top / d_width)| is ln(1 + this): the width of a 20 px cylinder
+                                  // is known to a pixel (5 %), its top row to one (< 2 %); three pixels' worth
+  double hidden_foot_min_height_frac = 0.3;  // [of the height at its top's distance] a shorter blob is too little of
+                                             // a cylinder to trust its top (the task: 30-60 % hidden)
+  double hidden_foot_min_frac = 0.1;   // [of that height] hidden rows below the blob for the foot to count as hidden:
+                                       // fewer are the foot arc and the blurred edge
+  int hidden_foot_below_rows = 2;      // [rows] the occluder reaches this far below the foot row the top gives: it
+                                       // stands nearer, not on the foot's own floor line (a wall below a patch)
+  double hidden_foot_occluded_frac = 0.9;  // of the pixels checked below, at least this many are no floor and not
+                                           // the blob's colour (a few noise or edge pixels may be)
+  HighlightOptions highlight;  // joining a glossy cylinder split by its highlight (highlight_join.h)
   ShapeOptions shape;
 };
 
@@ -114,6 +138,12 @@ struct BlobSurroundings {
   // only a strip shows. With its height and floor distances agreeing it needs
   // only hidden_min_width_frac of a cylinder's width.
   bool behind_neighbour = false;
+  // Its foot is hidden behind something nearer: in its middle columns, from
+  // just below its bottom down to hidden_foot_below_rows past the row where
+  // a cylinder whose top is its top would stand, lies neither the dark floor
+  // nor its own colour (hidden_foot_occluded_frac of the pixels), and that
+  // foot row lies hidden_foot_min_frac of the height below its bottom.
+  bool foot_hidden = false;
 };
 
 // A blob's box and centroid as the ideal pinhole of the camera model sees
