@@ -56,6 +56,45 @@ vision::CameraModel camera_for(const DetectArgs& a, const cv::Mat& img, const st
   }
 }
 
+// The JSON schema of one target, written once: each key and how its value
+// comes from the Target. The --json help lists these keys.
+struct TargetField {
+  const char* key;
+  nlohmann::json (*value)(const vision::Target&);
+};
+double rounded(double v, double scale) { return std::round(v * scale) / scale; }
+constexpr TargetField kTargetFields[] = {
+    {"kind", [](const vision::Target& t) -> nlohmann::json { return vision::class_name(t.kind); }},
+    {"number", [](const vision::Target& t) -> nlohmann::json { return t.number; }},
+    {"cx", [](const vision::Target& t) -> nlohmann::json { return rounded(t.cx, 100); }},
+    {"cy", [](const vision::Target& t) -> nlohmann::json { return rounded(t.cy, 100); }},
+    {"x", [](const vision::Target& t) -> nlohmann::json { return t.x; }},
+    {"y", [](const vision::Target& t) -> nlohmann::json { return t.y; }},
+    {"w", [](const vision::Target& t) -> nlohmann::json { return t.w; }},
+    {"h", [](const vision::Target& t) -> nlohmann::json { return t.h; }},
+    {"area", [](const vision::Target& t) -> nlohmann::json { return t.area; }},
+    {"confidence", [](const vision::Target& t) -> nlohmann::json { return rounded(t.confidence, 1000); }},
+    {"distance_m", [](const vision::Target& t) -> nlohmann::json { return rounded(t.distance_m, 1000); }},
+    // What distance_m was measured from: height, floor, width, bound, top (the foot hidden), none.
+    {"distance_source",
+     [](const vision::Target& t) -> nlohmann::json { return vision::distance_source_name(t.distance_source); }},
+    {"bearing_deg",
+     [](const vision::Target& t) -> nlohmann::json { return rounded(t.bearing_rad * 180.0 / std::numbers::pi, 10); }},
+};
+
+nlohmann::json target_json(const vision::Target& t) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const TargetField& f : kTargetFields) j[f.key] = f.value(t);
+  return j;
+}
+
+// "{"targets":[{kind,number,…}]}" for the --json help.
+std::string target_schema() {
+  std::string keys;
+  for (const TargetField& f : kTargetFields) keys += (keys.empty() ? "" : ",") + std::string(f.key);
+  return "{\"targets\":[{" + keys + "}]}";
+}
+
 std::string indexed(const std::string& path, std::size_t i, std::size_t n) {
   if (n == 1) return path;
   const auto dot = path.rfind('.');
@@ -93,23 +132,16 @@ void run(const DetectArgs& a) {
     vision::Perception perception(colours, cam, po);
     const auto targets = perception.process(img);
     nlohmann::json list = nlohmann::json::array();
-    for (const auto& t : targets) {
-      nlohmann::json j = {{"kind", vision::class_name(t.kind)}, {"number", t.number},
-                          {"cx", std::round(t.cx * 100) / 100}, {"cy", std::round(t.cy * 100) / 100},
-                          {"x", t.x}, {"y", t.y}, {"w", t.w}, {"h", t.h}, {"area", t.area},
-                          {"confidence", std::round(t.confidence * 1000) / 1000},
-                          {"distance_m", std::round(t.distance_m * 1000) / 1000},
-                          {"bearing_deg", std::round(t.bearing_rad * 180.0 / std::numbers::pi * 10) / 10}};
-      list.push_back(j);
-    }
+    for (const auto& t : targets) list.push_back(target_json(t));
     if (a.json) {
       all.push_back({{"image", a.images[i]}, {"targets", list}});
     } else {
       std::printf("%s: %zu target(s)\n", a.images[i].c_str(), targets.size());
       for (const auto& t : targets)
-        std::printf("  %d %-8s centre (%.1f, %.1f) box %d,%d %dx%d area %d confidence %.2f distance %.2f m bearing %.1f deg\n",
+        std::printf("  %d %-8s centre (%.1f, %.1f) box %d,%d %dx%d area %d confidence %.2f distance %.2f m (from %s) "
+                    "bearing %.1f deg\n",
                     t.number, vision::class_name(t.kind), t.cx, t.cy, t.x, t.y, t.w, t.h, t.area, t.confidence,
-                    t.distance_m, t.bearing_rad * 180.0 / std::numbers::pi);
+                    t.distance_m, vision::distance_source_name(t.distance_source), t.bearing_rad * 180.0 / std::numbers::pi);
     }
     if (!a.out.empty()) {
       cv::Mat shot = perception.undistorted() ? perception.undistorted()->clone() : img.clone();
@@ -161,7 +193,7 @@ void add_detect_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--style", args->style, "Overlay: rectangle or circle")->capture_default_str();
   cmd->add_option("--out", args->out, "Annotated image (with several images: name_1.png, name_2.png, ...)");
   cmd->add_option("--classes-out", args->classes_out, "Image of the per-pixel colour classes");
-  cmd->add_flag("--json", args->json, "Print JSON: {\"targets\":[{kind,cx,cy,x,y,w,h,area,confidence,distance_m}]}");
+  cmd->add_flag("--json", args->json, "Print JSON: " + target_schema());
   cmd->add_flag("--open", args->open, "3x3 opening of the class image before labelling (noise removal)");
   cmd->add_option("--min-area", args->min_area, "Smallest target [px] (default 60 at 640x480, scaled with the image)")
       ->check(CLI::Range(1, 100000000));

@@ -26,6 +26,12 @@ convert -size 8x8 xc:gray "$work/grey.png"
 echo 'not an image' > "$work/junk.png"
 expect 0 "detect finds the drawn target" -- "$robocop" detect "$work/frame.png" --json
 grep -q '"kind":"criminal"' "$work/out" || { echo "FAIL: no criminal in $(cat "$work/out")"; fail=1; }
+# Whole and standing on the floor in view: ranged from its height, and says so.
+grep -q '"distance_source":"height"' "$work/out" || { echo "FAIL: no distance_source in $(cat "$work/out")"; fail=1; }
+# The same criminal with its lower half behind a nearer grey box: ranged from its top.
+convert "$work/frame.png" -fill 'rgb(110,110,110)' -draw 'rectangle 150,110 250,200' "$work/hidden.png"
+expect 0 "detect ranges a hidden foot's target from its top" -- "$robocop" detect "$work/hidden.png" --json
+grep -q '"distance_source":"top"' "$work/out" || { echo "FAIL: not ranged from its top: $(cat "$work/out")"; fail=1; }
 expect 0 "detect writes an annotated image" -- "$robocop" detect "$work/frame.png" --out "$work/ann.png"
 [ -s "$work/ann.png" ] || { echo "FAIL: no annotated image"; fail=1; }
 expect 0 "detect --shape any --model tutorial" -- "$robocop" detect "$work/frame.png" --shape any --model tutorial
