@@ -28,6 +28,12 @@ const char* to_string(InterlockReason r) {
 
 namespace {
 using R = InterlockReason;
+
+// A whole cylinder's width [px] at a target's distance_m, which is to its
+// axis (targets.h); width_rows_at() takes the near surface's.
+double whole_width_px(const vision::CameraModel& cam, const vision::Target& t) {
+  return cam.width_rows_at(t.distance_m - cam.target_diameter_m / 2.0);
+}
 InterlockVerdict no(InterlockReason why) { return {false, why}; }
 constexpr InterlockVerdict kClear{true, R::Clear};
 
@@ -77,7 +83,7 @@ bool hostage_in_band(const InterlockParams& p, const InterlockInput& in, double 
   // Only a whole criminal stops the whole dispersion cone: behind a partly
   // hidden one, nothing is exempt.
   if (behind_of && p.allow_hostage_behind &&
-      behind_of->w >= p.min_visible_width * in.camera->width_rows_at(behind_of->distance_m))
+      behind_of->w >= p.min_visible_width * whole_width_px(*in.camera, *behind_of))
     criminal_far = criminal_farthest_m(p, *in.camera, *behind_of);
   for (const vision::Blob& b : in.hostage_blobs) {
     if (b.area < p.hostage_min_area) continue;
@@ -105,7 +111,7 @@ InterlockVerdict check_shot(const InterlockParams& p, const InterlockInput& in) 
   // The band is sized on a whole cylinder at least: a criminal partly hidden
   // by a hostage in front shows a sliver, and a band on the sliver's width
   // would miss the hostage beside it.
-  const double whole_w = in.camera->width_rows_at(t.distance_m);
+  const double whole_w = whole_width_px(*in.camera, t);
   const double band = p.band_factor * std::max<double>(t.w, whole_w);
   if (hostage_in_band(p, in, gun_col - band, gun_col + band, &t)) return no(R::HostageInLineOfFire);
   return kClear;

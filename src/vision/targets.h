@@ -32,7 +32,8 @@
 // Distance: from the 0.25 m height when the whole height is seen, else from
 // the floor contact, else from the width, else (cut at top and bottom, too
 // near for either) the floor distance of the bottom row as an upper bound;
-// reported to the cylinder's axis, horizontally from the camera. Confidence in
+// reported to the cylinder's axis, horizontally along the camera's heading
+// (the axis's forward depth: off to the side, range × cos(bearing)). Confidence in
 // [0, 1]: how well the blob fits (solidity, right angles, agreement of the two
 // distances); 1 for Any.
 // Targets are numbered 1, 2, … from left to right, as the tutorial numbers
@@ -118,7 +119,7 @@ struct Target {
   double cx = 0.0, cy = 0.0;     // centroid [px]
   int area = 0;                  // [px]
   double confidence = 0.0;       // 0..1
-  double distance_m = 0.0;       // camera to cylinder axis, horizontal [m]; 0 if unknown
+  double distance_m = 0.0;       // camera to cylinder axis, horizontal, along the heading [m]; 0 if unknown
   DistanceSource distance_source = DistanceSource::None;
   double bearing_rad = 0.0;      // of the centroid, + = left
   int blob = -1;                 // index into Segmenter::blobs()
