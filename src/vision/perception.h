@@ -23,6 +23,14 @@
 // lower and higher stands behind it (BlobSurroundings::behind_neighbour). A
 // blob running off both the top and the bottom of the image (a cylinder right
 // in front) has no feet or tops to cut at and is judged whole.
+// Glossy highlights (highlight_join.h): first, two blobs of one target colour
+// that are one cylinder split by its highlight are joined and judged as one
+// (split or whole); a blob no wider than one cylinder whose highlight left
+// holes along its blended edges is judged with them filled. Either, when no
+// target comes of it, is judged as it was found.
+// Hidden foot: a blob rejected (its distances disagree) whose foot is hidden
+// behind something nearer (foot_hidden(), BlobSurroundings::foot_hidden) is
+// judged again from its top (DistanceSource::Top), and skips the floor test.
 // Floor test: just below a cylinder's foot lies the dark floor, below a
 // painted wall patch the lighter wall. Straight below the target's own foot
 // (the lowest pixel of each middle column that reaches its bottom band, not
