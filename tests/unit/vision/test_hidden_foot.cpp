@@ -67,8 +67,8 @@ TEST(HiddenFoot, ACriminalBehindANearerBoxOrDoorJambIsRangedFromItsTop) {
           EXPECT_EQ(t.distance_source, DistanceSource::Top) << what;
           const double truth = near + cam.target_diameter_m / 2.0;
           worst = std::max(worst, std::abs(t.distance_m - truth) / truth);
-          // Measured at most 2.3 % off (320×240, 2.5 m: its top row is
-          // 2 % of the distance); margin 2.7 points.
+          // Measured at most 2.20 % off (at 320×240 and 2.5 m one row of
+          // its top is about 2 % of the distance); margin 2.8 points.
           EXPECT_NEAR(t.distance_m, truth, 0.05 * truth) << what;
           ++cases;
         }

@@ -77,8 +77,9 @@ TEST(HighlightJoin, AGlossyCylinderSplitByItsHighlightIsOneTarget) {
           const double truth = near + cam.target_diameter_m / 2.0;
           worst_error = std::max(worst_error, std::abs(t.distance_m - truth) / truth);
           narrowest = std::min(narrowest, static_cast<double>(t.w) / box.width);
-          // Measured: at most 2.9 % off (320×240, 2.5 m: a row there is 4 %);
-          // margin 2.1 points. The whole width: measured 1.0 of the drawn box.
+          // Measured: at most 1.87 % off (a row of a cylinder 2.5 m away at
+          // 320×240 is 4 % of its height); margin 3.1 points. The whole width:
+          // measured 1.000 of the drawn box at the least; margin 1 px.
           EXPECT_NEAR(t.distance_m, truth, 0.05 * truth) << what;
           EXPECT_GE(t.w, box.width - 1) << what;
         }
