@@ -156,8 +156,10 @@ void Perception::find_highlight_joins(const cv::Mat& bgr) {
   if (options_.targets.filter != ShapeFilter::Cylinder || !options_.targets.highlight.join) return;
   target_blobs_.clear();
   for (std::size_t i = 0; i < blobs.size(); ++i)
-    if (blobs[i].cls == ColourClass::Criminal || blobs[i].cls == ColourClass::Hostage) target_blobs_.push_back(static_cast<int>(i));
+    if (blobs[i].cls == ColourClass::Criminal || blobs[i].cls == ColourClass::Hostage)
+      target_blobs_.push_back(static_cast<int>(i));
   const TargetOptions& o = options_.targets;
+  auto right_edge = [&blobs](int k) { return blobs[static_cast<std::size_t>(k)].x + blobs[static_cast<std::size_t>(k)].w; };
   for (const int i : target_blobs_) {
     if (join_[static_cast<std::size_t>(i)] != kNoJoin) continue;
     const Blob& left = blobs[static_cast<std::size_t>(i)];
@@ -165,7 +167,7 @@ void Perception::find_highlight_joins(const cv::Mat& bgr) {
     for (const int k : target_blobs_) {
       const Blob& right = blobs[static_cast<std::size_t>(k)];
       if (k == i || join_[static_cast<std::size_t>(k)] != kNoJoin || right.cls != left.cls || right.x <= left.x ||
-          (best >= 0 && right.x + right.w <= blobs[static_cast<std::size_t>(best)].x + blobs[static_cast<std::size_t>(best)].w))
+          (best >= 0 && right_edge(k) <= right_edge(best)))
         continue;
       if (split_by_highlight(bgr, classes(), left, segmenter_.runs_of(left), right, segmenter_.runs_of(right), camera_,
                              o.highlight, o.width_tol, o.size_slack_px))
