@@ -37,6 +37,7 @@ struct DetectArgs {
   int min_area = -1;
   double hfov_deg = 60.0, height_m = 0.15, tilt_deg = 15.0;
   std::string camera_calib;
+  std::string response = "srgb";  // how the images' camera encoded them
 };
 
 // The camera model of one image: its size, the flags' mount and field of
@@ -48,6 +49,8 @@ vision::CameraModel camera_for(const DetectArgs& a, const cv::Mat& img, const st
   robot.camera.hfov_deg = a.hfov_deg;
   robot.camera.height_m = a.height_m;
   robot.camera.tilt_deg = a.tilt_deg;
+  robot.camera.srgb = a.response == "srgb";
+  robot.camera.gamma = 1.0;
   if (a.camera_calib.empty()) return vision::camera_model_of(robot);
   try {
     return vision::camera_model_from(robot, a.camera_calib);
@@ -109,7 +112,7 @@ void run(const DetectArgs& a) {
   if (a.style != "rectangle" && a.style != "circle")
     throw InputError("detect: --style '" + a.style + "' is not known (expected rectangle or circle)");
   const auto model = vision::parse_model(a.model);
-  if (!model) throw InputError("detect: --model '" + a.model + "' is not known (expected chroma or tutorial)");
+  if (!model) throw InputError("detect: --model '" + a.model + "' is not known (expected chroma, bands or tutorial)");
   if (!(a.hfov_deg > 1.0 && a.hfov_deg < 179.0)) throw InputError("detect: --hfov must be in (1, 179) degrees");
   if (!(a.height_m > 0.0 && a.height_m < 10.0)) throw InputError("detect: --camera-height must be in (0, 10) m");
   if (!(a.tilt_deg > -89.0 && a.tilt_deg < 89.0)) throw InputError("detect: --tilt must be in (-89, 89) degrees");
@@ -187,7 +190,12 @@ void add_detect_command(CLI::App& root, int& exit_code) {
       "The camera model (for distances and the cylinder test) defaults to the simulated robot's.");
   cmd->add_option("images", args->images, "Images (8-bit BGR: PNG, JPEG, ...)")->required();
   cmd->add_option("--colours", args->colours, "Colours file (YAML, from robocop calibrate)");
-  cmd->add_option("--model", args->model, "Without --colours: chroma (darkness-robust) or tutorial (BGR +-10)")
+  cmd->add_option("--model", args->model, "Without --colours: chroma (darkness-robust), bands (wide paint bands) or tutorial (BGR +-10)")
+      ->capture_default_str();
+  cmd->add_option("--response", args->response,
+                  "How the images' camera encoded them: srgb (webcams, photos, the simulator's default camera) or "
+                  "linear (a linear sensor: camera.srgb false); undone before colours are judged")
+      ->check(CLI::IsMember({"srgb", "linear"}))
       ->capture_default_str();
   cmd->add_option("--shape", args->shape, "cylinder: only upright cylinders; any: every colour blob")->capture_default_str();
   cmd->add_option("--style", args->style, "Overlay: rectangle or circle")->capture_default_str();

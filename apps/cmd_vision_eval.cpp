@@ -175,8 +175,9 @@ void dump_frame(const std::string& dir, const cv::Mat& bgr, std::span<const visi
   std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_raw.png", dir.c_str(), at.ambient,
                 static_cast<unsigned long long>(at.arena_seed), at.frame);
   vision::save_image(bgr, name);
-  std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_miss%ld_fp%ld.png", dir.c_str(), at.ambient,
-                static_cast<unsigned long long>(at.arena_seed), at.frame, s.visible - s.found, s.false_positives);
+  std::snprintf(name, sizeof name, "%s/amb%.2f_seed%llu_f%d_miss%ld_fp%ld_dup%ld.png", dir.c_str(), at.ambient,
+                static_cast<unsigned long long>(at.arena_seed), at.frame, s.visible - s.found, s.false_positives,
+                s.duplicates);
   vision::save_image(shot, name);
 }
 
@@ -212,7 +213,8 @@ void score_models(const EvalArgs& a, std::vector<Model>& models, const sim::Samp
     if (a.explain && first) print_false_detections(found, falses, at);
     m.by_level[level] += s;
     if (a.explain && first) explain_misses(*m.perception, labels, missed, at.ambient, at.frame);
-    if (!a.dump.empty() && first && (s.found < s.visible || s.false_positives || s.confusions) && dumped < 200) {
+    if (!a.dump.empty() && first && (s.found < s.visible || s.false_positives || s.confusions || s.duplicates) &&
+        dumped < 200) {
       dump_frame(a.dump, bgr, found, s, at);
       ++dumped;
     }

@@ -34,6 +34,7 @@ void apply_variety(Arena& arena, Variety variety, std::uint64_t seed) {
     for (Target& t : room.targets) t.glossy = rng.chance(kGlossyChance);
   arena.lighting.floor_sheen = rng.uniform(0.0, kMaxFloorSheen);
   robot::CameraParams& cam = arena.robot.camera;
+  cam.srgb = true;  // as every webcam
   cam.jpeg_quality = rng.uniform_int(kMinJpegQuality, kMaxJpegQuality);
   cam.auto_exposure = rng.chance(kAutoExposureChance);
   cam.auto_white_balance = rng.chance(kAutoWhiteBalanceChance);

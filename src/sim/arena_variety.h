@@ -5,7 +5,7 @@
 // either variety): the criminals' and hostages' paints from the wide bands
 // (paints.h: reds hue -15..15 deg, greens 90..160 deg, saturation 0.5..1,
 // value 0.4..1, in sRGB), each cylinder glossy with probability 1/2, a floor
-// sheen, and over the robot's camera MJPEG at quality 60..95, auto exposure
+// sheen, and over the robot's camera the sRGB response, MJPEG at quality 60..95, auto exposure
 // on in half the arenas, auto white balance in a third, and a shutter time
 // up to 1/30 s (motion blur while turning). The classic variety is the
 // renderer's old look: one paint, matte, raw frames.

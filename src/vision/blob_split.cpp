@@ -1,12 +1,23 @@
 #include "vision/blob_split.h"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <cstdlib>
 
 namespace robocop::vision {
 
 namespace {
+
+// A glossy highlight's edge: white light added to a paint raises its dimmest
+// channel about as much as its brightest (a specular reflection is
+// uncoloured), where the step from one cylinder's shading to another's scales
+// the channels together (the dimmest moves by the paint's min/max ratio, a
+// fifth or less for the target paints). Such a step is no occlusion edge.
+constexpr int kWhiteStepRatioDen = 2;  // the dimmest moves by at least 1/2 of the brightest's step
+bool white_light_step(int d_hi, int d_lo) {
+  return d_hi != 0 && (d_hi > 0) == (d_lo > 0) && kWhiteStepRatioDen * std::abs(d_lo) >= std::abs(d_hi);
+}
 constexpr int kClippedLevel = 250;  // a channel this bright has lost its value (colour_model.h clips at 252)
 constexpr std::size_t kMinEdgeColumns = 8;  // [upright columns] a narrower blob is too narrow for an occlusion edge
 constexpr std::size_t kNeighbourColumns = 2;  // [columns] a neighbouring part is this wide or more
@@ -136,24 +147,26 @@ void BlobSplitter::count_edge_votes(const cv::Mat& bgr, std::span<const Run> run
   for (const Run& r : runs) {
     if (r.y < band.row0 || r.y >= band.row1 || (r.y - band.row0) % band.stride != 0) continue;
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(r.y) + 3 * r.x0;
-    const auto level = [this](const std::uint8_t* q) {
-      const std::uint8_t m = std::max({q[0], q[1], q[2]});
-      return linearise_ ? int{linear_[m]} : int{m};
+    // Brightest and dimmest channel, in linear levels.
+    const auto levels = [this](const std::uint8_t* q) {
+      const std::uint8_t hi = std::max({q[0], q[1], q[2]}), lo = std::min({q[0], q[1], q[2]});
+      return linearise_ ? std::pair<int, int>{linear_[hi], linear_[lo]} : std::pair<int, int>{hi, lo};
     };
-    int prev = level(p);
+    auto [prev, prev_lo] = levels(p);
     const double scale = row_scale_[static_cast<std::size_t>(r.y - blob_y_)];
     // u(x) − origin + ½ = at + x·scale; truncation rounds it where it counts
     // (below 0 the clamp takes over).
     const double at = cx_ - cx_ * scale - profile_.origin + 0.5;
     for (int x = r.x0 + 1; x < r.x1; ++x) {
       p += 3;
-      const int v = level(p);
-      if (std::abs(v - prev) * kFixedOne > frac * std::max(v, prev) + offset) {
+      const auto [v, lo] = levels(p);
+      if (std::abs(v - prev) * kFixedOne > frac * std::max(v, prev) + offset && !white_light_step(v - prev, lo - prev_lo)) {
         // The step between pixels x−1 and x: at upright column u(x).
         const auto k = static_cast<long>(at + x * scale);
         ++edge_votes_[static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(w) - 1))];
       }
       prev = v;
+      prev_lo = lo;
     }
   }
 }

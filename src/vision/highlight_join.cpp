@@ -30,21 +30,24 @@ private:
 struct Colour {
   double b = 0.0, g = 0.0, r = 0.0;
   double level() const { return (b + g + r) / 3.0; }
+  double max() const { return std::max({b, g, r}); }
+  double min() const { return std::min({b, g, r}); }
   double saturation() const {
     const double hi = std::max({b, g, r}), lo = std::min({b, g, r});
     return hi > 0.0 ? (hi - lo) / hi : 0.0;
   }
 };
 
-Colour mean_colour(const cv::Mat& bgr, int y, int x0, int x1) {
+Colour mean_colour(const cv::Mat& bgr, int y, int x0, int x1, const LinearLevels* linear) {
   Colour c;
   if (x1 <= x0) return c;
   const std::uint8_t* p = bgr.ptr<std::uint8_t>(y) + 3 * x0;
   long sb = 0, sg = 0, sr = 0;
+  const auto lin = [linear](std::uint8_t v) { return linear ? (*linear)[v] : v; };
   for (int x = x0; x < x1; ++x, p += 3) {
-    sb += p[0];
-    sg += p[1];
-    sr += p[2];
+    sb += lin(p[0]);
+    sg += lin(p[1]);
+    sr += lin(p[2]);
   }
   const double n = x1 - x0;
   c.b = static_cast<double>(sb) / n;
@@ -59,7 +62,7 @@ constexpr std::uint8_t kTargetOrDoorBits =
 // Whether the gap [a, e) of row y, between left's run ending at a and right's
 // starting at e, shows a highlight.
 bool gap_is_highlight(const cv::Mat& bgr, const cv::Mat& classes, int y, const Run& left, const Run& right,
-                      const HighlightOptions& o) {
+                      const HighlightOptions& o, const LinearLevels* linear) {
   const int a = left.x1, e = right.x0;
   const std::uint8_t* cls = classes.ptr<std::uint8_t>(y);
   // Another target colour or a door between: no highlight. Specks of the
@@ -67,13 +70,18 @@ bool gap_is_highlight(const cv::Mat& bgr, const cv::Mat& classes, int y, const R
   const std::uint8_t others = static_cast<std::uint8_t>(kTargetOrDoorBits & ~left.bit);
   for (int x = a; x < e; ++x)
     if (cls[x] & others) return false;
-  const Colour gap = mean_colour(bgr, y, a, e);
-  const Colour l = mean_colour(bgr, y, std::max(left.x0, a - o.side_px), a);
-  const Colour r = mean_colour(bgr, y, e, std::min(right.x1, e + o.side_px));
+  const Colour gap = mean_colour(bgr, y, a, e, linear);
+  const Colour l = mean_colour(bgr, y, std::max(left.x0, a - o.side_px), a, linear);
+  const Colour r = mean_colour(bgr, y, e, std::min(right.x1, e + o.side_px), linear);
   // Against the diffuse colour: the dimmer and the more saturated side (the
   // other may be the highlight's core, classified as the blob's colour).
+  // Near-white, or the dimmer side's paint with white light added (in linear
+  // levels every channel rises about alike: a broad highlight keeps a tint).
+  const Colour& dim = l.level() < r.level() ? l : r;
+  const double d_hi = gap.max() - dim.max(), d_lo = gap.min() - dim.min();
+  const bool white_added = d_hi > 0.0 && o.white_step_den * d_lo >= d_hi;
   return gap.level() > o.brighter * std::min(l.level(), r.level()) &&
-         gap.saturation() <= o.max_saturation_ratio * std::max(l.saturation(), r.saturation());
+         (white_added || gap.saturation() <= o.max_saturation_ratio * std::max(l.saturation(), r.saturation()));
 }
 
 // The distance whose cylinder width the union must fit: the nearer of its
@@ -99,7 +107,7 @@ std::optional<double> highlight_gap_limit(const CameraModel& camera, int x0, int
 
 bool split_by_highlight(const cv::Mat& bgr, const cv::Mat& classes, const Blob& left, std::span<const Run> left_runs,
                         const Blob& right, std::span<const Run> right_runs, const CameraModel& camera,
-                        const HighlightOptions& o, double width_tol, double size_slack_px) {
+                        const HighlightOptions& o, double width_tol, double size_slack_px, const LinearLevels* linear) {
   if (left.cls != right.cls || right.x <= left.x || right.x + right.w <= left.x + left.w) return false;
   const int tol = std::max(o.row_tol_px, static_cast<int>(o.row_tol_frac * std::max(left.h, right.h)));
   if (std::abs(left.y - right.y) > tol || std::abs(left.y + left.h - right.y - right.h) > tol) return false;
@@ -115,7 +123,7 @@ bool split_by_highlight(const cv::Mat& bgr, const cv::Mat& classes, const Blob& 
     if (l.empty() || r.empty()) continue;
     const int gap = r.front().x0 - l.back().x1;
     if (gap < 0) return false;  // interleaved: not side by side
-    if (gap <= max_gap && gap_is_highlight(bgr, classes, y, l.back(), r.front(), o)) ++highlight_rows;
+    if (gap <= max_gap && gap_is_highlight(bgr, classes, y, l.back(), r.front(), o, linear)) ++highlight_rows;
   }
   return y1 > y0 && highlight_rows >= o.gap_rows_frac * (y1 - y0);
 }
@@ -138,13 +146,13 @@ void append_joined_runs(std::span<const Run> left, std::span<const Run> right, s
 }
 
 int append_filled_runs(const cv::Mat& bgr, const cv::Mat& classes, std::span<const Run> runs, double max_gap_px,
-                       const HighlightOptions& o, std::vector<Run>& out) {
+                       const HighlightOptions& o, std::vector<Run>& out, const LinearLevels* linear) {
   int filled = 0;
   const std::size_t start = out.size();
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const Run& r = runs[k];
     const bool same_row = out.size() > start && out.back().y == r.y;
-    if (same_row && r.x0 - out.back().x1 <= max_gap_px && gap_is_highlight(bgr, classes, r.y, runs[k - 1], r, o)) {
+    if (same_row && r.x0 - out.back().x1 <= max_gap_px && gap_is_highlight(bgr, classes, r.y, runs[k - 1], r, o, linear)) {
       out.back().x1 = r.x1;
       ++filled;
     } else {

@@ -15,8 +15,10 @@
 //    colour may lie in a highlight's tinted edge), and its mean colour is brighter
 //    (mean of B, G and R) than `brighter` × the dimmer of the two sides
 //    (side_px of each one's own pixels next to the gap: the diffuse colour)
-//    and less saturated ((max − min) / max) than max_saturation_ratio × the
-//    more saturated side: a
+//    and either less saturated ((max − min) / max) than max_saturation_ratio × the
+//    more saturated side, or the dimmer side's colour with white light added
+//    (in linear levels its dimmest channel rose by at least 1/white_step_den of
+//    what its brightest did; a broad highlight keeps the paint's tint): a
 //    highlight, not the dark floor or wall between two cylinders, and not
 //    another target in between;
 //  * their union is no wider than one cylinder at their distance (the nearer
@@ -36,6 +38,9 @@
 // needs.
 #pragma once
 
+#include <array>
+#include <cstdint>
+
 #include <optional>
 #include <span>
 #include <vector>
@@ -46,6 +51,8 @@
 #include "vision/camera_model.h"
 
 namespace robocop::vision {
+
+using LinearLevels = std::array<std::uint8_t, 256>;
 
 struct HighlightOptions {
   bool join = true;             // false: every blob is judged on its own (as before highlights were joined)
@@ -58,17 +65,24 @@ struct HighlightOptions {
                                 // diffuse colour, the dark floor a tenth of it
   double max_saturation_ratio = 0.6;  // the gap's saturation over the more saturated side's: near-white is under
                                       // 0.2 of a red's, a pixel blended half with red about 0.5
+  double white_step_den = 2.0;  // white added: the dimmest channel rises by at least 1/this of the brightest's
+                                // rise (1 for pure white light; paint scaled by more light moves it by the
+                                // paint's min/max, a fifth or less for the target paints)
   double gap_rows_frac = 0.8;   // of the common rows at least this many show the highlight: its ends may fade
   int side_px = 2;              // [px] of each side's own pixels next to the gap give its level and saturation
 };
 
 // Whether blobs `left` and `right` (one class, `left`'s box starting left of
-// `right`'s) are one cylinder split by a highlight (above). `classes` is the
+// `right`'s) are one cylinder split by a highlight (above). `linear`: the
+// camera's raw level -> linear level table (none: the levels are linear); the
+// gap's colour is judged on linear levels, where a highlight adds white light
+// (every channel about equally) to the paint's. `classes` is the
 // class image of `bgr` (Segmenter::classes()); width_tol and size_slack_px
 // are TargetOptions'.
 bool split_by_highlight(const cv::Mat& bgr, const cv::Mat& classes, const Blob& left, std::span<const Run> left_runs,
                         const Blob& right, std::span<const Run> right_runs, const CameraModel& camera,
-                        const HighlightOptions& options, double width_tol, double size_slack_px);
+                        const HighlightOptions& options, double width_tol, double size_slack_px,
+                        const LinearLevels* linear = nullptr);
 
 // The widest gap [px] a highlight may leave in a blob (or pair) spanning
 // columns [x0, x1) and rows [top, bottom_edge) when that fits one cylinder
@@ -80,7 +94,7 @@ std::optional<double> highlight_gap_limit(const CameraModel& camera, int x0, int
 // between two runs of a row that shows a highlight filled; returns how many
 // were.
 int append_filled_runs(const cv::Mat& bgr, const cv::Mat& classes, std::span<const Run> runs, double max_gap_px,
-                       const HighlightOptions& options, std::vector<Run>& out);
+                       const HighlightOptions& options, std::vector<Run>& out, const LinearLevels* linear = nullptr);
 
 // Appends to `out` the runs of the two blobs joined, raster order: on every
 // row both hold, left's last run and right's first become one run across the

@@ -44,7 +44,8 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
   for (int v = 0; v < 256; ++v)
     linear_[static_cast<std::size_t>(v)] = static_cast<std::uint8_t>(
         camera.response.linear() ? v : std::lround(255.0 * decode(camera.response, v / 255.0)));
-  if (!camera.response.linear()) splitter_.set_linear_levels(linear_);
+  linear_camera_ = camera.response.linear();
+  if (!linear_camera_) splitter_.set_linear_levels(linear_);
   part_options_.narrow_solidity = options.targets.part_narrow_solidity;
   part_options_.min_width_frac = options.targets.part_min_width_frac;
   segmenter_.reserve(camera.width_px, camera.height_px);
@@ -174,7 +175,7 @@ void Perception::find_highlight_joins(const cv::Mat& bgr) {
           (best >= 0 && right_edge(k) <= right_edge(best)))
         continue;
       if (split_by_highlight(bgr, classes(), left, segmenter_.runs_of(left), right, segmenter_.runs_of(right), camera_,
-                             o.highlight, o.width_tol, o.size_slack_px))
+                             o.highlight, o.width_tol, o.size_slack_px, linear_or_null()))
         best = k;
     }
     if (best < 0) continue;
@@ -199,7 +200,7 @@ bool Perception::evaluate_highlighted(const cv::Mat& bgr, const Blob& b, std::sp
       highlight_gap_limit(camera_, b.x, b.x + b.w, b.y, b.y + b.h, o.highlight, o.width_tol, o.size_slack_px);
   filled_runs_.clear();
   int filled = 0;
-  if (limit) filled = append_filled_runs(bgr, classes(), runs, *limit, o.highlight, filled_runs_);
+  if (limit) filled = append_filled_runs(bgr, classes(), runs, *limit, o.highlight, filled_runs_, linear_or_null());
   else filled_runs_.assign(runs.begin(), runs.end());
   if (!joined && filled == 0) return false;
   const Blob f = blob_of_runs(b.cls, filled_runs_);

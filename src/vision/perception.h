@@ -177,6 +177,8 @@ private:
 
   ColourLut lut_;
   std::array<std::uint8_t, 256> linear_{};  // raw level -> linear level (the camera's response undone)
+  bool linear_camera_ = true;
+  const std::array<std::uint8_t, 256>* linear_or_null() const { return linear_camera_ ? nullptr : &linear_; }
   CameraModel camera_;
   PerceptionOptions options_;
   TargetOptions part_options_;  // for split parts: part_narrow_solidity and part_min_width_frac in force

@@ -24,17 +24,17 @@ convert -size 640x480 xc:'rgb(8,8,8)' -fill 'rgb(160,22,20)' -draw 'rectangle 17
 convert -size 8x8 xc:gray "$work/grey.png"
 : > "$work/empty.png"
 echo 'not an image' > "$work/junk.png"
-expect 0 "detect finds the drawn target" -- "$robocop" detect "$work/frame.png" --json
+expect 0 "detect finds the drawn target" -- "$robocop" detect "$work/frame.png" --response linear --json
 grep -q '"kind":"criminal"' "$work/out" || { echo "FAIL: no criminal in $(cat "$work/out")"; fail=1; }
 # Whole and standing on the floor in view: ranged from its height, and says so.
 grep -q '"distance_source":"height"' "$work/out" || { echo "FAIL: no distance_source in $(cat "$work/out")"; fail=1; }
 # The same criminal with its lower half behind a nearer grey box: ranged from its top.
 convert "$work/frame.png" -fill 'rgb(110,110,110)' -draw 'rectangle 150,110 250,200' "$work/hidden.png"
-expect 0 "detect ranges a hidden foot's target from its top" -- "$robocop" detect "$work/hidden.png" --json
+expect 0 "detect ranges a hidden foot's target from its top" -- "$robocop" detect "$work/hidden.png" --response linear --json
 grep -q '"distance_source":"top"' "$work/out" || { echo "FAIL: not ranged from its top: $(cat "$work/out")"; fail=1; }
-expect 0 "detect writes an annotated image" -- "$robocop" detect "$work/frame.png" --out "$work/ann.png"
+expect 0 "detect writes an annotated image" -- "$robocop" detect "$work/frame.png" --response linear --out "$work/ann.png"
 [ -s "$work/ann.png" ] || { echo "FAIL: no annotated image"; fail=1; }
-expect 0 "detect --shape any --model tutorial" -- "$robocop" detect "$work/frame.png" --shape any --model tutorial
+expect 0 "detect --shape any --model tutorial" -- "$robocop" detect "$work/frame.png" --response linear --shape any --model tutorial
 expect 2 "detect: missing image" -- "$robocop" detect "$work/nope.png"
 expect 2 "detect: empty file" -- "$robocop" detect "$work/empty.png"
 expect 2 "detect: not an image" -- "$robocop" detect "$work/junk.png"
@@ -50,9 +50,9 @@ expect 2 "detect: --min-area -5" -- "$robocop" detect "$work/frame.png" --min-ar
 head -c 2000 "$work/ann.png" > "$work/cut.png"
 expect 2 "detect: a truncated PNG" -- "$robocop" detect "$work/cut.png"
 grep -q "truncated" "$work/err" || { echo "FAIL: truncated PNG message: $(cat "$work/err")"; fail=1; }
-expect 0 "calibrate headless" -- "$robocop" calibrate "$work/frame.png" --at 200,100 --class criminal --at 5,5 --class line --out "$work/c.yaml"
+expect 0 "calibrate headless" -- "$robocop" calibrate "$work/frame.png" --response linear --at 200,100 --class criminal --at 5,5 --class line --out "$work/c.yaml"
 grep -q "bgr: \[20, 22, 160\]" "$work/c.yaml" || { echo "FAIL: calibrated colour"; cat "$work/c.yaml"; fail=1; }
-expect 0 "detect with the calibrated file" -- "$robocop" detect "$work/frame.png" --colours "$work/c.yaml" --json
+expect 0 "detect with the calibrated file" -- "$robocop" detect "$work/frame.png" --response linear --colours "$work/c.yaml" --json
 expect 2 "calibrate: click outside" -- "$robocop" calibrate "$work/frame.png" --at 640,10 --class criminal --out "$work/x.yaml"
 expect 2 "calibrate: bad point" -- "$robocop" calibrate "$work/frame.png" --at 1x2 --class criminal --out "$work/x.yaml"
 expect 2 "calibrate: unknown class" -- "$robocop" calibrate "$work/frame.png" --at 1,2 --class thief --out "$work/x.yaml"

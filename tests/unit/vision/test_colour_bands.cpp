@@ -72,12 +72,15 @@ TEST(ColourModel, TheResponseIsUndoneBeforeClassifying) {
   const ColourSet set = default_colours(ModelKind::Chroma);
   const std::array<double, 3> lin{20.0, 23.0, 184.0};  // the criminal sample, linear
   ColourSet srgb_set = set;
+  srgb_set.samples_srgb = true;  // clicked on an sRGB image
   for (ColourSample& s : srgb_set.samples)
     for (double& c : s.bgr) c = 255.0 * srgb_encode(c / 255.0);
   const auto enc = [](double v) { return static_cast<int>(std::lround(255.0 * srgb_encode(v / 255.0))); };
   EXPECT_EQ(classify_reference(srgb_set, enc(lin[0]), enc(lin[1]), enc(lin[2]), kSrgb),
             class_bit(ColourClass::Criminal));
-  // Read as linear, the same encoded pixel is far too pale for the sample.
+  // The built-in samples are linear levels: the same on an sRGB camera.
+  EXPECT_EQ(classify_reference(set, enc(lin[0]), enc(lin[1]), enc(lin[2]), kSrgb), class_bit(ColourClass::Criminal));
+  // Read as linear, the encoded pixel is far too pale for the sample.
   EXPECT_EQ(classify_reference(set, enc(lin[0]), enc(lin[1]), enc(lin[2])), 0);
 }
 
