@@ -69,9 +69,19 @@ vision::ColourClass parse_cls(const std::string& name) {
 }
 
 vision::ColourSet starting_set(const CalibrateArgs& a) {
-  if (!a.from.empty()) return vision::load_colours_file(a.from);
+  const auto no_bands = [](vision::ModelKind m, const std::string& what) {
+    if (m == vision::ModelKind::Bands)
+      throw InputError("calibrate: " + what + " is the bands model, which takes no clicked samples (its bands are "
+                       "built in: robocop detect --model bands); calibrate the chroma or tutorial model");
+  };
+  if (!a.from.empty()) {
+    vision::ColourSet set = vision::load_colours_file(a.from);
+    no_bands(set.model, a.from);
+    return set;
+  }
   const auto model = vision::parse_model(a.model);
   if (!model) throw InputError("calibrate: --model '" + a.model + "' is not known (expected chroma or tutorial)");
+  no_bands(*model, "--model bands");
   vision::ColourSet set;
   set.model = *model;
   set.tolerance = vision::default_tolerance(*model);
