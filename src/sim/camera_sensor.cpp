@@ -6,6 +6,14 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+// GCC builds the row loop for AVX2 as well as the baseline (the loader picks
+// the best the CPU has), as the renderer's own pixel loops.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define ROBOCOP_MULTIVERSION __attribute__((target_clones("avx2", "default")))
+#else
+#define ROBOCOP_MULTIVERSION
+#endif
+
 namespace robocop::sim {
 
 namespace {
@@ -41,22 +49,30 @@ CameraSensor::CameraSensor(const robot::CameraParams& camera, const Lighting& li
   }
 }
 
+ROBOCOP_MULTIVERSION
 void CameraSensor::quantise_row(const float* linear, const float* noise, std::uint8_t* out, int n) {
-  double sum[3] = {0.0, 0.0, 0.0};
+  if (gain_row_.size() < static_cast<size_t>(n)) {
+    gain_row_.resize(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) gain_row_[static_cast<size_t>(i)] = gains_[static_cast<size_t>(i % 3)];
+  }
+  const float* gain = gain_row_.data();
+  if (camera_.auto_exposure || camera_.auto_white_balance)
+    for (int i = 0; i < n; ++i) sums_[static_cast<size_t>(i % 3)] += linear[i];
   constexpr float kTop = static_cast<float>(kEncodeSize - 1);
-  for (int i = 0; i < n; i += 3)
-    for (int ch = 0; ch < 3; ++ch) {
-      const float l = linear[i + ch], g = gains_[static_cast<size_t>(ch)];
-      sum[ch] += l;
-      const float value = g * (l + std::sqrt(read2_ + shot_ * std::max(l, 0.0f)) * noise[i + ch]);
-      if (linear_) {  // the old renderer's rounding, bit for bit
-        out[i + ch] = static_cast<std::uint8_t>(std::clamp(value + 0.5f, 0.0f, 255.0f));
-      } else {
-        const float index = std::clamp(value * static_cast<float>(kEncodeSteps), 0.0f, kTop);
-        out[i + ch] = encode_[static_cast<size_t>(index)];
-      }
+  if (linear_) {  // the old renderer's rounding, bit for bit (vectorised)
+    for (int i = 0; i < n; ++i) {
+      const float l = linear[i];
+      const float value = gain[i] * (l + std::sqrt(read2_ + shot_ * std::max(l, 0.0f)) * noise[i]);
+      out[i] = static_cast<std::uint8_t>(std::clamp(value + 0.5f, 0.0f, 255.0f));
     }
-  for (size_t ch = 0; ch < 3; ++ch) sums_[ch] += sum[ch];
+    return;
+  }
+  for (int i = 0; i < n; ++i) {
+    const float l = linear[i];
+    const float value = gain[i] * (l + std::sqrt(read2_ + shot_ * std::max(l, 0.0f)) * noise[i]);
+    const float index = std::clamp(value * static_cast<float>(kEncodeSteps), 0.0f, kTop);
+    out[i] = encode_[static_cast<size_t>(index)];
+  }
 }
 
 void CameraSensor::end_frame(long pixels) {
@@ -84,6 +100,7 @@ void CameraSensor::end_frame(long pixels) {
 
 void CameraSensor::update_gains() {
   for (size_t ch = 0; ch < 3; ++ch) gains_[ch] = static_cast<float>(exposure_ * balance_[ch]);
+  for (size_t i = 0; i < gain_row_.size(); ++i) gain_row_[i] = gains_[i % 3];
 }
 
 void CameraSensor::finish(cv::Mat& bgr, double yaw_rate_radps, double focal_px) {

@@ -60,6 +60,7 @@ private:
   std::array<double, 3> balance_{1.0, 1.0, 1.0};  // white balance's per-channel gains, B G R
   std::array<float, 3> gains_{1.0f, 1.0f, 1.0f};  // exposure · balance, this frame's
   std::array<double, 3> sums_{0.0, 0.0, 0.0};     // this frame's sum of noise-free light per channel
+  std::vector<float> gain_row_;        // gains_ repeated along a row (B G R B G R ...), for the vector loop
   std::vector<std::uint8_t> jpeg_;
   cv::Mat blurred_;
 };
