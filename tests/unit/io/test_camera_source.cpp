@@ -240,11 +240,14 @@ TEST(MjpegServer, LimitsClientsRequestsAndBacklog) {
   EXPECT_TRUE(closed);
   ::close(wrong);
   // Client a now reads nothing while 100 large frames go out.
+  // One large frame encoded once, so that the loop publishes faster than any
+  // socket drains however loaded the machine (encoding each frame under ASan
+  // on a busy machine let the sender keep up).
   cv::Mat noise(480, 640, CV_8UC3);
   std::vector<std::uint8_t> jpeg;
+  cv::randu(noise, cv::Scalar::all(0), cv::Scalar::all(256));
+  cv::imencode(".jpg", noise, jpeg, {cv::IMWRITE_JPEG_QUALITY, 95});
   for (int i = 0; i < 100; ++i) {
-    cv::randu(noise, cv::Scalar::all(0), cv::Scalar::all(256));
-    cv::imencode(".jpg", noise, jpeg, {cv::IMWRITE_JPEG_QUALITY, 95});
     server.publish(jpeg);
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
