@@ -6,13 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-// GCC builds the two pixel loops for AVX2 as well as the baseline, and the
-// loader picks the best the CPU has; other compilers build the baseline only.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define ROBOCOP_MULTIVERSION __attribute__((target_clones("avx2", "default")))
-#else
-#define ROBOCOP_MULTIVERSION
-#endif
+#include "common/multiversion.h"
 
 namespace robocop::sim {
 

@@ -6,13 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-// GCC builds the row loop for AVX2 as well as the baseline (the loader picks
-// the best the CPU has), as the renderer's own pixel loops.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define ROBOCOP_MULTIVERSION __attribute__((target_clones("avx2", "default")))
-#else
-#define ROBOCOP_MULTIVERSION
-#endif
+#include "common/multiversion.h"
 
 namespace robocop::sim {
 

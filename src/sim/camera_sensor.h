@@ -46,7 +46,6 @@ public:
   // Motion blur for a yaw rate [rad/s] at focal length `focal_px`, then JPEG.
   void finish(cv::Mat& bgr, double yaw_rate_radps, double focal_px);
 
-  const std::array<float, 3>& gains() const { return gains_; }
   double exposure_gain() const { return exposure_; }
 
 private:

@@ -12,11 +12,10 @@ namespace {
 // A glossy highlight's edge: white light added to a paint raises its dimmest
 // channel about as much as its brightest (a specular reflection is
 // uncoloured), where the step from one cylinder's shading to another's scales
-// the channels together (the dimmest moves by the paint's min/max ratio, a
-// fifth or less for the target paints). Such a step is no occlusion edge.
-constexpr int kWhiteStepRatioDen = 2;  // the dimmest moves by at least 1/2 of the brightest's step
-bool white_light_step(int d_hi, int d_lo) {
-  return d_hi != 0 && (d_hi > 0) == (d_lo > 0) && kWhiteStepRatioDen * std::abs(d_lo) >= std::abs(d_hi);
+// the channels together. Such a step is no occlusion edge; the ratio is the
+// highlight joins' (HighlightOptions::white_step_den), one rule for both.
+bool white_light_step(int d_hi, int d_lo, double den) {
+  return d_hi != 0 && (d_hi > 0) == (d_lo > 0) && den * std::abs(d_lo) >= std::abs(d_hi);
 }
 constexpr int kClippedLevel = 250;  // a channel this bright has lost its value (colour_model.h clips at 252)
 constexpr std::size_t kMinEdgeColumns = 8;  // [upright columns] a narrower blob is too narrow for an occlusion edge
@@ -160,7 +159,8 @@ void BlobSplitter::count_edge_votes(const cv::Mat& bgr, std::span<const Run> run
     for (int x = r.x0 + 1; x < r.x1; ++x) {
       p += 3;
       const auto [v, lo] = levels(p);
-      if (std::abs(v - prev) * kFixedOne > frac * std::max(v, prev) + offset && !white_light_step(v - prev, lo - prev_lo)) {
+      const bool step = std::abs(v - prev) * kFixedOne > frac * std::max(v, prev) + offset;
+      if (step && !white_light_step(v - prev, lo - prev_lo, options.highlight.white_step_den)) {
         // The step between pixels x−1 and x: at upright column u(x).
         const auto k = static_cast<long>(at + x * scale);
         ++edge_votes_[static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(w) - 1))];

@@ -13,10 +13,10 @@
 // The default bands and why: the paints a team meets (sim/paints.h's wide
 // bands: red hue −15..15°, green 90..160°, saturation and value 0.5..1) with
 // a margin for sensor noise and JPEG's chroma error (5° of hue, 0.15 of
-// saturation); orange (hue ≥ 20°), brown (dark orange, and too dark for the
-// value floor under room light), pink (saturation below 0.35) and
-// yellow-green (hue ≤ 85°) fall outside. The door frames' blue and the white
-// line keep bands of their own.
+// saturation); orange (hue above 20°), brown as dark orange, pink (saturation
+// below 0.35) and yellow-green (hue ≤ 85°) fall outside. A red-brown is, by
+// hue, a dark red and is not told apart (docs/vision.md, Known gaps). The door
+// frames' blue and the white line keep bands of their own.
 #pragma once
 
 #include <cstdint>

@@ -97,8 +97,9 @@ struct ColourSet {
   Response samples_response() const { return {samples_srgb, samples_gamma}; }
   std::vector<ColourBand> bands;      // bands model
   // Bands: the least max − min of a pixel's linear levels that carries colour
-  // (6 σ of the simulated camera's read noise spread over three channels: a
-  // dim grey floor's noise does not reach it).
+  // (3.5 σ of the simulated camera's read noise of 2 levels; chosen on seed 7's
+  // frames, where 12 lost dark targets and lone floor specks are left to the
+  // segmenter's one-pixel filter and the shape test).
   double min_chroma = 7.0;            // [linear levels]
 };
 
