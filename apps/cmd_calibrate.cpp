@@ -276,8 +276,8 @@ void add_calibrate_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--radius", args->radius, "Neighbourhood half-size [px], 0..50 (3 = 7x7)")->capture_default_str();
   cmd->add_option("--tolerance", args->tolerance, "Tolerance (chroma: 0..1 chromaticity; tutorial: 0..255 levels)");
   cmd->add_option("--response", args->response,
-                  "How the image's camera encoded it: srgb (webcams, photos, the simulator's default camera) or "
-                  "linear (a linear sensor, camera.srgb false); the samples are stored with it")
+                  "How the image's camera encoded it: srgb (webcams, photos) or "
+                  "linear (the simulator's default camera and frames it wrote: camera.srgb false); the samples are stored with it")
       ->check(CLI::IsMember({"srgb", "linear"}))
       ->capture_default_str();
   cmd->add_flag("--replace", args->replace, "A new sample replaces the class's earlier samples instead of adding");

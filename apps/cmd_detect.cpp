@@ -193,8 +193,8 @@ void add_detect_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--model", args->model, "Without --colours: chroma (darkness-robust), bands (wide paint bands) or tutorial (BGR +-10)")
       ->capture_default_str();
   cmd->add_option("--response", args->response,
-                  "How the images' camera encoded them: srgb (webcams, photos, the simulator's default camera) or "
-                  "linear (a linear sensor: camera.srgb false); undone before colours are judged")
+                  "How the images' camera encoded them: srgb (webcams, photos) or "
+                  "linear (the simulator's default camera and frames it wrote: camera.srgb false); undone before colours are judged")
       ->check(CLI::IsMember({"srgb", "linear"}))
       ->capture_default_str();
   cmd->add_option("--shape", args->shape, "cylinder: only upright cylinders; any: every colour blob")->capture_default_str();
