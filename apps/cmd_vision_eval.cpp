@@ -21,6 +21,7 @@
 #include "sim/arena_generator.h"
 #include "apps/vision_eval_lens.h"
 #include "apps/vision_eval_look.h"
+#include "apps/vision_eval_tracker.h"
 #include "sim/frame_sampler.h"
 #include "vision/camera_calibration.h"
 #include "vision/image_io.h"
@@ -206,9 +207,13 @@ void score_models(const EvalArgs& a, std::vector<Model>& models, const sim::Samp
     if (undistorted) m.perception->map_like_frame(frame.labels, mapped);
     const cv::Mat& labels = undistorted ? mapped : frame.labels;
     const cv::Mat& bgr = undistorted ? *undistorted : frame.bgr;
-    std::vector<int> missed, falses, correct_on;
-    const vision::Score s = vision::score_frame(found, *m.perception, labels, kinds, a.min_px, &missed, &falses, &bgr,
-                                                min_level_raw, &correct_on);
+    std::vector<int> missed, falses, correct_on, duplicate_of;
+    vision::Score s = vision::score_frame(found, *m.perception, labels, kinds, a.min_px, &missed, &falses, &bgr,
+                                          min_level_raw, &correct_on, &duplicate_of);
+    std::vector<int> lands_on(correct_on);
+    for (std::size_t d = 0; d < found.size(); ++d)
+      if (duplicate_of[d] >= 0) lands_on[d] = duplicate_of[d];
+    s.split_tracks = split_tracks(found, lands_on, frame.pose);
     if (a.distances) add_distance_errors(found, correct_on, frame, m.distance_errors);
     if (a.explain && first) print_false_detections(found, falses, at);
     m.by_level[level] += s;
@@ -276,31 +281,33 @@ void report(const EvalArgs& a, const std::vector<Model>& models) {
     if (!a.json) {
       std::printf("model %s (%dx%d, visible = at least %d px%s)\n", m.name.c_str(), a.width, a.height, a.min_px,
                   a.min_level > 0 ? (" at level >= " + std::to_string(a.min_level)).c_str() : "");
-      std::printf("  darkness  frames  visible  recall    hostages  detections  precision  confusions  false\n");
+      std::printf("  darkness  frames  visible  recall    hostages  detections  precision  confusions  false  dups  splits\n");
     }
     for (int level = 0; level < a.levels; ++level) {
       const auto& s = m.by_level[static_cast<std::size_t>(level)];
       total += s;
       const double darkness = a.levels == 1 ? 1.0 : static_cast<double>(level) / (a.levels - 1);
       if (!a.json)
-        std::printf("  %8.2f  %6ld  %7ld  %6.2f %%  %6.2f %%  %10ld  %7.2f %%  %10ld  %5ld\n", darkness, s.frames,
-                    s.visible, 100.0 * s.recall(), 100.0 * s.hostage_recall(), s.detections, 100.0 * s.precision(),
-                    s.confusions, s.false_positives);
+        std::printf("  %8.2f  %6ld  %7ld  %6.2f %%  %6.2f %%  %10ld  %7.2f %%  %10ld  %5ld  %4ld  %6ld\n", darkness,
+                    s.frames, s.visible, 100.0 * s.recall(), 100.0 * s.hostage_recall(), s.detections,
+                    100.0 * s.precision(), s.confusions, s.false_positives, s.duplicates, s.split_tracks);
       rows.push_back({{"darkness", darkness}, {"frames", s.frames}, {"visible", s.visible}, {"found", s.found},
                       {"detections", s.detections}, {"correct", s.correct}, {"duplicates", s.duplicates},
+                      {"split_tracks", s.split_tracks},
                       {"confusions", s.confusions}, {"false_positives", s.false_positives},
                       {"recall", s.recall()}, {"hostage_recall", s.hostage_recall()}, {"precision", s.precision()}});
     }
     if (!a.json)
-      std::printf("  %8s  %6ld  %7ld  %6.2f %%  %6.2f %%  %10ld  %7.2f %%  %10ld  %5ld\n", "all", total.frames,
-                  total.visible, 100.0 * total.recall(), 100.0 * total.hostage_recall(), total.detections,
-                  100.0 * total.precision(), total.confusions, total.false_positives);
+      std::printf("  %8s  %6ld  %7ld  %6.2f %%  %6.2f %%  %10ld  %7.2f %%  %10ld  %5ld  %4ld  %6ld\n", "all",
+                  total.frames, total.visible, 100.0 * total.recall(), 100.0 * total.hostage_recall(),
+                  total.detections, 100.0 * total.precision(), total.confusions, total.false_positives,
+                  total.duplicates, total.split_tracks);
     out[m.name] = {{"levels", rows},
                    {"total", {{"frames", total.frames}, {"visible", total.visible}, {"found", total.found},
                               {"recall", total.recall()}, {"hostage_recall", total.hostage_recall()},
                               {"hostages_visible", total.hostages_visible}, {"precision", total.precision()},
                               {"confusions", total.confusions}, {"false_positives", total.false_positives},
-                              {"duplicates", total.duplicates}}}};
+                              {"duplicates", total.duplicates}, {"split_tracks", total.split_tracks}}}};
     if (a.distances) report_distances(a, m, out[m.name]);
   }
   if (a.json) std::printf("%s\n", out.dump(2).c_str());

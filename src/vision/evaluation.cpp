@@ -16,6 +16,7 @@ Score& Score::operator+=(const Score& o) {
   detections += o.detections;
   correct += o.correct;
   duplicates += o.duplicates;
+  split_tracks += o.split_tracks;
   confusions += o.confusions;
   false_positives += o.false_positives;
   return *this;
@@ -24,7 +25,7 @@ Score& Score::operator+=(const Score& o) {
 Score score_frame(std::span<const Target> detections, const Perception& perception, const cv::Mat& labels,
                   std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed,
                   std::vector<int>* false_detections, const cv::Mat* bgr, int min_level,
-                  std::vector<int>* correct_on) {
+                  std::vector<int>* correct_on, std::vector<int>* duplicate_of) {
   if (labels.type() != CV_8UC1) throw std::invalid_argument("score_frame: labels must be CV_8UC1");
   const std::size_t n = kinds.size();
   std::vector<long> pixels(n + 1, 0);
@@ -39,6 +40,7 @@ Score score_frame(std::span<const Target> detections, const Perception& percepti
   std::vector<int> hits(n + 1, 0);
   std::vector<long> overlap(n + 1, 0);
   if (correct_on) correct_on->assign(detections.size(), -1);
+  if (duplicate_of) duplicate_of->assign(detections.size(), -1);
   for (std::size_t d = 0; d < detections.size(); ++d) {
     const Target& t = detections[d];
     ++s.detections;
@@ -62,6 +64,7 @@ Score score_frame(std::span<const Target> detections, const Perception& percepti
     }
     if (hits[best]++ > 0) {
       ++s.duplicates;
+      if (duplicate_of) (*duplicate_of)[d] = static_cast<int>(best - 1);
     } else {
       ++s.correct;
       if (correct_on) (*correct_on)[d] = static_cast<int>(best - 1);

@@ -12,7 +12,9 @@
 // in a pitch-dark room is labelled but black). Recall counts visible targets with at least one correct detection;
 // precision is correct detections over all detections. A second correct
 // detection of the same target (a target split in two by an occluder) is
-// counted as a `duplicate`, neither correct nor false.
+// counted as a `duplicate`, neither correct nor false; `split_tracks` counts
+// the duplicates that the mission's tracker would keep as a second target
+// (filled in by the caller, which knows the tracker: vision does not).
 #pragma once
 
 #include <cstdint>
@@ -35,6 +37,7 @@ struct Score {
   long detections = 0;
   long correct = 0;
   long duplicates = 0;
+  long split_tracks = 0;     // duplicates far enough from their target's first detection to start a track of their own
   long confusions = 0;
   long false_positives = 0;
   double recall() const { return visible ? static_cast<double>(found) / static_cast<double>(visible) : 1.0; }
@@ -53,11 +56,13 @@ struct Score {
 // `missed` (optional) receives the indices of visible targets not found,
 // `false_detections` the indices of detections on no target, `correct_on`
 // for each detection the target it is a correct (non-duplicate) detection
-// of, or -1.
+// of, or -1; `duplicate_of` for each detection the target it is a duplicate
+// detection of, or -1.
 Score score_frame(std::span<const Target> detections, const Perception& perception, const cv::Mat& labels,
                   std::span<const ColourClass> kinds, int min_visible_px, std::vector<int>* missed = nullptr,
                   std::vector<int>* false_detections = nullptr, const cv::Mat* bgr = nullptr,
-                  int min_level = 0, std::vector<int>* correct_on = nullptr);
+                  int min_level = 0, std::vector<int>* correct_on = nullptr,
+                  std::vector<int>* duplicate_of = nullptr);
 
 // Relative errors (d − d_true) / d_true of measured distances [fraction].
 struct DistanceErrors {

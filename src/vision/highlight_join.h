@@ -2,7 +2,7 @@
 //
 // A glossy plastic cylinder lit by the robot's headlight, which sits at the
 // camera, shows a bright, desaturated vertical stripe near its middle — a few
-// pixels to about a fifth of its width, near-white, possibly clipped at 255
+// pixels to about two fifths of its width, near-white, possibly clipped at 255
 // in one to three channels. Those pixels are of no target colour, so the one
 // cylinder comes out as two blobs of its colour side by side at one
 // distance. Two such blobs, the left one's pixels ending left of the right
@@ -56,8 +56,10 @@ using LinearLevels = std::array<std::uint8_t, 256>;
 
 struct HighlightOptions {
   bool join = true;             // false: every blob is judged on its own (as before highlights were joined)
-  double max_gap_frac = 0.30;   // [of a cylinder's width] a highlight reaches ~20 %; its blended edges add a
-                                // pixel each side
+  double max_gap_frac = 0.50;   // [of a cylinder's width] a Blinn-Phong lobe of exponent 30 keeps 10 % of its peak
+                                // to +-23 deg off the normal, 0.39 of the width; on a dark paint even that adds
+                                // more than the diffuse colour, and the blended edges a pixel each side (0.30 left
+                                // glossy cylinders in two on seed 7: 79 duplicates, 68 at 0.50, the same at 0.60)
   int row_tol_px = 3;           // [px] tops and bottoms agree within this: the pixel grid and noise at each end…
   double row_tol_frac = 0.04;   // …or this fraction of the taller blob's height (the foot arc beside an
                                 // off-centre highlight)
