@@ -7,9 +7,6 @@ namespace robocop::vision {
 
 namespace {
 
-// The power that re-encodes linear light for hue and saturation: a display's
-// gamma, so that bands read as the paint's HSV in an image editor.
-constexpr double kPerceptualGamma = 2.2;
 // Margins of the default bands beyond the paints' bands [deg, fraction].
 constexpr double kHueMargin_deg = 5.0;
 constexpr double kSaturationMargin = 0.15;
@@ -26,10 +23,6 @@ constexpr double kLineMinValue = 120.0;       // [linear levels] brighter than t
 constexpr double kTargetMinValue = 6.0;       // [linear levels] 3 σ of the simulated camera's read noise
 constexpr int kClipLevel = 252;               // [raw levels] a channel here has lost its value
 
-bool hue_in(double hue, double lo, double hi) {
-  return lo <= hi ? hue >= lo && hue <= hi : hue >= lo || hue <= hi;
-}
-
 }  // namespace
 
 std::vector<ColourBand> default_bands() {
@@ -44,7 +37,7 @@ std::vector<ColourBand> default_bands() {
 }
 
 Hsv band_hsv(const double lin[3]) {
-  auto p = [](double x) { return std::pow(std::max(x, 0.0) / 255.0, 1.0 / kPerceptualGamma); };
+  auto p = [](double x) { return std::pow(std::max(x, 0.0) / 255.0, 1.0 / kBandsGamma); };
   return hsv_of_rgb(p(lin[2]), p(lin[1]), p(lin[0]));
 }
 
@@ -64,7 +57,7 @@ std::uint8_t classify_bands(const ColourSet& set, const int raw[3], const double
     if (clipped == 2 && !neutral) continue;
     if (!neutral && chroma < set.min_chroma) continue;
     if (hsv.saturation < band.saturation_min || hsv.saturation > band.saturation_max) continue;
-    if (!neutral && !hue_in(hsv.hue_deg, band.hue_lo_deg, band.hue_hi_deg)) continue;
+    if (!neutral && !hue_in_band(hsv.hue_deg, band.hue_lo_deg, band.hue_hi_deg)) continue;
     return class_bit(band.cls);
   }
   return 0;

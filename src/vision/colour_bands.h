@@ -26,7 +26,16 @@
 
 namespace robocop::vision {
 
+// The power that re-encodes linear light for hue and saturation: a display's
+// gamma, so that bands read as the paint's HSV in an image editor.
+inline constexpr double kBandsGamma = 2.2;
+
 std::vector<ColourBand> default_bands();
+
+// Whether `hue` lies in [lo, hi] [deg]; lo > hi wraps through 0.
+inline bool hue_in_band(double hue, double lo, double hi) {
+  return lo <= hi ? hue >= lo && hue <= hi : hue >= lo || hue <= hi;
+}
 
 // The class bit of the first band (raw levels for clipping, linear levels for colour).
 std::uint8_t classify_bands(const ColourSet& set, const int raw[3], const double lin[3]);

@@ -160,11 +160,11 @@ std::uint8_t classify_chroma(const ColourSet& set, const int v[3], const double 
   return bit;
 }
 
+}  // namespace
+
 double linear_level(const Response& response, double level) {
   return response.linear() ? level : 255.0 * decode(response, level / 255.0);
 }
-
-}  // namespace
 
 ColourSet linearised(const ColourSet& set, const Response& response) {
   ColourSet out = set;

@@ -113,6 +113,9 @@ double default_tolerance(ModelKind m);
 // line, door frames), for the given model.
 ColourSet default_colours(ModelKind model = ModelKind::Chroma);
 
+// A level (0..255) of a camera with `response` as linear light (0..255).
+double linear_level(const Response& response, double level);
+
 // The model's definition: class_bit() of the winning class, or 0, for the raw
 // pixel (b, g, r) of a camera with `response`: the pixel and the samples are
 // linearised first (the tutorial's box stays on raw levels, as the tutorial does it).

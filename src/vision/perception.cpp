@@ -1,10 +1,12 @@
 #include "vision/perception.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "vision/highlight_join.h"
 #include "vision/lens_correction.h"
+#include "vision/object_colour.h"
 
 namespace robocop::vision {
 
@@ -41,9 +43,12 @@ Perception::Perception(const ColourSet& colours, const CameraModel& camera, cons
     map_ = make_undistort_map(lens_);
     undistorted_.create(camera.height_px, camera.width_px, CV_8UC3);
   }
-  for (int v = 0; v < 256; ++v)
-    linear_[static_cast<std::size_t>(v)] = static_cast<std::uint8_t>(
-        camera.response.linear() ? v : std::lround(255.0 * decode(camera.response, v / 255.0)));
+  for (int v = 0; v < 256; ++v) {
+    const double lin = camera.response.linear() ? v : 255.0 * decode(camera.response, v / 255.0);
+    linear_f_[static_cast<std::size_t>(v)] = static_cast<float>(lin);
+    linear_[static_cast<std::size_t>(v)] = static_cast<std::uint8_t>(std::lround(lin));
+  }
+  object_colour_.emplace(colours, linear_f_);
   linear_camera_ = camera.response.linear();
   if (!linear_camera_) splitter_.set_linear_levels(linear_);
   part_options_.narrow_solidity = options.targets.part_narrow_solidity;
@@ -140,6 +145,11 @@ bool Perception::judge(const cv::Mat& bgr, const Blob& b, std::span<const Run> r
       !stands_on_floor(bgr, t, runs)) {
     ok = false;
     verdict = "brighter below its foot than a floor";
+  }
+  if (ok && options_.targets.object_colour &&
+      !object_colour_->ok(bgr, b.cls, b.x, b.y, b.w, b.h, b.area)) {
+    ok = false;
+    verdict = "mean colour outside its class's band";
   }
   if (record_) {
     candidates_.push_back({blob_index, b.x, b.y, b.w, b.h, part, verdict, candidate_runs_.size(), runs.size()});

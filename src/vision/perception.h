@@ -78,6 +78,7 @@
 #include "vision/camera_model.h"
 #include "vision/colour_lut.h"
 #include "vision/colour_model.h"
+#include "vision/object_colour.h"
 #include "vision/shapes.h"
 #include "vision/targets.h"
 
@@ -177,6 +178,8 @@ private:
 
   ColourLut lut_;
   std::array<std::uint8_t, 256> linear_{};  // raw level -> linear level (the camera's response undone)
+  std::array<float, 256> linear_f_{};       // the same, unrounded (object_colour.h's means)
+  std::optional<ObjectColour> object_colour_;  // whether a target's object is of its class (object_colour.h)
   bool linear_camera_ = true;
   const std::array<std::uint8_t, 256>* linear_or_null() const { return linear_camera_ ? nullptr : &linear_; }
   CameraModel camera_;

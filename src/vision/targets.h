@@ -76,6 +76,7 @@ struct TargetOptions {
                                        // the splitter's, not silhouettes, and a strip cut from a wide flat
                                        // patch has nothing else to show it is not a cylinder
   double floor_contrast = 0.50;  // Perception's floor test (perception.h)
+  bool object_colour = true;     // a target's mean colour must be of its class (object_colour.h)
   double size_slack_px = 2.0;    // [px] added to every expected width and height a blob or part must not
                                  // exceed: the pixel grid rounds each of its two edges by up to 1 px
   // Merged-blob cuts (blob_split.h):

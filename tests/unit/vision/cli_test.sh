@@ -57,7 +57,18 @@ expect 2 "calibrate: click outside" -- "$robocop" calibrate "$work/frame.png" --
 expect 2 "calibrate: bad point" -- "$robocop" calibrate "$work/frame.png" --at 1x2 --class criminal --out "$work/x.yaml"
 expect 2 "calibrate: unknown class" -- "$robocop" calibrate "$work/frame.png" --at 1,2 --class thief --out "$work/x.yaml"
 expect 2 "calibrate: unpaired --at" -- "$robocop" calibrate "$work/frame.png" --at 1,2 --at 3,4 --class line --out "$work/x.yaml"
+expect 2 "calibrate: image 3 of 2" -- "$robocop" calibrate "$work/frame.png" "$work/frame.png" --at 3:1,2 --class criminal --out "$work/x.yaml"
+grep -q "names image 3 of 2" "$work/err" || { echo "FAIL: image number message: $(cat "$work/err")"; fail=1; }
+expect 2 "calibrate: empty region" -- "$robocop" calibrate "$work/frame.png" --at 1,2,0,5 --class criminal --out "$work/x.yaml"
+expect 2 "calibrate: region outside" -- "$robocop" calibrate "$work/frame.png" --at 630,10,20,20 --class criminal --out "$work/x.yaml"
+grep -q "is not inside the 640x480 image" "$work/err" || { echo "FAIL: region message: $(cat "$work/err")"; fail=1; }
+expect 2 "calibrate: a second image that is not one" -- "$robocop" calibrate "$work/frame.png" "$work/junk.png" --at 1,2 --class criminal --out "$work/x.yaml"
 [ ! -e "$work/x.yaml" ] || { echo "FAIL: a failed calibrate wrote a file"; fail=1; }
+# A region on the second image, a click on the first: both samples, the region's tolerance, the report.
+expect 0 "calibrate: a region on image 2" -- "$robocop" calibrate "$work/frame.png" "$work/frame.png" --response linear --at 200,100 --class criminal --at 2:5,5,30,20 --class line --out "$work/r.yaml"
+grep -q "sampled line on image 2 at (5,5) 30x20" "$work/out" && grep -q "criminal - line: " "$work/out" &&
+  grep -q "line on image 2 at (5,5) 30x20: " "$work/out" || { echo "FAIL: region report: $(cat "$work/out")"; fail=1; }
+[ "$(grep -c "class:" "$work/r.yaml")" = 2 ] && grep -q "tolerance:" "$work/r.yaml" || { echo "FAIL: region samples"; cat "$work/r.yaml"; fail=1; }
 expect 0 "edges" -- "$robocop" edges "$work/frame.png" --threshold 40 --out "$work/e.png"
 expect 0 "edges on grey" -- "$robocop" edges "$work/grey.png" --out "$work/e2.png"
 expect 2 "edges: bad threshold" -- "$robocop" edges "$work/frame.png" --threshold 300 --out "$work/e.png"
