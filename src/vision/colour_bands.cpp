@@ -21,6 +21,19 @@ constexpr double kDoorMinValue = 24.0;        // [linear levels] the darkest the
 constexpr double kLineSaturationMax = 0.15;   // white: nearly equal channels
 constexpr double kLineMinValue = 120.0;       // [linear levels] brighter than the walls a line follower sees
 constexpr double kTargetMinValue = 6.0;       // [linear levels] 3 σ of the simulated camera's read noise
+// The least max − min of a criminal's (and a door's) linear levels: 3.5 σ of that noise
+// (chosen on seed 7's frames, where 10 and 12 lost dark targets and lone
+// floor specks are left to the segmenter's one-pixel filter and the shape test).
+constexpr double kMinChroma = 7.0;
+// A hostage is looked for deeper into the noise than a criminal: a hostage
+// not seen is one the fire interlock cannot keep out of the line of fire,
+// while a speck of noise taken for one only refuses a shot. A dark emerald
+// paint (value 0.41) beside a criminal in a dim room reaches 2-4 linear
+// levels of green after MJPEG's smoothing, under 6 and 7 (a hostage shot in
+// run 82 of the seed-1 wide mission sweep); half those, 1.5 and 1.75 σ of
+// the read noise, see it, and left seed 7's frames' precision as it was.
+constexpr double kHostageMinValue = 3.0;   // [linear levels]
+constexpr double kHostageMinChroma = 3.5;  // [linear levels]
 constexpr int kClipLevel = 252;               // [raw levels] a channel here has lost its value
 
 }  // namespace
@@ -29,10 +42,11 @@ std::vector<ColourBand> default_bands() {
   const double sat = kPaintSaturationMin - kSaturationMargin;
   return {
       {ColourClass::Criminal, 360.0 - kRedHalfWidth_deg - kHueMargin_deg, kRedHalfWidth_deg + kHueMargin_deg, sat, 1.0,
-       kTargetMinValue},
-      {ColourClass::Hostage, kGreenLo_deg - kHueMargin_deg, kGreenHi_deg + kHueMargin_deg, sat, 1.0, kTargetMinValue},
-      {ColourClass::Door, kBlueLo_deg, kBlueHi_deg, kBlueSaturationMin, 1.0, kDoorMinValue},
-      {ColourClass::Line, 0.0, 360.0, 0.0, kLineSaturationMax, kLineMinValue},
+       kTargetMinValue, kMinChroma},
+      {ColourClass::Hostage, kGreenLo_deg - kHueMargin_deg, kGreenHi_deg + kHueMargin_deg, sat, 1.0, kHostageMinValue,
+       kHostageMinChroma},
+      {ColourClass::Door, kBlueLo_deg, kBlueHi_deg, kBlueSaturationMin, 1.0, kDoorMinValue, kMinChroma},
+      {ColourClass::Line, 0.0, 360.0, 0.0, kLineSaturationMax, kLineMinValue, kMinChroma},
   };
 }
 
@@ -55,7 +69,7 @@ std::uint8_t classify_bands(const ColourSet& set, const int raw[3], const double
       continue;
     }
     if (clipped == 2 && !neutral) continue;
-    if (!neutral && chroma < set.min_chroma) continue;
+    if (!neutral && chroma < band.min_chroma) continue;
     if (hsv.saturation < band.saturation_min || hsv.saturation > band.saturation_max) continue;
     if (!neutral && !hue_in_band(hsv.hue_deg, band.hue_lo_deg, band.hue_hi_deg)) continue;
     return class_bit(band.cls);

@@ -201,8 +201,6 @@ namespace {
 template <class Bad>
 void validate_bands(const ColourSet& set, const Bad& bad) {
   if (set.bands.empty()) bad("no colour bands (expected at least one under 'bands')");
-  if (!std::isfinite(set.min_chroma) || set.min_chroma < 0.0 || set.min_chroma > 255.0)
-    bad("min_chroma = " + std::to_string(set.min_chroma) + " is out of range (expected 0..255)");
   for (std::size_t i = 0; i < set.bands.size(); ++i) {
     const ColourBand& b = set.bands[i];
     const std::string where = "bands[" + std::to_string(i) + "]";

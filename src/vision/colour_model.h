@@ -75,6 +75,7 @@ struct ColourBand {
   double hue_lo_deg = 0.0, hue_hi_deg = 360.0;  // [deg]
   double saturation_min = 0.0, saturation_max = 1.0;
   double min_value = 10.0;  // [linear levels] darkest max(B,G,R) given this class
+  double min_chroma = 7.0;  // [linear levels] least max(B,G,R) − min(B,G,R) that carries this colour
 };
 
 struct ColourSet {
@@ -96,11 +97,6 @@ struct ColourSet {
   double samples_gamma = 1.0;
   Response samples_response() const { return {samples_srgb, samples_gamma}; }
   std::vector<ColourBand> bands;      // bands model
-  // Bands: the least max − min of a pixel's linear levels that carries colour
-  // (3.5 σ of the simulated camera's read noise of 2 levels; chosen on seed 7's
-  // frames, where 12 lost dark targets and lone floor specks are left to the
-  // segmenter's one-pixel filter and the shape test).
-  double min_chroma = 7.0;            // [linear levels]
 };
 
 // What every caller passes for a camera already linear (the old renderer).

@@ -32,9 +32,6 @@ const config::Field<ColourSet> kSetFields[] = {
     {"samples_gamma", &ColourSet::samples_gamma, config::closed(1.0, 3.0), "", "with samples_srgb false: through level = linear^(1/gamma)"},
 };
 
-const config::Field<ColourSet> kBandsSetFields[] = {
-    {"min_chroma", &ColourSet::min_chroma, config::closed(0.0, 255.0), "linear levels", "bands: least max-min carrying colour"},
-};
 
 const config::Field<ColourBand> kBandFields[] = {
     {"hue_lo_deg", &ColourBand::hue_lo_deg, config::closed(0.0, 360.0), "deg", "least hue (above hue_hi_deg: the band wraps through 0)"},
@@ -42,6 +39,7 @@ const config::Field<ColourBand> kBandFields[] = {
     {"saturation_min", &ColourBand::saturation_min, config::closed(0.0, 1.0), "", "least saturation (0: a neutral band)"},
     {"saturation_max", &ColourBand::saturation_max, config::closed(0.0, 1.0), "", "greatest saturation"},
     {"min_value", &ColourBand::min_value, config::closed(0.0, 255.0), "linear levels", "darkest brightest channel"},
+    {"min_chroma", &ColourBand::min_chroma, config::closed(0.0, 255.0), "linear levels", "least max-min carrying colour"},
 };
 
 ColourClass read_class(Ctx& c, const MapView& m) {
@@ -116,7 +114,6 @@ void read_header(Ctx& c, const MapView& m, ColourSet& set) {
   set.tolerance = default_tolerance(*model);
   if (const YAML::Node* t = m.find("tolerance")) set.tolerance = read_tolerance(c, *t, "tolerance", set.model);
   config::read_fields(m, set, colour_set_fields());
-  config::read_fields(m, set, bands_set_fields());
   if (!(set.black_level < set.saturation)) {
     const YAML::Node* b = m.find("black_level");
     config::fail(c, b ? b->Mark() : YAML::Mark::null_mark(), "black_level",
@@ -129,7 +126,7 @@ ColourSet read_colours(Ctx& c, const YAML::Node& root) {
     throw InputError(c.source + (c.blank ? ": the file is empty" : ": the file holds no YAML value") + ", expected " + kHint);
   if (!root.IsMap()) config::fail(c, root.Mark(), "", std::string("expected ") + kHint + ", got " + config::describe(root));
   const MapView m(c, root, "", {"format", "version", "model", "tolerance", "noise_margin", "min_value", "black_level",
-                                "saturation", "samples_srgb", "samples_gamma", "min_chroma", "samples", "bands"});
+                                "saturation", "samples_srgb", "samples_gamma", "samples", "bands"});
   ColourSet set;
   read_header(c, m, set);
   const bool bands = set.model == ModelKind::Bands;
@@ -147,7 +144,6 @@ ColourSet read_colours(Ctx& c, const YAML::Node& root) {
 }  // namespace
 
 std::span<const config::Field<ColourSet>> colour_set_fields() { return kSetFields; }
-std::span<const config::Field<ColourSet>> bands_set_fields() { return kBandsSetFields; }
 std::span<const config::Field<ColourBand>> band_fields() { return kBandFields; }
 
 ColourSet parse_colours_yaml(const std::string& content, const std::string& src) {
@@ -175,7 +171,6 @@ std::string colours_to_yaml(const ColourSet& set) {
   o += "tolerance: " + num(set.tolerance) + "\n";
   o += config::write_fields(0, set, colour_set_fields());
   if (set.model == ModelKind::Bands) {
-    o += config::write_fields(0, set, bands_set_fields());
     o += "bands:\n";
     for (const ColourBand& b : set.bands)
       o += std::string("  - class: ") + class_name(b.cls) + "\n" +

@@ -46,8 +46,7 @@ inline constexpr std::uintmax_t kMaxColoursFileBytes = 256 * 1024;
 // as a field table; `model`, `tolerance` (ranged by the model) and the
 // samples are read on their own.
 std::span<const config::Field<ColourSet>> colour_set_fields();
-// The bands model's own set key (min_chroma) and each band's keys.
-std::span<const config::Field<ColourSet>> bands_set_fields();
+// Each band's keys (the bands model).
 std::span<const config::Field<ColourBand>> band_fields();
 
 ColourSet parse_colours_yaml(const std::string& text, const std::string& source_name);

@@ -379,13 +379,11 @@ TEST(EveryKey, ColoursFile) {
   }
 }
 
-// The bands model's keys, on a bands file: its min_chroma and each band's keys.
+// The bands model's keys, on a bands file: each band's keys.
 TEST(EveryKey, BandsColoursFile) {
   const vision::ColourSet base = vision::default_colours(vision::ModelKind::Bands);
   const std::function<Judge<vision::ColourSet>(const vision::ColourSet&)> judge = colour_judge;
   const Judge<vision::ColourSet> j = colour_judge(base);
-  expect_every_key_matters<vision::ColourSet, vision::ColourSet>(
-      "", vision::bands_set_fields(), base, [](vision::ColourSet& s) -> vision::ColourSet& { return s; }, j, judge);
   expect_every_key_matters<vision::ColourSet, vision::ColourBand>(
       "bands[0].", vision::band_fields(), base, [](vision::ColourSet& s) -> vision::ColourBand& { return s.bands[0]; },
       j, judge);
