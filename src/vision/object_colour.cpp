@@ -20,8 +20,8 @@ constexpr double kSampleSaturationFrac = 0.5;
 // falls in the red band and its yellower half within this of it.
 constexpr double kNearMargin_deg = 25.0;
 // At most this many pixels of a box are read (a grid over larger boxes):
-// the mean of 4096 noisy pixels moves by under 0.1 level.
-constexpr long kMaxSamples = 4096;
+// the mean of 256 noisy pixels moves by an eighth of a level (the read noise is 2).
+constexpr long kMaxSamples = 256;
 // An object with fewer unclipped pixels near its class than this fraction of
 // its blob's (a sweet or a near cylinder clipped by the light) is not judged:
 // what is left is its shaded rim, whose hue says little.
@@ -81,8 +81,7 @@ std::vector<ObjectBand> object_bands(const ColourSet& set) {
 
 ObjectColour::ObjectColour(const ColourSet& set, const std::array<float, 256>& linear)
     : bands_(object_bands(set)), linear_(linear), clip_level_(set.saturation) {
-  for (std::size_t v = 0; v < 256; ++v)
-    perceptual_[v] = static_cast<float>(std::pow(std::max(linear[v], 0.0f) / 255.0, 1.0 / kBandsGamma));
+  std::vector<Near> near;
   for (const ObjectBand& b : bands_) {
     // The pixel band: the object band's own for chroma sets, the set's band for bands sets.
     double lo = b.hue_lo_deg, hi = b.hue_hi_deg, sat = b.saturation_min, min_value = set.min_value;
@@ -91,14 +90,34 @@ ObjectColour::ObjectColour(const ColourSet& set, const std::array<float, 256>& l
         lo = cb.hue_lo_deg, hi = cb.hue_hi_deg, sat = cb.saturation_min, min_value = cb.min_value;
         break;
       }
-    near_.push_back({b.cls, wrap_deg(lo - kNearMargin_deg), wrap_deg(hi + kNearMargin_deg), sat, min_value});
+    near.push_back({b.cls, wrap_deg(lo - kNearMargin_deg), wrap_deg(hi + kNearMargin_deg), sat, min_value});
   }
+  if (near.empty()) return;
+  std::array<float, 64> lin{}, perceptual{};  // of each cell's representative level
+  for (std::size_t c = 0; c < 64; ++c) {
+    lin[c] = linear[(c << 2) | 2];
+    perceptual[c] = static_cast<float>(std::pow(std::max(lin[c], 0.0f) / 255.0, 1.0 / kBandsGamma));
+  }
+  near_cells_.assign(std::size_t{1} << 18, 0);
+  for (std::size_t b = 0; b < 64; ++b)
+    for (std::size_t g = 0; g < 64; ++g)
+      for (std::size_t r = 0; r < 64; ++r) {
+        const Hsv hsv = hsv_of_rgb(perceptual[r], perceptual[g], perceptual[b]);
+        const float brightest = std::max({lin[b], lin[g], lin[r]});
+        std::uint8_t bits = 0;
+        for (const Near& n : near)
+          if (brightest >= n.min_value && hsv.saturation >= n.saturation_min &&
+              hue_in_band(hsv.hue_deg, n.hue_lo_deg, n.hue_hi_deg))
+            bits |= class_bit(n.cls);
+        near_cells_[(b << 12) | (g << 6) | r] = bits;
+      }
 }
 
 std::array<double, 3> ObjectColour::mean(const cv::Mat& bgr, ColourClass cls, int x, int y, int w, int h,
                                          long* judged) const {
-  const auto near = std::find_if(near_.begin(), near_.end(), [cls](const Near& n) { return n.cls == cls; });
-  if (near == near_.end()) return {0.0, 0.0, 0.0};
+  if (judged) *judged = 0;
+  if (near_cells_.empty()) return {0.0, 0.0, 0.0};
+  const std::uint8_t bit = class_bit(cls);
   const long area = static_cast<long>(w) * h;
   const int step = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(area) / kMaxSamples))));
   double sum[3] = {0.0, 0.0, 0.0};
@@ -108,9 +127,8 @@ std::array<double, 3> ObjectColour::mean(const cv::Mat& bgr, ColourClass cls, in
     for (int xx = x; xx < x + w; xx += step) {
       const std::uint8_t* p = row + 3 * xx;
       if (std::max({p[0], p[1], p[2]}) >= clip_level_) continue;  // a clipped channel: its hue is wrong
-      if (std::max({linear_[p[0]], linear_[p[1]], linear_[p[2]]}) < near->min_value) continue;
-      const Hsv hsv = hsv_of_rgb(perceptual_[p[2]], perceptual_[p[1]], perceptual_[p[0]]);
-      if (hsv.saturation < near->saturation_min || !hue_in_band(hsv.hue_deg, near->hue_lo_deg, near->hue_hi_deg)) continue;
+      const std::size_t cell = (std::size_t{p[0]} >> 2 << 12) | (std::size_t{p[1]} >> 2 << 6) | (std::size_t{p[2]} >> 2);
+      if (!(near_cells_[cell] & bit)) continue;
       for (int k = 0; k < 3; ++k) sum[k] += linear_[p[k]];
       ++n;
     }

@@ -22,7 +22,9 @@
 //  * tutorial model: no test (the tutorial's method, as it is).
 // Pixels with a clipped channel are left out (their hue is wrong); an object
 // with too few left (a sweet or a near cylinder clipped by the light) is not
-// judged. Large boxes are sampled on a grid of at most 4096 points.
+// judged. Whether a pixel is near a class is looked up per 6-bit cell of
+// B, G, R (as the colour table's); large boxes are sampled on a grid of at
+// most 256 points.
 #pragma once
 
 #include <array>
@@ -66,9 +68,10 @@ private:
     double hue_lo_deg, hue_hi_deg, saturation_min, min_value;
   };
   std::vector<ObjectBand> bands_;
-  std::vector<Near> near_;
   std::array<float, 256> linear_;
-  std::array<float, 256> perceptual_;  // raw level -> linear level re-encoded by 1/2.2, in 0..1
+  // Per 6-bit cell of B, G, R (as ColourLut's, at its representative
+  // colour): the class bits whose near band the cell is in.
+  std::vector<std::uint8_t> near_cells_;
   double clip_level_;                  // [raw levels] the set's `saturation`: a channel here is clipped
 };
 

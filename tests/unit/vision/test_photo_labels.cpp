@@ -124,7 +124,7 @@ TEST(PhotoLabels, DefaultBandsOnThePhotos) {
   EXPECT_EQ(sweets.found, sweets.labelled);
   EXPECT_LE(sweets.false_detections, 4) << sweets.falses;  // measured 4: 2 orange, 2 brown
   const struct { const char* image; int at_most; } fruit[] = {
-      {"photos/apple.jpg", 12},   // measured 12: small red fragments of the orange-red apple, 1 green speck
+      {"photos/apple.jpg", 13},   // measured 13: small red fragments of the orange-red apple, 1 green speck
       {"photos/orange.jpg", 8},   // measured 8: the pale green cloth as hostages, the orange-red pencil
       {"photos/fruits.jpg", 5}};  // measured 5: the lime (hue 83 deg) and parts of the top-left orange
   for (const auto& f : fruit) {
