@@ -30,6 +30,7 @@
 #include <string>
 
 #include "vision/camera_calibration.h"
+#include "vision/file_storage.h"
 
 namespace robocop::vision {
 
@@ -38,5 +39,7 @@ std::string camera_calibration_to_yaml(const CameraCalibration& calibration);
 void save_camera_calibration(const CameraCalibration& calibration, const std::string& path);
 CameraCalibration parse_camera_calibration(const std::string& text, const std::string& source_name);
 CameraCalibration load_camera_calibration(const std::string& path);
+// The keys "board" ("9x6", inner corners) and "square_m" of a calibration file.
+ChessboardSpec read_board(const FileStorageReader& reader);
 
 }  // namespace robocop::vision
