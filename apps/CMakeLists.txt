@@ -4,7 +4,7 @@ target_include_directories(robocop PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURC
 target_compile_options(robocop PRIVATE ${ROBOCOP_WARNINGS})
 target_link_libraries(robocop PRIVATE CLI11::CLI11 robocop_sim)
 # Libraries added by later work link here when they exist.
-foreach(lib robocop_vision robocop_control robocop_report robocop_io robocop_run robocop_avr robocop_fil robocop_protocol robocop_eval)
+foreach(lib robocop_vision robocop_stereo robocop_control robocop_report robocop_io robocop_run robocop_avr robocop_fil robocop_protocol robocop_eval)
   if(TARGET ${lib})
     target_link_libraries(robocop PRIVATE ${lib})
   endif()

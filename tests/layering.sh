@@ -3,6 +3,7 @@
 #   robot/   includes only common/ and robot/ (a robot free of any world);
 #   config/  includes only common/, robot/ and config/;
 #   vision/, control/, robot/ never include sim/ (the brain never sees the simulator);
+#   stereo/  includes only common/, robot/, config/, vision/ and stereo/ (ranging without the simulator);
 #   sim/     never includes control/ or vision/ (the simulator never knows the brain);
 #   report/  (recordings, live view) never includes sim/ or control/: a real robot records through it.
 #   io/      includes only common/, robot/, protocol/ and io/ (the real robot's edges);
@@ -23,7 +24,8 @@ check() {  # folder, allowed-include regex, rule
 check robot 'common|robot' 'src/robot includes only common/ and robot/'
 check config 'common|robot|config' 'src/config includes only common/, robot/ and config/'
 check vision 'common|robot|config|vision' 'src/vision includes only common/, robot/, config/ and vision/'
-check control 'common|robot|config|vision|control' 'src/control includes only common/, robot/, config/, vision/ and control/'
+check stereo 'common|robot|config|vision|stereo' 'src/stereo includes only common/, robot/, config/, vision/ and stereo/'
+check control 'common|robot|config|vision|stereo|control' 'src/control includes only common/, robot/, config/, vision/, stereo/ and control/'
 check sim 'common|robot|config|sim' 'src/sim includes only common/, robot/, config/ and sim/'
 check report 'common|robot|config|vision|report' 'src/report includes only common/, robot/, config/, vision/ and report/ (never the simulator or the mission)'
 check io 'common|robot|protocol|io' 'src/io includes only common/, robot/, protocol/ and io/'

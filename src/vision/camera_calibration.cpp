@@ -41,28 +41,6 @@ double corner_spacing(const std::vector<cv::Point2f>& c, int cols) {
   return best;
 }
 
-// The board's inner corners found and refined in one image, or nothing.
-std::optional<std::vector<cv::Point2f>> find_corners(const cv::Mat& bgr, const ChessboardSpec& board) {
-  cv::Mat grey;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  std::vector<cv::Point2f> corners;
-  if (!cv::findChessboardCorners(grey, cv::Size(board.cols, board.rows), corners, kFindFlags)) return std::nullopt;
-  const int half = std::clamp(static_cast<int>(kSubPixWindowFrac * corner_spacing(corners, board.cols)),
-                              kSubPixMinHalfPx, kSubPixMaxHalfPx);
-  cv::cornerSubPix(grey, corners, cv::Size(half, half), cv::Size(-1, -1),
-                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, kSubPixIterations, kSubPixEpsPx));
-  return corners;
-}
-
-// The board's corners on its own plane, row by row as OpenCV finds them [m].
-std::vector<cv::Point3f> board_points(const ChessboardSpec& board) {
-  std::vector<cv::Point3f> points;
-  for (int r = 0; r < board.rows; ++r)
-    for (int c = 0; c < board.cols; ++c)
-      points.emplace_back(static_cast<float>(c * board.square_m), static_cast<float>(r * board.square_m), 0.0f);
-  return points;
-}
-
 void check_same_size(std::span<const CalibrationImage> images) {
   const cv::Size first = images.front().bgr.size();
   for (const CalibrationImage& im : images)
@@ -88,13 +66,34 @@ std::optional<std::array<int, 2>> parse_board_size(const std::string& text) {
 
 std::string board_size_text(const ChessboardSpec& board) { return size_text(board.cols, board.rows); }
 
+std::optional<std::vector<cv::Point2f>> find_chessboard_corners(const cv::Mat& bgr, const ChessboardSpec& board) {
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  std::vector<cv::Point2f> corners;
+  if (!cv::findChessboardCorners(grey, cv::Size(board.cols, board.rows), corners, kFindFlags)) return std::nullopt;
+  const int half = std::clamp(static_cast<int>(kSubPixWindowFrac * corner_spacing(corners, board.cols)),
+                              kSubPixMinHalfPx, kSubPixMaxHalfPx);
+  cv::cornerSubPix(grey, corners, cv::Size(half, half), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, kSubPixIterations, kSubPixEpsPx));
+  return corners;
+}
+
+std::vector<cv::Point3f> chessboard_points(const ChessboardSpec& board) {
+  std::vector<cv::Point3f> points;
+  for (int r = 0; r < board.rows; ++r)
+    for (int c = 0; c < board.cols; ++c)
+      points.emplace_back(static_cast<float>(c * board.square_m), static_cast<float>(r * board.square_m), 0.0f);
+  return points;
+}
+
+
 CalibrationRun calibrate_camera(std::span<const CalibrationImage> images, const ChessboardSpec& board) {
   if (images.empty()) throw InputError("camera calibration: no images");
   check_same_size(images);
   CalibrationRun run;
   std::vector<std::vector<cv::Point2f>> found;
   for (const CalibrationImage& im : images) {
-    if (auto corners = find_corners(im.bgr, board)) found.push_back(std::move(*corners));
+    if (auto corners = find_chessboard_corners(im.bgr, board)) found.push_back(std::move(*corners));
     else run.skipped.push_back(im.name);
   }
   const std::string total = std::to_string(images.size());
@@ -105,7 +104,7 @@ CalibrationRun calibrate_camera(std::span<const CalibrationImage> images, const 
     throw InputError("the chessboard was found in only " + std::to_string(found.size()) + " of the " + total +
                      " images, expected at least " + std::to_string(kMinCalibrationImages) +
                      " (docs/camera_calibration.md: 15-25 pictures at angles across the field)");
-  const std::vector<std::vector<cv::Point3f>> object(found.size(), board_points(board));
+  const std::vector<std::vector<cv::Point3f>> object(found.size(), chessboard_points(board));
   cv::Mat k, d;
   std::vector<cv::Mat> rvecs, tvecs;
   const cv::Size size = images.front().bgr.size();

@@ -42,6 +42,13 @@ struct ChessboardSpec {
 std::optional<std::array<int, 2>> parse_board_size(const std::string& text);
 std::string board_size_text(const ChessboardSpec& board);  // "9x6"
 
+// The board's inner corners found (findChessboardCorners) and refined
+// (cornerSubPix, a window of 0.4 of the corners' spacing) in one 8-bit BGR
+// image, row by row; nullopt when the board is not found.
+std::optional<std::vector<cv::Point2f>> find_chessboard_corners(const cv::Mat& bgr, const ChessboardSpec& board);
+// The board's corners on its own plane, in the order found above [m].
+std::vector<cv::Point3f> chessboard_points(const ChessboardSpec& board);
+
 struct CameraCalibration {
   int width_px = 0, height_px = 0;            // the images' size
   double fx = 0.0, fy = 0.0;                  // [px]
