@@ -172,4 +172,25 @@ std::vector<ChessboardView> calibration_views(const robot::CameraParams& camera,
   return views;
 }
 
+ChessboardView right_eye_view(const ChessboardView& left_view, double baseline_m) {
+  ChessboardView v = left_view;
+  v.offset_x_m -= baseline_m;  // the right eye sits baseline_m to the right, turned as the left one
+  return v;
+}
+
+std::vector<ChessboardView> stereo_calibration_views(const robot::CameraParams& camera, const ChessboardScene& scene,
+                                                     int count, std::uint64_t seed, double baseline_m,
+                                                     double border_px) {
+  const robot::Lens lens = checked_lens(camera);
+  std::vector<ChessboardView> views;
+  constexpr std::uint64_t kSeedStride = 1000003;  // a prime: one stream of seeds per call's seed
+  for (std::uint64_t k = 0; static_cast<int>(views.size()) < count; ++k) {
+    if (k > static_cast<std::uint64_t>(count) * kTriesPerView)
+      throw std::invalid_argument("stereo_calibration_views: the board fits both eyes in no view tried");
+    const ChessboardView v = calibration_views(camera, scene, 1, seed * kSeedStride + k, border_px).front();
+    if (fits(lens, scene, right_eye_view(v, baseline_m), border_px)) views.push_back(v);
+  }
+  return views;
+}
+
 }  // namespace robocop::sim

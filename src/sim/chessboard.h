@@ -58,4 +58,12 @@ std::optional<cv::Point2d> chessboard_corner_px(const robot::CameraParams& camer
 std::vector<ChessboardView> calibration_views(const robot::CameraParams& camera, const ChessboardScene& scene,
                                               int count, std::uint64_t seed, double border_px = 8.0);
 
+// The same board as the right eye of a parallel stereo pair sees it, the eye
+// `baseline_m` to the right of the camera that sees `left_view`, turned as it.
+ChessboardView right_eye_view(const ChessboardView& left_view, double baseline_m);
+// `count` views (as calibration_views draws them) whose board fits both eyes.
+std::vector<ChessboardView> stereo_calibration_views(const robot::CameraParams& camera, const ChessboardScene& scene,
+                                                     int count, std::uint64_t seed, double baseline_m,
+                                                     double border_px = 8.0);
+
 }  // namespace robocop::sim
