@@ -45,6 +45,7 @@ struct Plot {
   bool fixed_range = false;    // y axis from y_min to y_max instead of the data's range
   double y_min = 0.0, y_max = 1.0;
   double min_step = 0.0;       // the y grid's step is at least this (1 for counts)
+  std::string x_label = "time [s]";  // the x axis runs from 0 to svg_plot's t_end_s in this quantity
 };
 
 // Event kinds the report colours and that a state timeline reads: a "state"

@@ -157,12 +157,12 @@ std::string points(const Polyline& line, bool step) {
 }
 
 // Vertical grid lines at the time ticks, with their values under the frame.
-void time_grid(std::string& svg, const Frame& f) {
+void time_grid(std::string& svg, const Frame& f, const std::string& x_label = "time [s]") {
   for (double t : nice_ticks(0.0, f.t_end, kMaxTicks + kMoreTimeTicks)) {
     svg += line(f.px(t), f.y0, f.px(t), f.y1, kGridColour);
     svg += text(f.px(t), f.y1 + kXTickBaseline_px, label(t), kTickFont_px, "middle", kTickColour);
   }
-  svg += text((f.x0 + f.x1) / 2, f.y1 + kXLabelBaseline_px, "time [s]", kLabelFont_px, "middle");
+  svg += text((f.x0 + f.x1) / 2, f.y1 + kXLabelBaseline_px, x_label, kLabelFont_px, "middle");
 }
 
 void value_grid(std::string& svg, const Frame& f, double min_step) {
@@ -284,7 +284,7 @@ std::string svg_plot(const Plot& plot, double t_end_s) {
   data_range(plot, f.lo, f.hi);
   std::string svg = open_svg(plot.id, kPlotHeight_px, plot.title);
   value_grid(svg, f, plot.min_step);
-  time_grid(svg, f);
+  time_grid(svg, f, plot.x_label);
   frame_box(svg, f);
   if (f.lo < 0 && f.hi > 0) svg += line(f.x0, f.py(0), f.x1, f.py(0), kFrameColour);
   for (const TimeSeries& s : plot.series)

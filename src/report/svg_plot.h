@@ -2,7 +2,8 @@
 //
 // svg_plot() draws a Plot over the run's time, 0..t_end_s: a frame, grid
 // lines at "nice" steps (1, 2 or 5 times a power of ten) with their values on
-// both axes, the axes' labels with units ("time [s]" and the plot's y label),
+// both axes, the axes' labels with units (the plot's x label, "time [s]" unless
+// it says otherwise, and its y label),
 // the title and a legend. Each series is a polyline (or a staircase for step
 // series); long series are thinned to the minimum and the maximum of every
 // pixel column, so a spike of one sample still shows and a 15,000-tick run
