@@ -26,7 +26,9 @@ double row_disagreement(const RectifiedTarget& l, const RectifiedTarget& r, cons
 std::optional<Candidate> candidate(int i, int j, const RectifiedTarget& l, const RectifiedTarget& r, double bf,
                                    const MatchOptions& o) {
   if (l.kind != r.kind) return std::nullopt;
-  const double d = l.cx - r.cx;
+  const bool cut_l = l.cut_left || r.cut_left, cut_r = l.cut_right || r.cut_right;
+  if (cut_l && cut_r) return std::nullopt;  // no edge both images show
+  const double d = cut_l ? l.x1 - r.x1 : cut_r ? l.x0 - r.x0 : l.cx - r.cx;
   if (!(d > 0.0) || d > bf / o.min_range_m) return std::nullopt;
   const double rows = row_disagreement(l, r, o);
   if (!(rows <= 1.0)) return std::nullopt;

@@ -7,8 +7,10 @@
 //    the boxes' top, bottom and centroid rows each differ by at most
 //    row_tol_px + row_tol_frac × the box's height (boxes cut by the image's
 //    top or bottom compare only the rows they show);
-//  * a disparity (left centroid column − right's) in (0, b·f / min_range_m]:
-//    zero or negative is at infinity or behind the cameras;
+//  * a disparity (left centroid column − right's; when a box is cut by the
+//    image's left or right border, that of the edges neither box has cut) in
+//    (0, b·f / min_range_m]: zero or negative is at infinity or behind the
+//    cameras;
 //  * the sizes agree: heights within a ratio of 1 + size_tol (widths are not
 //    compared: a side cut by the image border or an occluder narrows one);
 //  * when the left target has a known-height distance (Target::distance_m),
@@ -43,12 +45,13 @@ struct RectifiedTarget {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // box [px], continuous edges
   double cx = 0, cy = 0;                  // centroid [px]
   bool cut_top = false, cut_bottom = false;  // by the image's border
+  bool cut_left = false, cut_right = false;
   double mono_distance_m = 0.0;           // forward to the axis by its known height; 0: none
 };
 
 struct Match {
   int left = -1, right = -1;
-  double disparity_px = 0.0;  // of the centroids
+  double disparity_px = 0.0;  // of the centroids, or of the uncut edges
 };
 
 // One-to-one matches, sorted by left index. `baseline_focal_px_m`: b·f of the

@@ -68,6 +68,8 @@ void StereoRanger::rectify(Side s, std::span<const vision::Target> targets, std:
     r.cy = p[4].y + 0.5;
     r.cut_top = targets[i].y <= 0;
     r.cut_bottom = targets[i].y + targets[i].h >= height;
+    r.cut_left = targets[i].x <= 0;
+    r.cut_right = targets[i].x + targets[i].w >= rig_.calibration().width_px;
     r.mono_distance_m = targets[i].distance_m;
     out.push_back(r);
   }

@@ -11,3 +11,5 @@ if(TARGET robocop)
   add_dependencies(test_stereo robocop)
 endif()
 gtest_discover_tests(test_stereo DISCOVERY_TIMEOUT 60)
+# test_stereo_eval.cpp runs the simulator's measurement (eval/stereo_eval.h) on a few scenes.
+target_link_libraries(test_stereo PRIVATE robocop_eval)
