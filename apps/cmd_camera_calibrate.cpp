@@ -9,14 +9,13 @@
 // an unreadable image, images of different sizes, no board found anywhere,
 // fewer than kMinCalibrationImages images with a board, a bad --board or
 // --square, an output folder that does not exist.
-#include <glob.h>
-
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "apps/commands.h"
+#include "apps/glob_paths.h"
 #include "apps/output_paths.h"
 #include "common/errors.h"
 #include "vision/camera_calibration.h"
@@ -36,27 +35,6 @@ struct CalibrateArgs {
   std::string out;
 };
 
-// Each pattern's matches (glob(3), sorted), in the order the patterns come.
-std::vector<std::string> expand(const std::vector<std::string>& patterns) {
-  std::vector<std::string> paths;
-  for (const std::string& p : patterns) {
-    glob_t g{};
-    const int rc = ::glob(p.c_str(), GLOB_TILDE, nullptr, &g);
-    if (rc == 0)
-      for (std::size_t i = 0; i < g.gl_pathc; ++i) paths.emplace_back(g.gl_pathv[i]);
-    ::globfree(&g);
-    if (rc == GLOB_NOMATCH) throw InputError("--images '" + p + "': no file matches");
-    if (rc != 0) throw InputError("--images '" + p + "': cannot read the folders it names");
-  }
-  return paths;
-}
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 void run(const CalibrateArgs& a) {
   const auto size = vision::parse_board_size(a.board);
   if (!size) throw InputError("--board '" + a.board + "': expected the inner corners as COLSxROWS, such as 9x6, each 2..100");
@@ -65,7 +43,7 @@ void run(const CalibrateArgs& a) {
   require_writable_target(a.out, "calibration file");
   const vision::ChessboardSpec board{(*size)[0], (*size)[1], a.square_m};
   std::vector<vision::CalibrationImage> images;
-  for (const std::string& path : expand(a.images)) images.push_back({path, vision::load_bgr_image(path)});
+  for (const std::string& path : expand_globs(a.images, "--images")) images.push_back({path, vision::load_bgr_image(path)});
   const vision::CalibrationRun result = vision::calibrate_camera(images, board);
   const vision::CameraCalibration& c = result.calibration;
   vision::save_camera_calibration(c, a.out);

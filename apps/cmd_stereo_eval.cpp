@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/output_paths.h"
 #include "common/errors.h"
@@ -70,11 +71,11 @@ void write(const std::string& path, const std::string& text) {
 
 // One line per cylinder: truth, what each estimate said, the disparity's error.
 std::string samples_tsv(const eval::StereoEvalResult& r) {
-  std::string out = "truth_m\tdetected\tranged\twrong_match\tstereo_m\tsigma_stereo_m\tknown_height_m\tfused_m\tdisparity_error_px\n";
-  char line[256];
+  std::string out = "truth_m\tdetected\tranged\twrong_match\tstereo_m\tsigma_stereo_m\tknown_height_m\tfused_m\tdisparity_error_px\tunranged_why\n";
+  char line[512];
   for (const eval::StereoSample& s : r.samples) {
-    std::snprintf(line, sizeof line, "%.4f\t%d\t%d\t%d\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\n", s.truth_m, s.detected, s.ranged,
-                  s.wrong_match, s.stereo_m, s.sigma_stereo_m, s.mono ? s.mono_m : 0.0, s.fused_m, s.disparity_error_px);
+    std::snprintf(line, sizeof line, "%.4f\t%d\t%d\t%d\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t%s\n", s.truth_m, s.detected, s.ranged,
+                  s.wrong_match, s.stereo_m, s.sigma_stereo_m, s.mono ? s.mono_m : 0.0, s.fused_m, s.disparity_error_px, s.why);
     out += line;
   }
   return out;
@@ -92,7 +93,8 @@ void add_stereo_eval_command(CLI::App& root, int& exit_code) {
       "  robocop stereo-eval --targets 600 --seed 2 --svg stereo_error.svg");
   eval::StereoEvalOptions& o = args->options;
   cmd->add_option("--targets", o.targets, "Cylinders with ground truth to place")->capture_default_str();
-  cmd->add_option("--seed", o.seed, "Seed of the room and the scenes (tune on one, report on another)")
+  cmd->add_option("--seed", o.seed, "Seed of the room and the scenes, 0 .. 2^64-1 (tune on one, report on another)")
+      ->check(u64_decimal())
       ->capture_default_str();
   cmd->add_option("--from", o.min_distance_m, "Nearest distance a cylinder is placed at [m]")->capture_default_str();
   cmd->add_option("--to", o.max_distance_m, "Farthest [m]")->capture_default_str();

@@ -124,6 +124,7 @@ StereoSample sample_of(const stereo::RangedTarget* t, const stereo::StereoRanger
   out.truth_m = s.forward_m[i];
   if (!t) return out;
   out.detected = true;
+  out.why = t->why;
   const stereo::Estimate mono = stereo::mono_estimate(t->target, o.known_height_sigma_per_m);
   out.mono = mono.valid;
   out.mono_m = mono.value;

@@ -48,6 +48,7 @@ struct StereoSample {
   bool detected = false;         // the left frame's perception found it
   bool ranged = false;
   bool wrong_match = false;      // matched to another cylinder in the right frame
+  const char* why = "";          // when detected but not ranged (StereoRanger's reason)
   double stereo_m = 0.0, sigma_stereo_m = 0.0;
   bool mono = false;
   double mono_m = 0.0;

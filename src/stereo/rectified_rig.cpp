@@ -100,4 +100,9 @@ cv::Rect RectifiedRig::rectified_patch(Side s, const cv::Mat& raw, cv::Rect box,
   return clipped;
 }
 
+void RectifiedRig::rectify_image(Side s, const cv::Mat& raw, cv::Mat& out) const {
+  const cv::Mat* maps = s == Side::Left ? map_left_ : map_right_;
+  cv::remap(raw, out, maps[0], maps[1], cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+}
+
 }  // namespace robocop::stereo

@@ -54,6 +54,9 @@ public:
   // its size changes). Returns the clipped box.
   cv::Rect rectified_patch(Side s, const cv::Mat& raw, cv::Rect box, cv::Mat& out) const;
 
+  // The whole rectified image (for pictures; ranging uses rectified_patch()).
+  void rectify_image(Side s, const cv::Mat& raw, cv::Mat& out) const;
+
 private:
   StereoCalibration calibration_;
   cv::Matx33d r1_, r2_;
