@@ -19,6 +19,8 @@
 #include "common/errors.h"
 #include "config/atomic_file.h"
 #include "eval/stereo_eval.h"
+#include "stereo/stereo_file.h"
+#include "vision/image_io.h"
 
 namespace robocop::cli {
 
@@ -29,7 +31,7 @@ constexpr double kMaxDistanceM = 5.0; // [m] the eval room's length less the wal
 
 struct StereoEvalArgs {
   eval::StereoEvalOptions options;
-  std::string json, svg, samples;
+  std::string json, svg, samples, pair_out;
 };
 
 void check(const StereoEvalArgs& a) {
@@ -43,6 +45,7 @@ void check(const StereoEvalArgs& a) {
   if (!a.json.empty()) require_writable_target(a.json, "JSON file");
   if (!a.svg.empty()) require_writable_target(a.svg, "SVG plot");
   if (!a.samples.empty()) require_writable_target(a.samples, "samples file");
+  if (!a.pair_out.empty()) require_writable_target(a.pair_out + "/rig.yaml", "calibration file");
 }
 
 void print(const eval::StereoEvalResult& r) {
@@ -102,6 +105,9 @@ void add_stereo_eval_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--json", args->json, "Write the summary and the bins as JSON here");
   cmd->add_option("--svg", args->svg, "Write the error-against-distance plot here");
   cmd->add_option("--samples", args->samples, "Write one tab-separated line per cylinder here");
+  cmd->add_option("--pair-out", args->pair_out,
+                  "Write the first scene's frames (left.png, right.png) and the rig's calibration (rig.yaml) into this "
+                  "existing folder, for robocop stereo (--response linear)");
   cmd->callback([args, &exit_code] {
     check(*args);
     const eval::StereoEvalResult r = eval::run_stereo_eval(args->options);
@@ -109,6 +115,11 @@ void add_stereo_eval_command(CLI::App& root, int& exit_code) {
     if (!args->json.empty()) write(args->json, eval::stereo_eval_json(r).dump(2) + "\n");
     if (!args->svg.empty()) write(args->svg, eval::stereo_eval_svg(r));
     if (!args->samples.empty()) write(args->samples, samples_tsv(r));
+    if (!args->pair_out.empty()) {
+      vision::save_image(r.first_left, args->pair_out + "/left.png");
+      vision::save_image(r.first_right, args->pair_out + "/right.png");
+      stereo::save_stereo_calibration(r.rig, args->pair_out + "/rig.yaml");
+    }
     exit_code = 0;
   });
 }

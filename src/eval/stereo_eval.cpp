@@ -201,31 +201,74 @@ void summarise(StereoEvalResult& r) {
 
 }  // namespace
 
+namespace {
+
+// The eval's room, robot and eyes; scenes drawn from one generator.
+class SceneSource {
+public:
+  explicit SceneSource(const StereoEvalOptions& o)
+      : o_(o), world_(room(o.seed)), robot_(eval_robot(world_.arena(), o)),
+        left_eye_(world_, robot_.camera, o.baseline_m / 2), right_eye_(world_, robot_.camera, -o.baseline_m / 2),
+        rng_(o.seed ^ 0x73746572656fULL) {}  // "stereo"
+
+  const robot::RobotDescription& robot() const { return robot_; }
+  Scene next(int count, Frame& frame) {
+    Scene s = draw_scene(world_.arena(), robot_.camera, o_, rng_, count);
+    left_eye_.render(s.pose, s.targets, rng_, frame.left, &frame.left_labels);
+    right_eye_.render(s.pose, s.targets, rng_, frame.right, &frame.right_labels);
+    return s;
+  }
+
+private:
+  static sim::Arena room(std::uint64_t seed) {
+    sim::GeneratorOptions go;
+    go.rooms = 1;
+    go.room_width_m = kRoomWidthM;
+    go.room_depth_m = kRoomDepthM;
+    sim::Arena arena = sim::generate_arena(seed, go);
+    arena.rooms.front().targets.clear();
+    return arena;
+  }
+
+  const StereoEvalOptions& o_;
+  sim::World world_;
+  robot::RobotDescription robot_;
+  sim::CameraRenderer left_eye_, right_eye_;
+  Rng rng_;
+};
+
+}  // namespace
+
 StereoEvalResult run_stereo_eval(const StereoEvalOptions& o) {
-  sim::GeneratorOptions go;
-  go.rooms = 1;
-  go.room_width_m = kRoomWidthM;
-  go.room_depth_m = kRoomDepthM;
-  sim::Arena arena = sim::generate_arena(o.seed, go);
-  arena.rooms.front().targets.clear();
-  const sim::World world(arena);
-  const robot::RobotDescription robot = eval_robot(world.arena(), o);
-  sim::CameraRenderer left_eye(world, robot.camera, o.baseline_m / 2), right_eye(world, robot.camera, -o.baseline_m / 2);
-  stereo::StereoRanger ranger(stereo::rig_of_camera(robot.camera), robot, vision::default_colours(), {}, o.stereo);
+  SceneSource scenes(o);
+  stereo::StereoRanger ranger(stereo::rig_of_camera(scenes.robot().camera), scenes.robot(), vision::default_colours(),
+                              {}, o.stereo);
   StereoEvalResult r;
   r.options = o;
-  Rng rng(o.seed ^ 0x73746572656fULL);  // "stereo"
+  r.rig = ranger.rig().calibration();
   Frame frame;
   while (static_cast<int>(r.samples.size()) < o.targets) {
-    const int count = std::min(o.per_frame, o.targets - static_cast<int>(r.samples.size()));
-    const Scene s = draw_scene(world.arena(), robot.camera, o, rng, count);
-    left_eye.render(s.pose, s.targets, rng, frame.left, &frame.left_labels);
-    right_eye.render(s.pose, s.targets, rng, frame.right, &frame.right_labels);
+    const Scene s = scenes.next(std::min(o.per_frame, o.targets - static_cast<int>(r.samples.size())), frame);
     add_frame(ranger, frame, s, o, r);
-    ++r.frames;
+    if (r.frames++ == 0) {
+      r.first_left = frame.left.clone();
+      r.first_right = frame.right.clone();
+    }
   }
   summarise(r);
   return r;
+}
+
+StereoPairFrames render_stereo_pairs(const StereoEvalOptions& o, int count) {
+  SceneSource scenes(o);
+  StereoPairFrames out{scenes.robot(), stereo::rig_of_camera(scenes.robot().camera), {}, {}};
+  Frame frame;
+  for (int i = 0; i < count; ++i) {
+    scenes.next(o.per_frame, frame);
+    out.left.push_back(frame.left.clone());
+    out.right.push_back(frame.right.clone());
+  }
+  return out;
 }
 
 double stereo_median_error_pct(const StereoEvalResult& r, double at_m, double half_m) {

@@ -72,9 +72,20 @@ struct StereoEvalResult {
   double disparity_sigma_px = 0.0;   // 1.4826 × MAD of the disparity errors
   double known_height_sigma_per_m = 0.0;  // 1.4826 × MAD of ln(mono / truth) / truth [1/m]
   int detected = 0, ranged = 0, wrong_matches = 0;
+  cv::Mat first_left, first_right;   // the first scene's frames, for `stereo-eval --pair-out`
+  stereo::StereoCalibration rig;     // the rig's designed calibration (rig_of_camera)
 };
 
 StereoEvalResult run_stereo_eval(const StereoEvalOptions& options);
+
+// The scenes' frames alone (the first `count` of run_stereo_eval's), for
+// benchmarks; `robot` gets the robot they were rendered for.
+struct StereoPairFrames {
+  robot::RobotDescription robot;
+  stereo::StereoCalibration rig;
+  std::vector<cv::Mat> left, right;
+};
+StereoPairFrames render_stereo_pairs(const StereoEvalOptions& options, int count);
 // Median |relative error| [%] of ranged targets whose truth is within ±half_m of at_m.
 double stereo_median_error_pct(const StereoEvalResult& r, double at_m, double half_m);
 nlohmann::json stereo_eval_json(const StereoEvalResult& r);

@@ -11,21 +11,24 @@ double DisparityRefiner::cost(const cv::Mat& left, const cv::Mat& right, int off
   // Left column u compares right column u + offset.
   const int u0 = std::max(0, -offset), u1 = std::min(left.cols, right.cols - offset);
   if (2 * (u1 - u0) < left.cols) return std::numeric_limits<double>::infinity();
+  const int ch = left.channels();
   long sum = 0, count = 0;
   for (int y = 0; y < left.rows; y += row_step) {
     const std::uint8_t* l = left.ptr<std::uint8_t>(y);
-    const std::uint8_t* r = right.ptr<std::uint8_t>(y) + offset;
+    const std::uint8_t* r = right.ptr<std::uint8_t>(y) + offset * ch;
     int row = 0;
-    for (int u = u0; u < u1; ++u) row += std::abs(static_cast<int>(l[u]) - static_cast<int>(r[u]));
+    for (int i = u0 * ch; i < u1 * ch; ++i) row += std::abs(static_cast<int>(l[i]) - static_cast<int>(r[i]));
     sum += row;
-    count += u1 - u0;
+    count += (u1 - u0) * ch;
   }
   return static_cast<double>(sum) / static_cast<double>(count);
 }
 
 std::optional<DisparityResult> DisparityRefiner::refine(const cv::Mat& left, int left_x, const cv::Mat& right,
                                                         int right_x, int s_lo, int s_hi) {
-  if (left.empty() || right.empty() || left.rows != right.rows || s_hi - s_lo < 2) return std::nullopt;
+  if (left.empty() || right.empty() || left.rows != right.rows || left.type() != right.type() ||
+      left.depth() != CV_8U || s_hi - s_lo < 2)
+    return std::nullopt;
   const int row_step = std::max(1, left.rows / std::max(1, options_.max_rows));
   costs_.resize(static_cast<std::size_t>(s_hi - s_lo + 1));
   int best = -1;

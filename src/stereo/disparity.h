@@ -5,7 +5,7 @@
 // with the right rectified image shifted by each whole disparity s in
 // [d0 − search, d0 + search] (d0 the centroids' disparity, search =
 // max(search_min_px, search_frac · d0)): the cost is the mean absolute
-// difference of grey levels over the columns both images have (a box cut by
+// difference of levels (every channel) over the columns both images have (a box cut by
 // an image's border compares what it shows). The minimum is refined to a
 // fraction of a pixel by the equiangular fit through it and its two
 // neighbours (a mean absolute difference is V-shaped about its minimum: a
@@ -27,7 +27,7 @@ struct DisparityOptions {
   int edge_margin_px = 4;        // [px] background on each side of the box: both edges take part
   int search_min_px = 3;         // [px] the centroids' disparity is off by a pixel or two (segmentation)…
   double search_frac = 0.15;     // …or by this fraction of it (a side cut by an occluder)
-  double max_cost_levels = 24.0; // [8-bit levels] mean |difference| at the best shift: noise and shading
+  double max_cost_levels = 24.0; // [8-bit levels] mean |difference| per channel at the best shift: noise and shading
                                  // differ by a few levels between the eyes, another object by tens
   int max_rows = 48;             // rows compared at most: enough to average the noise of 8-bit frames
 };
@@ -41,7 +41,7 @@ class DisparityRefiner {
 public:
   explicit DisparityRefiner(const DisparityOptions& options = {}) : options_(options) {}
 
-  // `left` (CV_8UC1) is the left rectified patch whose column 0 is rectified
+  // `left` (8-bit, any channels) is the left rectified patch whose column 0 is rectified
   // column left_x; `right` the right rectified strip over the same rows whose
   // column 0 is right_x. Tries every shift in [s_lo, s_hi]; nullopt when the
   // minimum is at either end or costs more than max_cost_levels.

@@ -1,5 +1,6 @@
 #include "stereo/rectified_rig.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -11,6 +12,16 @@ namespace robocop::stereo {
 namespace {
 
 cv::Mat dist_of(const std::array<double, 5>& d) { return (cv::Mat_<double>(1, 5) << d[0], d[1], d[2], d[3], d[4]); }
+
+constexpr double kIdentityTol = 1e-9;  // entries of R and K that equal the identity's to rounding
+
+bool near(const cv::Matx33d& a, const cv::Matx33d& b) {
+  for (int i = 0; i < 9; ++i)
+    if (std::abs(a.val[i] - b.val[i]) > kIdentityTol * std::max(1.0, std::abs(b.val[i]))) return false;
+  return true;
+}
+
+cv::Matx33d left_block(const cv::Matx34d& p) { return p.get_minor<3, 3>(0, 0); }
 
 cv::Point2d undistort_one(cv::Point2d p, const cv::Matx33d& k, const cv::Mat& d, const cv::Matx33d& r,
                           const cv::Matx34d& proj) {
@@ -37,6 +48,9 @@ RectifiedRig::RectifiedRig(const StereoCalibration& c) : calibration_(c) {
   cx_ = p1_(0, 2);
   cy_ = p1_(1, 2);
   baseline_m_ = -p2_(0, 3) / p2_(0, 0);
+  identity_ = c.d_left == std::array<double, 5>{} && c.d_right == std::array<double, 5>{} &&
+              near(r1_, cv::Matx33d::eye()) && near(r2_, cv::Matx33d::eye()) && near(left_block(p1_), c.k_left) &&
+              near(left_block(p2_), c.k_right);
   cv::initUndistortRectifyMap(cv::Mat(c.k_left), dist_of(c.d_left), r1, p1, size, CV_16SC2, map_left_[0],
                               map_left_[1]);
   cv::initUndistortRectifyMap(cv::Mat(c.k_right), dist_of(c.d_right), r2, p2, size, CV_16SC2, map_right_[0],
@@ -93,6 +107,10 @@ cv::Rect RectifiedRig::rectified_patch(Side s, const cv::Mat& raw, cv::Rect box,
   const cv::Rect clipped = box & cv::Rect(0, 0, calibration_.width_px, calibration_.height_px);
   if (clipped.empty()) {
     out.release();
+    return clipped;
+  }
+  if (identity_) {
+    out = raw(clipped);
     return clipped;
   }
   const cv::Mat* maps = s == Side::Left ? map_left_ : map_right_;

@@ -36,6 +36,10 @@ public:
   cv::Point2d principal_point() const { return {cx_, cy_}; }
   const cv::Matx34d& projection(Side s) const { return s == Side::Left ? p1_ : p2_; }
   const cv::Matx33d& rectification(Side s) const { return s == Side::Left ? r1_ : r2_; }
+  // The frames are rectified already: no lens distortion, R1 = R2 = I and
+  // each camera's K the rectified one (a parallel rig of two equal cameras,
+  // such as the simulator's). Points and patches are then taken as they are.
+  bool identity() const { return identity_; }
 
   cv::Point2d rectify_raw(Side s, cv::Point2d raw) const;
   cv::Point2d rectify_ideal(Side s, cv::Point2d ideal) const;
@@ -51,7 +55,8 @@ public:
 
   // The rectified image over `box` (rectified pixels, clipped to the image)
   // from the raw frame, bilinear; `out` is box-sized (reallocated only when
-  // its size changes). Returns the clipped box.
+  // its size changes; with identity() a view of the frame, no copy). Returns
+  // the clipped box.
   cv::Rect rectified_patch(Side s, const cv::Mat& raw, cv::Rect box, cv::Mat& out) const;
 
   // The whole rectified image (for pictures; ranging uses rectified_patch()).
@@ -62,6 +67,7 @@ private:
   cv::Matx33d r1_, r2_;
   cv::Matx34d p1_, p2_;
   double focal_px_ = 0.0, cx_ = 0.0, cy_ = 0.0, baseline_m_ = 0.0;
+  bool identity_ = false;
   cv::Mat map_left_[2], map_right_[2];  // rectified pixel -> raw pixel (fixed-point maps)
 };
 

@@ -43,7 +43,10 @@ void draw_stereo(const RectifiedRig& rig, const cv::Mat& left_bgr, const cv::Mat
     char label[64];
     if (t.ranged) std::snprintf(label, sizeof label, "%d: %.2f+-%.2f m", t.target.number, t.p_m.z, t.sigma_z_m);
     else std::snprintf(label, sizeof label, "%d: ?", t.target.number);
-    cv::putText(out, label, cv::Point(static_cast<int>(lb.x), std::max(12, static_cast<int>(lb.y) - 4)),
+    // Odd numbers above the box, even ones below: neighbours' labels do not overlap.
+    const int y = t.target.number % 2 ? std::max(12, static_cast<int>(lb.y) - 4)
+                                      : std::min(h - 4, static_cast<int>(lb.y + lb.height) + 14);
+    cv::putText(out, label, cv::Point(static_cast<int>(lb.x), y),
                 cv::FONT_HERSHEY_SIMPLEX, kFontScale, kText, 1, cv::LINE_AA);
     if (t.right < 0) continue;
     matched[static_cast<std::size_t>(t.right)] = true;

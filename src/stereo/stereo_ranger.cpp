@@ -49,7 +49,7 @@ void StereoRanger::rectify(Side s, std::span<const vision::Target> targets, std:
     const double x0 = t.x - 0.5, y0 = t.y - 0.5, x1 = t.x + t.w - 0.5, y1 = t.y + t.h - 0.5;
     points_.insert(points_.end(), {{x0, y0}, {x1, y0}, {x0, y1}, {x1, y1}, {t.cx - 0.5, t.cy - 0.5}});
   }
-  if (!points_.empty()) {
+  if (!points_.empty() && !rig_.identity()) {
     const StereoCalibration& c = rig_.calibration();
     cv::undistortPoints(points_, points_, s == Side::Left ? c.k_left : c.k_right, cv::noArray(),
                         rig_.rectification(s), rig_.projection(s));
@@ -113,20 +113,18 @@ void StereoRanger::refine(const cv::Mat& left_bgr, const cv::Mat& right_bgr, con
     out.why = "the boxes share too few rows to compare";
     return;
   }
-  const cv::Rect lbox = rig_.rectified_patch(Side::Left, left_bgr, {x0, y0, x1 - x0, y1 - y0}, patch_bgr_);
+  const cv::Rect lbox = rig_.rectified_patch(Side::Left, left_bgr, {x0, y0, x1 - x0, y1 - y0}, left_patch_);
   if (lbox.empty()) {
     out.why = "outside the rectified image";
     return;
   }
-  cv::cvtColor(patch_bgr_, left_grey_, cv::COLOR_BGR2GRAY);
   const cv::Rect rbox = rig_.rectified_patch(Side::Right, right_bgr, {lbox.x - s_hi, lbox.y, lbox.width + s_hi - s_lo,
-                                                                       lbox.height}, patch_bgr_);
+                                                                       lbox.height}, right_patch_);
   if (rbox.empty() || rbox.height != lbox.height) {
     out.why = "outside the rectified image";
     return;
   }
-  cv::cvtColor(patch_bgr_, right_grey_, cv::COLOR_BGR2GRAY);
-  const auto d = refiner_.refine(left_grey_, lbox.x, right_grey_, rbox.x, s_lo, s_hi);
+  const auto d = refiner_.refine(left_patch_, lbox.x, right_patch_, rbox.x, s_lo, s_hi);
   if (!d) {
     out.why = "no disparity minimum within the search, or the boxes differ (occluded in one view)";
     return;
