@@ -29,7 +29,7 @@ std::optional<DisparityResult> DisparityRefiner::refine(const cv::Mat& left, int
   if (left.empty() || right.empty() || left.rows != right.rows || left.type() != right.type() ||
       left.depth() != CV_8U || s_hi - s_lo < 2)
     return std::nullopt;
-  const int row_step = std::max(1, left.rows / std::max(1, options_.max_rows));
+  const int row_step = std::max(1, left.rows / std::max(1, options_.max_rows));  // the caller bounds the rows
   costs_.resize(static_cast<std::size_t>(s_hi - s_lo + 1));
   int best = -1;
   for (int s = s_lo; s <= s_hi; ++s) {

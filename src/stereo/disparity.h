@@ -12,8 +12,8 @@
 // parabola there pulls the result towards whole pixels). No minimum inside the range, or a minimum costlier than
 // max_cost_levels (the two boxes do not show the same thing: an occluder in
 // one view), is no disparity.
-// Tall boxes are sampled every row_step-th row so that the cost stays
-// bounded (at most max_rows rows are compared).
+// At most max_rows rows are compared (StereoRanger takes them centred on the
+// point it triangulates; a taller patch is sampled every few rows).
 #pragma once
 
 #include <optional>
@@ -24,12 +24,13 @@
 namespace robocop::stereo {
 
 struct DisparityOptions {
-  int edge_margin_px = 4;        // [px] background on each side of the box: both edges take part
+  int edge_margin_px = 2;        // [px] background on each side of the box: both edges take part
   int search_min_px = 3;         // [px] the centroids' disparity is off by a pixel or two (segmentation)…
   double search_frac = 0.15;     // …or by this fraction of it (a side cut by an occluder)
   double max_cost_levels = 24.0; // [8-bit levels] mean |difference| per channel at the best shift: noise and shading
                                  // differ by a few levels between the eyes, another object by tens
-  int max_rows = 48;             // rows compared at most: enough to average the noise of 8-bit frames
+  int max_rows = 48;             // rows compared at most: enough to average the noise of 8-bit frames, few
+                                 // enough that the disparity changes little over them (StereoRanger)
 };
 
 struct DisparityResult {

@@ -104,7 +104,14 @@ void StereoRanger::refine(const cv::Mat& left_bgr, const cv::Mat& right_bgr, con
   const DisparityOptions& o = options_.disparity;
   const int margin = o.edge_margin_px;
   // Rows both boxes show; columns of the left box and its margins.
-  const int y0 = static_cast<int>(std::ceil(std::max(l.y0, r.y0))), y1 = static_cast<int>(std::floor(std::min(l.y1, r.y1)));
+  // Rows both boxes show, at most max_rows of them centred on the left
+  // centroid's row: with the cameras pitched down, a cylinder's disparity
+  // grows up its height (its top is nearer along the axis), so the rows
+  // compared must be the rows of the point triangulated.
+  int y0 = static_cast<int>(std::ceil(std::max(l.y0, r.y0))), y1 = static_cast<int>(std::floor(std::min(l.y1, r.y1)));
+  const int centre = static_cast<int>(std::lround(l.cy));
+  y0 = std::max(y0, centre - o.max_rows / 2);
+  y1 = std::min(y1, centre + o.max_rows / 2);
   const int x0 = static_cast<int>(std::floor(l.x0)) - margin, x1 = static_cast<int>(std::ceil(l.x1)) + margin;
   const double search = std::max(static_cast<double>(o.search_min_px), o.search_frac * m.disparity_px);
   const int s_lo = std::max(0, static_cast<int>(std::floor(m.disparity_px - search)));

@@ -47,10 +47,10 @@ struct StereoOptions {
   DisparityOptions disparity;
   // σ of a refined disparity d: max(disparity_sigma_px, disparity_sigma_frac · d). Measured by
   // `robocop stereo-eval --seed 1` (the tuning seed; docs/stereo.md reports on --seed 2) as 1.4826 ×
-  // the MAD of the error per 0.5 m bin over 600 targets: 0.09–0.13 px beyond 1 m, 0.23 px at
+  // the MAD of the error per 0.5 m bin over 600 targets: 0.09–0.12 px beyond 1 m, 0.18 px at
   // 0.5–1 m (d ≈ 45 px: bigger boxes differ more between the eyes in shading and cut rows).
   double disparity_sigma_px = 0.11;    // [px]
-  double disparity_sigma_frac = 0.005; // of the disparity
+  double disparity_sigma_frac = 0.004; // of the disparity
   double disparity_sigma(double d_px) const { return std::max(disparity_sigma_px, disparity_sigma_frac * d_px); }
 };
 
