@@ -57,6 +57,10 @@ void print(const eval::StereoEvalResult& r) {
   std::printf("measured: disparity sigma %.3f px (assumed %.3f), known-height sigma %.4f d^2 (assumed %.4f /m)\n",
               r.disparity_sigma_px, r.options.stereo.disparity_sigma_px, r.known_height_sigma_per_m,
               r.options.known_height_sigma_per_m);
+  std::printf("%.0f targets with both estimates: median |error| stereo %.2f %%, known height %.2f %%, fused %.2f %%; "
+              "RMS %.2f / %.2f / %.2f %%\n",
+              r.both_n, r.median_stereo_pct, r.median_mono_pct, r.median_fused_pct, r.rms_stereo_pct, r.rms_mono_pct,
+              r.rms_fused_pct);
   std::printf("%-11s %6s %8s | %5s %8s %8s %8s\n", "distance", "ranged", "stereo", "both", "stereo", "height",
               "fused");
   for (const eval::StereoBin& b : r.bins)

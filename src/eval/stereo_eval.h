@@ -72,6 +72,10 @@ struct StereoEvalResult {
   double disparity_sigma_px = 0.0;   // 1.4826 × MAD of the disparity errors
   double known_height_sigma_per_m = 0.0;  // 1.4826 × MAD of ln(mono / truth) / truth [1/m]
   int detected = 0, ranged = 0, wrong_matches = 0;
+  // Over every target with both estimates: median and RMS |relative error| [%].
+  double both_n = 0;
+  double median_stereo_pct = 0.0, median_mono_pct = 0.0, median_fused_pct = 0.0;
+  double rms_stereo_pct = 0.0, rms_mono_pct = 0.0, rms_fused_pct = 0.0;
   cv::Mat first_left, first_right;   // the first scene's frames, for `stereo-eval --pair-out`
   stereo::StereoCalibration rig;     // the rig's designed calibration (rig_of_camera)
 };

@@ -35,15 +35,19 @@ nlohmann::json stereo_eval_json(const StereoEvalResult& r) {
           {"known_height_sigma_per_m", r.known_height_sigma_per_m},
           {"assumed_disparity_sigma_px", o.stereo.disparity_sigma_px},
           {"assumed_known_height_sigma_per_m", o.known_height_sigma_per_m},
+          {"with_both_estimates", r.both_n},
+          {"median_pct", {{"stereo", number_or_null(r.median_stereo_pct)}, {"known_height", number_or_null(r.median_mono_pct)},
+                          {"fused", number_or_null(r.median_fused_pct)}}},
+          {"rms_pct", {{"stereo", number_or_null(r.rms_stereo_pct)}, {"known_height", number_or_null(r.rms_mono_pct)},
+                       {"fused", number_or_null(r.rms_fused_pct)}}},
           {"bins", bins}};
 }
 
 std::string stereo_eval_svg(const StereoEvalResult& r) {
   report::Plot plot;
   plot.id = "stereo-error";
-  plot.title = "Depth error against distance (" + std::to_string(r.samples.size()) + " targets, seed " +
-               std::to_string(r.options.seed) + "): median |error| per " +
-               std::to_string(static_cast<int>(std::lround(r.options.bin_m * 100))) + " cm bin";
+  plot.title = "Depth error, median per " + std::to_string(static_cast<int>(std::lround(r.options.bin_m * 100))) +
+               " cm (" + std::to_string(r.samples.size()) + " targets, seed " + std::to_string(r.options.seed) + ")";
   plot.y_label = "median |error| [%]";
   plot.x_label = "distance to the cylinder [m]";
   plot.fixed_range = false;
