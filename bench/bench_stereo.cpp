@@ -7,8 +7,8 @@
 // is BM_Stereo − BM_PerceptionPair; the /calibrated pair runs a rig that is
 // not rectified already (rig_of below). Each benchmark checks its result: the
 // perception must find targets in both frames, the ranger must range them.
-// One thread, as the perception benchmarks (cv::remap and cv::cvtColor of
-// the patches would spread over the cores).
+// One thread, as the perception benchmarks (cv::remap of the frames and
+// patches would spread over the cores).
 #include <string>
 
 #include <benchmark/benchmark.h>

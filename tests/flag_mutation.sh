@@ -21,7 +21,8 @@
 # arena; `serial` pings a port that does not exist (a real one would wait for
 # the robot); `fw-sim` names a firmware that does not exist (a valid one runs
 # until killed); `run` names a camera that does not exist (a real one runs until
-# the mission ends); `camera-calibrate` a glob that matches nothing. `calibrate` uses its headless form (--at/--class).
+# the mission ends); `camera-calibrate` and `stereo-calibrate` a glob that matches nothing; `stereo` one
+# 320x240 image as both eyes (nothing to range); `stereo-eval` three targets. `calibrate` uses its headless form (--at/--class).
 #
 # Usage: tests/flag_mutation.sh ROBOCOP_EXE   (a ctest). Runs 2 at a time
 # (FLAG_MUTATION_JOBS); FLAG_MUTATION_PER_RUN_S changes the 5 s limit. By
@@ -62,6 +63,9 @@ declare -A base=(
   [fw-sim]="$tmp/no-such.elf --pty"
   [run]="--robot $tmp/robot.yaml --camera $tmp/no-such.avi --dry-run"
   [camera-calibrate]="--images $tmp/no-such/*.png --board 9x6 --square 0.025 --out $tmp/camera.yaml"
+  [stereo-calibrate]="--left $tmp/no-such/*.png --right $tmp/no-such/*.png --board 9x6 --square 0.025 --out $tmp/stereo.yaml"
+  [stereo]="$image $image --calib $root/tests/data/stereo/rig_320x240.yaml"
+  [stereo-eval]="--targets 3 --seed 1"
 )
 
 # Flags whose base differs from their subcommand's ("SUB FLAG").
