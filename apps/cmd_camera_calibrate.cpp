@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "apps/glob_paths.h"
+#include "apps/calibration_flags.h"
 #include "apps/output_paths.h"
 #include "common/errors.h"
 #include "vision/camera_calibration.h"
@@ -26,8 +26,6 @@ namespace robocop::cli {
 
 namespace {
 
-constexpr double kMaxSquareM = 1.0;  // [m] a printed board's square is smaller
-
 struct CalibrateArgs {
   std::vector<std::string> images;
   std::string board = "9x6";
@@ -36,12 +34,8 @@ struct CalibrateArgs {
 };
 
 void run(const CalibrateArgs& a) {
-  const auto size = vision::parse_board_size(a.board);
-  if (!size) throw InputError("--board '" + a.board + "': expected the inner corners as COLSxROWS, such as 9x6, each 2..100");
-  if (!(a.square_m > 0.0 && a.square_m <= kMaxSquareM))
-    throw InputError("--square: got " + std::to_string(a.square_m) + ", expected the side of a square in (0, 1] m");
+  const vision::ChessboardSpec board = board_of_flags(a.board, a.square_m);
   require_writable_target(a.out, "calibration file");
-  const vision::ChessboardSpec board{(*size)[0], (*size)[1], a.square_m};
   std::vector<vision::CalibrationImage> images;
   for (const std::string& path : expand_globs(a.images, "--images")) images.push_back({path, vision::load_bgr_image(path)});
   const vision::CalibrationRun result = vision::calibrate_camera(images, board);
@@ -70,10 +64,7 @@ void add_camera_calibrate_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--images", args->images, "Image files or quoted glob patterns (8-bit BGR), all of one size")
       ->required()
       ->expected(1, -1);
-  cmd->add_option("--board", args->board, "Inner corners of the board (where four squares meet), COLSxROWS")
-      ->capture_default_str();
-  cmd->add_option("--square", args->square_m, "Side of one square [m]")->required();
-  cmd->add_option("--out", args->out, "Calibration file to write (OpenCV FileStorage YAML)")->required();
+  add_board_flags(*cmd, args->board, args->square_m, args->out);
   cmd->callback([args, &exit_code] {
     run(*args);
     exit_code = 0;

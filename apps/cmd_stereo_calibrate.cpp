@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "apps/glob_paths.h"
+#include "apps/calibration_flags.h"
 #include "apps/output_paths.h"
 #include "common/errors.h"
 #include "stereo/stereo_file.h"
@@ -26,8 +26,6 @@
 namespace robocop::cli {
 
 namespace {
-
-constexpr double kMaxSquareM = 1.0;  // [m] a printed board's square is smaller
 
 struct StereoCalibrateArgs {
   std::vector<std::string> left, right;
@@ -48,12 +46,8 @@ void print_camera(const char* name, const cv::Matx33d& k, const std::array<doubl
 }
 
 void run(const StereoCalibrateArgs& a) {
-  const auto size = vision::parse_board_size(a.board);
-  if (!size) throw InputError("--board '" + a.board + "': expected the inner corners as COLSxROWS, such as 9x6, each 2..100");
-  if (!(a.square_m > 0.0 && a.square_m <= kMaxSquareM))
-    throw InputError("--square: got " + std::to_string(a.square_m) + ", expected the side of a square in (0, 1] m");
+  const vision::ChessboardSpec board = board_of_flags(a.board, a.square_m);
   require_writable_target(a.out, "calibration file");
-  const vision::ChessboardSpec board{(*size)[0], (*size)[1], a.square_m};
   const auto left = load(a.left, "--left"), right = load(a.right, "--right");
   const stereo::StereoCalibrationRun result = stereo::calibrate_stereo(left, right, board);
   const stereo::StereoCalibration& c = result.calibration;
@@ -81,10 +75,7 @@ void add_stereo_calibrate_command(CLI::App& root, int& exit_code) {
       ->required()
       ->expected(1, -1);
   cmd->add_option("--right", args->right, "Right camera's images or patterns, as many as --left")->required()->expected(1, -1);
-  cmd->add_option("--board", args->board, "Inner corners of the board (where four squares meet), COLSxROWS")
-      ->capture_default_str();
-  cmd->add_option("--square", args->square_m, "Side of one square [m]")->required();
-  cmd->add_option("--out", args->out, "Calibration file to write (OpenCV FileStorage YAML)")->required();
+  add_board_flags(*cmd, args->board, args->square_m, args->out);
   cmd->callback([args, &exit_code] {
     run(*args);
     exit_code = 0;

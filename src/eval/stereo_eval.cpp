@@ -180,20 +180,20 @@ void summarise(StereoEvalResult& r) {
     if (s.mono) mono_log.push_back(std::log(s.mono_m / s.truth_m) / s.truth_m);
   }
   r.disparity_sigma_px = robust_sigma(disparity);
-  std::vector<double> st, mo, fu;
+  std::vector<double> all_st, all_mo, all_fu;
   for (const StereoSample& s : r.samples)
     if (s.ranged && s.mono) {
-      st.push_back(pct(s.stereo_m, s.truth_m));
-      mo.push_back(pct(s.mono_m, s.truth_m));
-      fu.push_back(pct(s.fused_m, s.truth_m));
+      all_st.push_back(pct(s.stereo_m, s.truth_m));
+      all_mo.push_back(pct(s.mono_m, s.truth_m));
+      all_fu.push_back(pct(s.fused_m, s.truth_m));
     }
-  r.both_n = static_cast<double>(st.size());
-  r.median_stereo_pct = median(st);
-  r.median_mono_pct = median(mo);
-  r.median_fused_pct = median(fu);
-  r.rms_stereo_pct = rms(st);
-  r.rms_mono_pct = rms(mo);
-  r.rms_fused_pct = rms(fu);
+  r.both_n = static_cast<double>(all_st.size());
+  r.median_stereo_pct = median(all_st);
+  r.median_mono_pct = median(all_mo);
+  r.median_fused_pct = median(all_fu);
+  r.rms_stereo_pct = rms(all_st);
+  r.rms_mono_pct = rms(all_mo);
+  r.rms_fused_pct = rms(all_fu);
   r.known_height_sigma_per_m = robust_sigma(mono_log);
   for (double lo = o.min_distance_m; lo < o.max_distance_m - 1e-9; lo += o.bin_m) {
     StereoBin b;

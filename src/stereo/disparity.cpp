@@ -24,11 +24,11 @@ double DisparityRefiner::cost(const cv::Mat& left, const cv::Mat& right, int off
   return static_cast<double>(sum) / static_cast<double>(count);
 }
 
-std::optional<DisparityResult> DisparityRefiner::refine(const cv::Mat& left, int left_x, const cv::Mat& right,
+DisparityResult DisparityRefiner::refine(const cv::Mat& left, int left_x, const cv::Mat& right,
                                                         int right_x, int s_lo, int s_hi) {
   if (left.empty() || right.empty() || left.rows != right.rows || left.type() != right.type() ||
       left.depth() != CV_8U || s_hi - s_lo < 2)
-    return std::nullopt;
+    return {false, "no patches to compare", 0.0, 0.0};
   const int row_step = std::max(1, left.rows / std::max(1, options_.max_rows));  // the caller bounds the rows
   costs_.resize(static_cast<std::size_t>(s_hi - s_lo + 1));
   int best = -1;
@@ -39,17 +39,17 @@ std::optional<DisparityResult> DisparityRefiner::refine(const cv::Mat& left, int
     if (c < std::numeric_limits<double>::infinity() && (best < 0 || c < costs_[static_cast<std::size_t>(best)]))
       best = s - s_lo;
   }
-  if (best <= 0 || best >= s_hi - s_lo) return std::nullopt;  // no minimum inside the range
+  if (best <= 0 || best >= s_hi - s_lo) return {false, "no disparity minimum within the search", 0.0, 0.0};
   const double cm = costs_[static_cast<std::size_t>(best - 1)], c0 = costs_[static_cast<std::size_t>(best)],
                cp = costs_[static_cast<std::size_t>(best + 1)];
-  if (!(c0 <= options_.max_cost_levels) || cm == std::numeric_limits<double>::infinity() ||
-      cp == std::numeric_limits<double>::infinity())
-    return std::nullopt;
+  if (cm == std::numeric_limits<double>::infinity() || cp == std::numeric_limits<double>::infinity())
+    return {false, "no disparity minimum within the search", 0.0, 0.0};
+  if (!(c0 <= options_.max_cost_levels)) return {false, "the boxes differ (occluded in one view)", 0.0, c0};
   // Equiangular fit: a mean absolute difference is V-shaped about its
   // minimum, so two lines of opposite slope through the three costs meet there.
   const double rise = std::max(cm, cp) - c0;
   const double offset = rise > 0.0 ? 0.5 * (cm - cp) / rise : 0.0;
-  return DisparityResult{s_lo + best + offset, c0};
+  return DisparityResult{true, "", s_lo + best + offset, c0};
 }
 
 }  // namespace robocop::stereo

@@ -16,7 +16,6 @@
 // point it triangulates; a taller patch is sampled every few rows).
 #pragma once
 
-#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -34,6 +33,8 @@ struct DisparityOptions {
 };
 
 struct DisparityResult {
+  bool found = false;
+  const char* why = "";      // when not found (static string)
   double disparity_px = 0.0;
   double cost_levels = 0.0;  // at the best whole shift
 };
@@ -44,9 +45,9 @@ public:
 
   // `left` (8-bit, any channels) is the left rectified patch whose column 0 is rectified
   // column left_x; `right` the right rectified strip over the same rows whose
-  // column 0 is right_x. Tries every shift in [s_lo, s_hi]; nullopt when the
-  // minimum is at either end or costs more than max_cost_levels.
-  std::optional<DisparityResult> refine(const cv::Mat& left, int left_x, const cv::Mat& right, int right_x, int s_lo,
+  // column 0 is right_x. Tries every shift in [s_lo, s_hi]; not found when
+  // the minimum is at either end or costs more than max_cost_levels.
+  DisparityResult refine(const cv::Mat& left, int left_x, const cv::Mat& right, int right_x, int s_lo,
                                         int s_hi);
   const DisparityOptions& options() const { return options_; }
 

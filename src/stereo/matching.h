@@ -35,8 +35,9 @@ struct MatchOptions {
   double row_tol_frac = 0.06; // of the box's height: a blob's top and bottom rows move with its segmentation
   double min_range_m = 0.15;  // [m] nearer than this the robot has run into it: the largest disparity searched
   double size_tol = 0.30;     // heights within a ratio of 1.3: partial occlusion and segmentation, not distance
-  double mono_tol = 0.45;     // range vs known-height distance within 1.45: the latter's errors reach ~25 %
-                              // (docs/vision.md), two cylinders on one row rarely stand that close in range
+  double mono_tol = 0.45;     // range vs known-height distance within 1.45: a target's height and floor
+                              // distances may disagree by 30 % (TargetOptions::distance_tol) and the
+                              // distance is one of them; a neighbour on the same rows is far more off
 };
 
 // A target of one rectified image.

@@ -132,13 +132,13 @@ void StereoRanger::refine(const cv::Mat& left_bgr, const cv::Mat& right_bgr, con
     return;
   }
   const auto d = refiner_.refine(left_patch_, lbox.x, right_patch_, rbox.x, s_lo, s_hi);
-  if (!d) {
-    out.why = "no disparity minimum within the search, or the boxes differ (occluded in one view)";
+  if (!d.found) {
+    out.why = d.why;
     return;
   }
-  out.disparity_px = d->disparity_px;
+  out.disparity_px = d.disparity_px;
   const cv::Point2d lp(l.cx - 0.5, l.cy - 0.5);  // OpenCV's pixel centres
-  const Range range = rig_.triangulate(lp, {lp.x - d->disparity_px, lp.y});
+  const Range range = rig_.triangulate(lp, {lp.x - d.disparity_px, lp.y});
   out.ranged = range.ranged;
   out.why = range.ranged ? "" : range.why;
   out.p_m = range.p;
