@@ -75,6 +75,40 @@ TEST(StereoRanger, ACylinderCutByTheRightImagesBorderIsRangedRightOrNotAtAll) {
   EXPECT_LE(ranger.right_targets()[0].x, 0);  // really cut
 }
 
+// Measured: 1.0005 m and 2.475 m (1.3 sigma) through the calibration; the tutorial's form on the
+// centroids 1.012 m and 2.514 m.
+TEST(StereoRanger, AVergedRigRenderedBySimulatorIsRangedByItsCalibration) {
+  // The right eye turned 2° towards the left one's axis, level cameras: the tutorial's Case 2a.
+  constexpr double kVerge = 2.0 * 3.14159265358979 / 180.0;
+  const std::vector<testing::Placed> placed = {{1.0, 0.1}, {2.5, -0.2, sim::TargetKind::Hostage}};
+  const testing::RenderedPair p = testing::render_pair(placed, 4, kVerge, 0.0);
+  StereoCalibration c = rig_of_camera(p.robot.camera);
+  c.r = rig_rotation(kVerge, 0.0, 0.0);
+  c.t = -(c.r * cv::Vec3d(p.robot.camera.baseline_m, 0, 0));
+  StereoRanger ranger(c, p.robot, vision::default_colours());
+  const auto got = ranger.process(p.left, p.right);
+  ASSERT_EQ(got.size(), 2u);
+  const double f = c.k_left(0, 0), cx = c.k_left(0, 2);
+  for (const RangedTarget& t : got) {
+    ASSERT_TRUE(t.ranged) << t.why;
+    const double want = t.target.kind == vision::ColourClass::Hostage ? 2.5 : 1.0;
+    std::printf("verged %.1f m: rectified and ranged %.4f m (sigma %.4f)", want, t.forward_m, t.sigma_forward_m);
+    EXPECT_LE(std::abs(t.forward_m - want), 4.0 * t.sigma_forward_m);
+    // The tutorial's verged form on the centroids (whole pixels): within its paraxial error and a pixel's.
+    const vision::Target& r = ranger.right_targets()[static_cast<std::size_t>(t.right)];
+    const Range tut = triangulate_verged({t.target.cx - 0.5 - cx, 0.0}, r.cx - 0.5 - cx, 0.06, f, kVerge);
+    ASSERT_TRUE(tut.ranged);
+    std::printf(", the tutorial's form on the centroids %.4f m\n", tut.p.z);
+    EXPECT_NEAR(tut.p.z / want, 1.0, 0.03);
+  }
+  // The same frames taken as a parallel rig are ranged wrong by far more: the verge matters.
+  StereoRanger parallel(rig_of_camera(p.robot.camera), p.robot, vision::default_colours());
+  for (const RangedTarget& t : parallel.process(p.left, p.right))
+    if (t.ranged && t.target.kind == vision::ColourClass::Hostage) {
+      EXPECT_GT(std::abs(t.forward_m - 2.5), 0.3);
+    }
+}
+
 RectifiedTarget box(double cx, double cy, double w, double h, double mono_m = 0.0,
                     vision::ColourClass kind = vision::ColourClass::Criminal) {
   RectifiedTarget t;
