@@ -7,12 +7,14 @@
 #include <numbers>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
+#include "apps/detect_stereo.h"
 #include "common/errors.h"
 #include "vision/camera_calibration.h"
 #include "vision/colours_file.h"
@@ -37,12 +39,13 @@ struct DetectArgs {
   int min_area = -1;
   double hfov_deg = 60.0, height_m = 0.15, tilt_deg = 15.0;
   std::string camera_calib;
+  DetectStereoArgs stereo;
   std::string response = "srgb";  // how the images' camera encoded them
 };
 
 // The camera model of one image: its size, the flags' mount and field of
 // view, and the calibration file's intrinsics and distortion if given.
-vision::CameraModel camera_for(const DetectArgs& a, const cv::Mat& img, const std::string& name) {
+robot::RobotDescription robot_for(const DetectArgs& a, const cv::Mat& img) {
   robot::RobotDescription robot;
   robot.camera.width_px = img.cols;
   robot.camera.height_px = img.rows;
@@ -51,6 +54,11 @@ vision::CameraModel camera_for(const DetectArgs& a, const cv::Mat& img, const st
   robot.camera.tilt_deg = a.tilt_deg;
   robot.camera.srgb = a.response == "srgb";
   robot.camera.gamma = 1.0;
+  return robot;
+}
+
+vision::CameraModel camera_for(const DetectArgs& a, const cv::Mat& img, const std::string& name) {
+  const robot::RobotDescription robot = robot_for(a, img);
   if (a.camera_calib.empty()) return vision::camera_model_of(robot);
   try {
     return vision::camera_model_from(robot, a.camera_calib);
@@ -106,6 +114,16 @@ std::string indexed(const std::string& path, std::size_t i, std::size_t n) {
   return stem + "_" + std::to_string(i + 1) + ext;
 }
 
+vision::PerceptionOptions perception_options(const DetectArgs& a, const cv::Mat& img) {
+  vision::PerceptionOptions po;
+  po.segment.open3x3 = a.open;
+  po.targets.filter = a.shape == "any" ? vision::ShapeFilter::Any : vision::ShapeFilter::Cylinder;
+  const double scale = static_cast<double>(img.cols) * img.rows / (640.0 * 480.0);
+  po.targets.min_area = a.min_area >= 0 ? a.min_area : std::max(1, static_cast<int>(std::lround(60.0 * scale)));
+  po.segment.min_area = std::max(1, std::min(po.targets.min_area, 8));
+  return po;
+}
+
 void run(const DetectArgs& a) {
   if (a.shape != "cylinder" && a.shape != "any")
     throw InputError("detect: --shape '" + a.shape + "' is not known (expected cylinder or any)");
@@ -122,22 +140,26 @@ void run(const DetectArgs& a) {
   for (const auto& path : a.images) frames.push_back(vision::load_bgr_image(path));
   std::vector<vision::CameraModel> cameras;
   for (std::size_t i = 0; i < frames.size(); ++i) cameras.push_back(camera_for(a, frames[i], a.images[i]));
+  std::optional<DetectStereo> pair;
+  if (a.stereo.right.empty() && !a.stereo.stereo_calib.empty())
+    throw InputError("--stereo-calib: given without --camera-right (the right camera's image)");
+  if (!a.stereo.right.empty()) {
+    if (frames.size() != 1 || !a.camera_calib.empty())
+      throw InputError("--camera-right: expected one (left) image and no --camera-calib (--stereo-calib holds both cameras)");
+    pair.emplace(a.stereo, robot_for(a, frames[0]), frames[0], a.images[0], colours, perception_options(a, frames[0]));
+  }
   nlohmann::json all = nlohmann::json::array();
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const cv::Mat& img = frames[i];
     const vision::CameraModel& cam = cameras[i];
-    vision::PerceptionOptions po;
-    po.segment.open3x3 = a.open;
-    po.targets.filter = a.shape == "any" ? vision::ShapeFilter::Any : vision::ShapeFilter::Cylinder;
-    const double scale = static_cast<double>(img.cols) * img.rows / (640.0 * 480.0);
-    po.targets.min_area = a.min_area >= 0 ? a.min_area : std::max(1, static_cast<int>(std::lround(60.0 * scale)));
-    po.segment.min_area = std::max(1, std::min(po.targets.min_area, 8));
-    vision::Perception perception(colours, cam, po);
+    vision::Perception perception(colours, cam, perception_options(a, img));
     const auto targets = perception.process(img);
     nlohmann::json list = nlohmann::json::array();
     for (const auto& t : targets) list.push_back(target_json(t));
+    const nlohmann::json ranged = pair ? pair->run() : nlohmann::json();
     if (a.json) {
       all.push_back({{"image", a.images[i]}, {"targets", list}});
+      if (pair) all.back()["stereo"] = ranged;
     } else {
       std::printf("%s: %zu target(s)\n", a.images[i].c_str(), targets.size());
       for (const auto& t : targets)
@@ -145,6 +167,7 @@ void run(const DetectArgs& a) {
                     "bearing %.1f deg\n",
                     t.number, vision::class_name(t.kind), t.cx, t.cy, t.x, t.y, t.w, t.h, t.area, t.confidence,
                     t.distance_m, vision::distance_source_name(t.distance_source), t.bearing_rad * 180.0 / std::numbers::pi);
+      if (pair) pair->print(ranged);
     }
     if (!a.out.empty()) {
       cv::Mat shot = perception.undistorted() ? perception.undistorted()->clone() : img.clone();
@@ -169,7 +192,9 @@ void run(const DetectArgs& a) {
     }
   }
   if (a.json) {
-    if (all.size() == 1) std::printf("%s\n", nlohmann::json{{"targets", all[0]["targets"]}}.dump().c_str());
+    if (all.size() == 1 && pair)
+      std::printf("%s\n", nlohmann::json{{"targets", all[0]["targets"]}, {"stereo", all[0]["stereo"]}}.dump().c_str());
+    else if (all.size() == 1) std::printf("%s\n", nlohmann::json{{"targets", all[0]["targets"]}}.dump().c_str());
     else for (const auto& j : all) std::printf("%s\n", nlohmann::json{{"image", j["image"]}, {"targets", j["targets"]}}.dump().c_str());
   }
 }
@@ -216,6 +241,14 @@ void add_detect_command(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--camera-calib", args->camera_calib,
                   "Calibration file (robocop camera-calibrate): intrinsics and lens distortion; images are undistorted");
+  cmd->add_option("--camera-right", args->stereo.right,
+                  "The right camera's image of a stereo pair (the one image given is the left): each target also "
+                  "ranged by stereo and fused with its known-height distance");
+  cmd->add_option("--stereo-calib", args->stereo.stereo_calib,
+                  "With --camera-right: the rig's calibration (robocop stereo-calibrate); without it a parallel pair "
+                  "of the flags' camera, --baseline apart");
+  cmd->add_option("--baseline", args->stereo.baseline_m, "With --camera-right and no --stereo-calib: the eyes' distance [m]")
+      ->capture_default_str();
   cmd->callback([args, &exit_code] {
     run(*args);
     exit_code = 0;

@@ -94,6 +94,27 @@ TEST_F(StereoCli, CalibratesThenRangesTheRenderedPair) {
   EXPECT_NE(table.output.find("criminal X"), std::string::npos) << table.output;
 }
 
+TEST_F(StereoCli, DetectTakesTheRightCamera) {
+  const CliRun r = run("detect " + q("scene_left.png") + " --camera-right " + q("scene_right.png") +
+                       " --response linear --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  ASSERT_EQ(j["stereo"].size(), 2u) << r.output;
+  for (const auto& t : j["stereo"]) {
+    const double want = t["kind"] == "hostage" ? 2.4 : 1.2;
+    EXPECT_NEAR(t["stereo_m"].get<double>() / want, 1.0, 0.02) << t.dump();
+    EXPECT_NEAR(t["fused_m"].get<double>() / want, 1.0, 0.02) << t.dump();
+    EXPECT_LT(t["sigma_fused_m"].get<double>(), t["sigma_stereo_m"].get<double>());
+  }
+  const CliRun size = run("detect " + q("scene_left.png") + " --camera-right " + q("small.png"));
+  EXPECT_EQ(size.exit_code, 2);
+  EXPECT_NE(size.output.find("a stereo pair is of one size"), std::string::npos) << size.output;
+  const CliRun calib = run("detect " + q("scene_left.png") + " --camera-right " + q("scene_right.png") +
+                           " --stereo-calib " + q("small.yaml"));
+  EXPECT_EQ(calib.exit_code, 2);
+  EXPECT_NE(calib.output.find("the calibration is of 320x240 images"), std::string::npos) << calib.output;
+}
+
 TEST_F(StereoCli, BadInputExitsTwoWithItsCauseAndWritesNothing) {
   const auto expect_bad = [](const std::string& args, const std::string& cause) {
     std::filesystem::remove(path("bad.png"));
