@@ -51,8 +51,9 @@ void StereoRanger::rectify(Side s, std::span<const vision::Target> targets, std:
   }
   if (!points_.empty() && !rig_.identity()) {
     const StereoCalibration& c = rig_.calibration();
-    cv::undistortPoints(points_, points_, s == Side::Left ? c.k_left : c.k_right, cv::noArray(),
+    cv::undistortPoints(points_, rectified_points_, s == Side::Left ? c.k_left : c.k_right, cv::noArray(),
                         rig_.rectification(s), rig_.projection(s));
+    points_.swap(rectified_points_);  // not in place: OpenCV's input and output kept apart
   }
   out.clear();
   const int height = rig_.calibration().height_px;

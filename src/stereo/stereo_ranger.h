@@ -99,7 +99,7 @@ private:
   DisparityRefiner refiner_;
   std::vector<vision::Target> right_targets_;
   std::vector<RectifiedTarget> left_rect_, right_rect_;
-  std::vector<cv::Point2d> points_;
+  std::vector<cv::Point2d> points_, rectified_points_;
   std::vector<RangedTarget> out_;
   cv::Mat left_patch_, right_patch_;  // rectified BGR patches (views of the frames with an identity rig)
 };
