@@ -10,6 +10,7 @@
 #include "common/errors.h"
 #include "robot/lens.h"
 #include "stereo/stereo_file.h"
+#include "stereo/triangulation.h"
 
 namespace robocop::stereo {
 namespace {
@@ -52,7 +53,14 @@ TEST(StereoCalibration, RecoversTheRenderedRigsBaselineAndFocalLengths) {
 }
 
 TEST(StereoCalibration, TheFileRoundTrips) {
-  const StereoCalibration& c = calibrated().calibration;
+  // A calibration with every field set (no rendering: ctest runs each test in its own process).
+  StereoCalibration c = rig_of_camera(testing::known_rig());
+  c.k_right(0, 0) = 551.25;
+  c.d_right = {-0.11, 0.02, 1e-4, -2e-4, 0.003};
+  c.r = rig_rotation(0.01, -0.002, 0.003);
+  c.t = -(c.r * cv::Vec3d(0.0601, 0.0002, -0.0001));
+  c.rms_px = 0.0625;
+  c.pairs_used = 12;
   const StereoCalibration back = parse_stereo_calibration(stereo_calibration_to_yaml(c), "mem");
   EXPECT_EQ(back.width_px, c.width_px);
   EXPECT_EQ(back.k_left, c.k_left);
