@@ -53,6 +53,7 @@ struct EvalArgs {
   control::MissionSettings mission;
   int rooms = 4;
   bool json = false;
+  bool timing = false;
   std::string out;
   int bins = eval::kDefaultDarknessBins;
   std::string progress = "auto";
@@ -162,14 +163,18 @@ int run_into(const EvalArgs& a, eval::SweepReport report, const std::vector<int>
         },
         &g_interrupted);
   }
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  eval::Throughput measured;
+  measured.runs = static_cast<long long>(run.rows.size());
+  measured.workers = std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(indices.size(), 1)));
+  measured.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const eval::RunRow& row : run.rows) measured.sim_s += row.sim_time_s;
   report.runs.insert(report.runs.end(), run.rows.begin(), run.rows.end());
   std::sort(report.runs.begin(), report.runs.end(), [](const auto& x, const auto& y) { return x.index < y.index; });
   report.partial = run.interrupted;
-  if (a.progress != "off")
-    std::fprintf(stderr, "eval: %zu runs in %.1f s wall on %d workers (%.1f runs/s)\n", run.rows.size(), wall_s,
-                 std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(indices.size(), 1))),
-                 static_cast<double>(run.rows.size()) / std::max(wall_s, 1e-9));
+  // A resumed file's figures grow by this invocation's; a file without them gets them only with --timing.
+  if (report.throughput && !run.rows.empty()) report.throughput->add(measured);
+  else if (!report.throughput && a.timing) report.throughput = measured;
+  if (a.progress != "off") std::fprintf(stderr, "eval: %s\n", eval::describe(measured).c_str());
   emit(a, report, out);
   if (!run.interrupted && a.record_worst > 0)
     record_worst_runs(report.sweep, report.runs, a.record_worst, a.record_dir, jobs);
@@ -252,6 +257,9 @@ void add_eval_command(CLI::App& root, int& exit_code) {
                       ->check(CLI::IsMember({"classic", "wide"}))
                       ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print one JSON object (sweep, shard, aggregate, by_darkness, runs)");
+  auto* timing = cmd->add_flag("--timing", a->timing,
+                "Add the run's wall-clock throughput (arenas/s, simulated s per wall s) to the JSON as its last key, "
+                "\"throughput\"; it differs run to run, so it is off by default and --merge drops it");
   cmd->add_option("--out", a->out, "Also write the JSON object to this file (atomically); a shard's file is "
                                    "what --merge reads");
   cmd->add_option("--bins", a->bins, "Number of equal darkness bins over [0, 1]")
@@ -284,6 +292,7 @@ void add_eval_command(CLI::App& root, int& exit_code) {
     resume->excludes(o);
   }
   merge->excludes(jobs);
+  merge->excludes(timing);
   merge->excludes(resume);
   resume->excludes(record);
   resume->excludes(worst);

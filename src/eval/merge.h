@@ -10,7 +10,8 @@
 //  - runs are missing, unless allow_missing: then the result lists them in
 //    `missing` and a warning says which.
 // The merged report equals, field for field, the report of the same sweep run
-// unsharded, so it prints the same bytes.
+// unsharded, so it prints the same bytes. The shards' "throughput" (written
+// with --timing) is dropped: a merge did not run anything.
 #pragma once
 
 #include <string>

@@ -137,6 +137,7 @@ nlohmann::ordered_json report_to_json(const SweepReport& r, int bins) {
   j["runs"] = ojson::array();
   for (const RunRow& row : r.runs) j["runs"].push_back(row_to_json(row));
   if (!r.missing.empty()) j["missing"] = r.missing;
+  if (r.throughput) j["throughput"] = throughput_to_json(*r.throughput);
   return j;
 }
 
@@ -257,6 +258,7 @@ SweepReport report_from_json(const nlohmann::json& j, const std::string& source)
     r.runs.push_back(std::move(row));
   }
   if (const auto it = j.find("missing"); it != j.end()) read_missing(rd, *it, r);
+  if (const auto it = j.find("throughput"); it != j.end()) r.throughput = throughput_from_json(*it, source);
   return r;
 }
 

@@ -8,12 +8,16 @@
 //   arena_seed, noise_seed, darkness, ambient (= 1 - darkness, exactly the
 //   arena's light, for replays), finished, criminals_total, ...}],
 //   and "missing" [indices] only for a merge that was allowed to be partial,
-//   "partial": true (after "shard") only for a sweep that was interrupted.
+//   "partial": true (after "shard") only for a sweep that was interrupted,
+//   and last "throughput" {...} (eval/throughput.h) only when asked for with
+//   `--timing`.
 // Keys keep this order; doubles are written in shortest round-trip form, so
 // reading a file back gives the same doubles bit for bit and re-printing gives
-// the same bytes. Nothing wall-clock is in it: equal rows, equal bytes.
+// the same bytes. Nothing wall-clock is in it but the optional "throughput":
+// without it, equal rows, equal bytes.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +26,7 @@
 #include "eval/aggregate.h"
 #include "eval/run_row.h"
 #include "eval/sweep.h"
+#include "eval/throughput.h"
 
 namespace robocop::eval {
 
@@ -33,6 +38,7 @@ struct SweepReport {
   std::vector<RunRow> runs;    // ascending index
   std::vector<int> missing;    // indices absent from a partial merge
   bool partial = false;        // an interrupted sweep: some of the shard's runs are not in `runs`
+  std::optional<Throughput> throughput;  // wall-clock figures, only with --timing (not deterministic)
 };
 
 nlohmann::ordered_json report_to_json(const SweepReport& report, int bins = kDefaultDarknessBins);

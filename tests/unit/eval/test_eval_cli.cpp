@@ -293,6 +293,41 @@ TEST_F(EvalCli, ProgressGoesToStderrOnly) {
   EXPECT_EQ(r.out.find("eval:"), std::string::npos) << r.out;
 }
 
+TEST_F(EvalCli, TimingAddsThroughputLastAndMergeDropsIt) {
+  const CliRun whole = run(kSweep + " --jobs 2 --json");
+  const CliRun timed = run(kSweep + " --jobs 2 --json --timing");
+  ASSERT_EQ(timed.exit_code, 0) << timed.err;
+  const auto j = nlohmann::ordered_json::parse(timed.out);
+  ASSERT_TRUE(j.contains("throughput")) << timed.out;
+  std::string last;
+  for (const auto& item : j.items()) last = item.key();
+  EXPECT_EQ(last, "throughput");
+  const auto& t = j["throughput"];
+  EXPECT_EQ(t["runs"], 6);
+  EXPECT_EQ(t["workers"], 2);
+  double sim_s = 0.0;
+  for (const auto& row : j["runs"]) sim_s += row["sim_time_s"].get<double>();
+  EXPECT_NEAR(t["sim_s"].get<double>(), sim_s, 1e-9 * sim_s);
+  EXPECT_GT(t["wall_s"].get<double>(), 0.0);
+  EXPECT_NEAR(t["arenas_per_s"].get<double>(), 6.0 / t["wall_s"].get<double>(), 1e-9 * t["arenas_per_s"].get<double>());
+  // Everything before it is the untimed run's bytes.
+  auto untimed = j;
+  untimed.erase("throughput");
+  EXPECT_EQ(untimed.dump(2) + "\n", whole.out);
+  // Shards written with --timing merge to the untimed whole, byte for byte.
+  ASSERT_EQ(run(kSweep + " --shard 0/2 --timing --out '" + path("s0.json") + "'").exit_code, 0);
+  ASSERT_EQ(run(kSweep + " --shard 1/2 --timing --out '" + path("s1.json") + "'").exit_code, 0);
+  EXPECT_EQ(run("--merge '" + path("s0.json") + "' '" + path("s1.json") + "' --json").out, whole.out);
+  // A throughput that robocop could not have written is refused, naming the field.
+  auto bad = nlohmann::json::parse(read(path("s0.json")));
+  bad["throughput"]["wall_s"] = -1;
+  std::ofstream(path("bad.json")) << bad.dump(2);
+  const CliRun r = run("--merge '" + path("bad.json") + "' '" + path("s1.json") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.json: throughput.wall_s: expected a non-negative number"), std::string::npos) << r.err;
+  EXPECT_EQ(run("--merge '" + path("s0.json") + "' --timing").exit_code, 2);
+}
+
 TEST_F(EvalCli, HelpExplainsTheCommand) {
   const CliRun r = run("--help");
   EXPECT_EQ(r.exit_code, 0);
