@@ -13,6 +13,7 @@ packages=(
   clang libclang-rt-14-dev
   socat xvfb xdotool imagemagick universal-ctags
   chromium fonts-dejavu-core
+  slurmctld slurmd slurm-client munge parallel
 )
 
 missing=()

@@ -57,4 +57,10 @@ if(TARGET robocop)
   add_test(NAME writers_full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/writers_full_disk.sh $<TARGET_FILE:robocop>)
   add_test(NAME flag_mutation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flag_mutation.sh $<TARGET_FILE:robocop>)
   set_tests_properties(flag_mutation PROPERTIES TIMEOUT 900)
+  # Sweeps through a real scheduler (docs/eval.md): a one-node Slurm cluster
+  # started by the test (3-10 s), and GNU parallel on this host (2-6 s); each
+  # skips (77) with the reason where its tools are missing.
+  add_test(NAME eval_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/eval_slurm.sh $<TARGET_FILE:robocop>)
+  add_test(NAME eval_parallel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/eval_parallel.sh $<TARGET_FILE:robocop>)
+  set_tests_properties(eval_slurm eval_parallel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS distributed)
 endif()
