@@ -38,7 +38,7 @@ struct SweepReport {
   std::vector<RunRow> runs;    // ascending index
   std::vector<int> missing;    // indices absent from a partial merge
   bool partial = false;        // an interrupted sweep: some of the shard's runs are not in `runs`
-  std::optional<Throughput> throughput;  // wall-clock figures, only with --timing (not deterministic)
+  std::optional<Throughput> throughput = std::nullopt;  // wall-clock figures, only with --timing (not deterministic)
 };
 
 nlohmann::ordered_json report_to_json(const SweepReport& report, int bins = kDefaultDarknessBins);

@@ -1,363 +1,203 @@
 #include "sim/camera_renderer.h"
 
 #include <algorithm>
-#include <numbers>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
+#include <numbers>
 
 #include "common/multiversion.h"
 
 namespace robocop::sim {
 
-namespace {
-
-constexpr float kInf = std::numeric_limits<float>::infinity();
-constexpr int kNoiseTableSize = 1 << 16;
-constexpr double kPi = std::numbers::pi;
-constexpr double kDegToRad = kPi / 180.0;
-
-// Headlight cone: full out to 70 % of the half-angle, smooth fade to zero at it.
-double cone_factor(double angle_rad, double half_angle_rad) {
-  const double inner = 0.7 * half_angle_rad;
-  if (angle_rad <= inner) return 1.0;
-  if (angle_rad >= half_angle_rad) return 0.0;
-  const double x = (half_angle_rad - angle_rad) / (half_angle_rad - inner);  // 1 -> 0
-  return x * x * (3.0 - 2.0 * x);
-}
-
-const Albedo& albedo_of(const Materials& m, TargetKind k) {
-  return k == TargetKind::Criminal ? m.criminal : m.hostage;
-}
-
-}  // namespace
-
 CameraRenderer::CameraRenderer(const World& world, const robot::CameraParams& camera, double eye_offset_m)
-    : world_(world),
-      camera_(camera),
-      light_(world.arena().lighting),
+    : geo_(world, camera, eye_offset_m),
+      nearest_(geo_.bins().size()),
+      surfaces_(geo_.bins().size()),
+      reflect_(static_cast<size_t>(camera.width_px)),
+      world_x_(static_cast<size_t>(camera.width_px)),
+      world_y_(static_cast<size_t>(camera.width_px)),
+      floor_dist_row_(static_cast<size_t>(camera.width_px)),
+
+      cells_(static_cast<size_t>(camera.width_px)),
       eye_offset_m_(eye_offset_m),
-      width_(camera.width_px),
-      height_(camera.height_px),
-      lens_(robot::lens_of(camera)),
-      sensor_(camera, light_) {
-  if (const auto why = robot::lens_issue(lens_)) throw std::invalid_argument("CameraRenderer: " + *why);
-  focal_px_ = lens_.fx;
-  tilt_rad_ = camera.tilt_deg * kDegToRad;
-  const double cx = lens_.cx, cy = lens_.cy;
-  const double ct = std::cos(tilt_rad_), st = std::sin(tilt_rad_);
-  const double half_angle = light_.headlight_half_angle_deg * kDegToRad;
-  const double r_max = std::hypot(cx, cy);
-
-  double azimuth_max;
-  azimuth_range(ct, st, azimuth_min_, azimuth_max);
-  bins_count_ = 3 * width_;
-  azimuth_step_ = (azimuth_max - azimuth_min_) / (bins_count_ - 1);
-  azimuth_min_ -= azimuth_step_ / 2;  // bin k covers [min + k·step, min + (k+1)·step)
-  bins_.resize(static_cast<size_t>(bins_count_));
-  bin_fwd_.resize(static_cast<size_t>(bins_count_));
-  bin_left_.resize(static_cast<size_t>(bins_count_));
-  for (int k = 0; k < bins_count_; ++k) {
-    const double az = azimuth_min_ + (k + 0.5) * azimuth_step_;
-    bin_fwd_[static_cast<size_t>(k)] = static_cast<float>(std::cos(az));
-    bin_left_[static_cast<size_t>(k)] = static_cast<float>(std::sin(az));
+      luminance_(static_cast<size_t>(camera.width_px) * 3),
+      sensor_(camera, world.arena().lighting) {
+  const auto& rays = geo_.rays();
+  const size_t n = rays.size();
+  pinhole_ = !geo_.lens().distorted();
+  bin_.resize(n);
+  for (auto* a : {&floor_scale_, &floor_sheen_, &slope_, &gain_, &vertical_light_}) a->resize(n);
+  if (!pinhole_)
+    for (auto* a : {&floor_dist_, &floor_x_, &floor_y_}) a->resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    bin_[i] = rays[i].bin;
+    floor_scale_[i] = rays[i].floor_scale;
+    floor_sheen_[i] = rays[i].floor_sheen;
+    slope_[i] = rays[i].slope;
+    gain_[i] = rays[i].gain;
+    vertical_light_[i] = rays[i].vertical_light;
+    if (pinhole_) continue;
+    floor_dist_[i] = rays[i].floor_dist;
+    floor_x_[i] = rays[i].floor_x;
+    floor_y_[i] = rays[i].floor_y;
   }
+  if (pinhole_) pinhole_rows();
+  for (size_t ch = 0; ch < 3; ++ch) cast_[ch] = static_cast<float>(geo_.light().colour_cast[ch]);
+  ambient_ = static_cast<float>(geo_.light().ambient);
+}
 
-  rays_.resize(static_cast<size_t>(width_) * static_cast<size_t>(height_));
-  for (int v = 0; v < height_; ++v)
-    for (int u = 0; u < width_; ++u) {
-      PixelRay& ray = rays_[static_cast<size_t>(v) * static_cast<size_t>(width_) + static_cast<size_t>(u)];
-      const auto [xr, yd] = pixel_ray(u, v);
-      const double fwd = ct - yd * st, left = -xr, up = -st - yd * ct;
-      const double h = std::hypot(fwd, left);
-      const double slope = up / h;
-      ray.slope = static_cast<float>(slope);
-      const double off_axis = std::acos(1.0 / std::sqrt(xr * xr + yd * yd + 1.0));
-      const double cone = light_.headlight_intensity * cone_factor(off_axis, half_angle);
-      const double r = std::hypot(u + 0.5 - cx, v + 0.5 - cy) / r_max;
-      const double vignette = 1.0 - light_.vignetting * r * r;
-      ray.gain = static_cast<float>(255.0 * vignette);
-      ray.vertical_light = static_cast<float>(cone / std::pow(1.0 + slope * slope, 1.5));
-      if (slope < 0) {
-        const double t = camera_.height_m / -slope;
-        ray.floor_dist = static_cast<float>(t);
-        // Floor point relative to the axle centre, robot frame.
-        ray.floor_x = static_cast<float>(camera_.forward_m + t * fwd / h);
-        ray.floor_y = static_cast<float>(eye_offset_m_ + t * left / h);
-        const double d = t * std::sqrt(1.0 + slope * slope);  // 3-D distance
-        const double e_head = cone * camera_.height_m / (d * d * d);
-        ray.floor_scale = static_cast<float>(255.0 * vignette * (light_.ambient + e_head));
-        // The half vector is the way back to the eye: its cosine with the floor's normal is h / d.
-        ray.floor_sheen = static_cast<float>(255.0 * vignette * light_.floor_sheen * cone / (d * d) *
-                                             std::pow(camera_.height_m / d, light_.floor_shininess));
-      } else {
-        ray.floor_dist = kInf;
-        ray.floor_x = ray.floor_y = 0;
-        ray.floor_scale = ray.floor_sheen = 0;
+void CameraRenderer::pinhole_rows() {
+  // Pixel (u, v)'s ray through a pinhole: x right = (u + 0.5 - cx) / fx, y down = (v + 0.5 - cy) / fy;
+  // forward ct - y st, left -x, up -st - y ct. Up is the same along a row, so the floor is k = h / -up
+  // ahead per metre of the ray's horizontal travel: at forward_m + k fwd, eye_offset - k x, distance k |(fwd, x)|.
+  const robot::Lens& lens = geo_.lens();
+  const robot::CameraParams& cam = geo_.camera();
+  const double ct = std::cos(cam.tilt_deg * std::numbers::pi / 180.0), st = std::sin(cam.tilt_deg * std::numbers::pi / 180.0);
+  column_x_.resize(static_cast<size_t>(geo_.width()));
+  for (int u = 0; u < geo_.width(); ++u) column_x_[static_cast<size_t>(u)] = static_cast<float>((u + 0.5 - lens.cx) / lens.fx);
+  rows_.resize(static_cast<size_t>(geo_.height()));
+  for (int v = 0; v < geo_.height(); ++v) {
+    const double y = (v + 0.5 - lens.cy) / lens.fy, fwd = ct - y * st, up = -st - y * ct;
+    const double k = up < 0.0 ? cam.height_m / -up : -1.0;
+    rows_[static_cast<size_t>(v)] = {static_cast<float>(k), static_cast<float>(fwd * fwd),
+                                     static_cast<float>(cam.forward_m + k * fwd), static_cast<float>(eye_offset_m_)};
+  }
+}
+
+void CameraRenderer::cast_surfaces(const std::vector<TargetInstance>& targets) {
+  const World& world = geo_.world();
+  const Materials& mat = world.materials();
+  const auto& bins = geo_.bins();
+  const float wall_h = static_cast<float>(world.arena().wall_height_m);
+  for (size_t k = 0; k < bins.size(); ++k) {
+    const CameraGeometry::BinHits& b = bins[k];
+    BinSurfaces& out = surfaces_[k];
+    out.count = 0;
+    for (int c = 0; c < b.cylinders && b.cyl[c].t < b.wall_t; ++c) {  // the wall hides those behind it
+      const CameraGeometry::CylinderHit& hit = b.cyl[c];
+      const TargetInstance& target = targets[hit.target];
+      out.s[out.count++] = {hit.t, hit.top_z, hit.light, target.kind == TargetKind::Criminal ? &mat.criminal : &mat.hostage,
+                            &hit, static_cast<std::uint8_t>(1 + hit.target), target.glossy, false};
+    }
+    if (b.wall >= 0) {
+      const auto w = static_cast<size_t>(b.wall);
+      bool patched = false;
+      for (int pi : geo_.wall_patches()[w]) {
+        const PlacedPatch& p = world.patches()[static_cast<size_t>(pi)];
+        patched = patched || (b.wall_u >= p.u0_m && b.wall_u <= p.u1_m);
       }
-      const double az = std::atan2(left, fwd);
-      const int bin = static_cast<int>(std::floor((az - azimuth_min_) / azimuth_step_));
-      ray.bin = static_cast<std::uint16_t>(std::clamp(bin, 0, bins_count_ - 1));
+      out.s[out.count++] = {b.wall_t, wall_h, b.wall_light,
+                            world.walls()[w].material == WallMaterial::DoorFrame ? &mat.door_frame : &mat.wall,
+                            nullptr, 0, false, patched};
     }
-
-  luminance_.resize(static_cast<size_t>(width_) * 3);  // one row
-  Rng noise_rng(0x5eedc0ffee ^ static_cast<std::uint64_t>(width_ * 7919 + height_));
-  noise_.resize(static_cast<size_t>(kNoiseTableSize + 3 * width_));
-  for (float& n : noise_) n = static_cast<float>(noise_rng.normal());
-
-  const auto& patches = world_.patches();
-  wall_patches_.assign(world_.walls().size(), {});
-  for (size_t i = 0; i < patches.size(); ++i)
-    wall_patches_[static_cast<size_t>(patches[i].segment)].push_back(static_cast<int>(i));
-}
-
-void CameraRenderer::azimuth_range(double ct, double st, double& lo, double& hi) const {
-  // Reached on the image's border: at its corners for a pinhole, anywhere on
-  // it through a distorting lens.
-  lo = 1e9;
-  hi = -1e9;
-  for (int v = 0; v < height_; ++v)
-    for (int u = 0; u < width_; u += (v == 0 || v == height_ - 1) ? 1 : std::max(1, width_ - 1)) {
-      const auto [xr, yd] = pixel_ray(u, v);
-      const double az = std::atan2(-xr, ct - yd * st);
-      lo = std::min(lo, az);
-      hi = std::max(hi, az);
-    }
-}
-
-Vec2 CameraRenderer::eye_position(const Pose& pose) const {
-  const Vec2 f = unit(pose.theta_rad), l{-f.y, f.x};
-  return Vec2{pose.x_m, pose.y_m} + f * camera_.forward_m + l * eye_offset_m_;
-}
-
-std::optional<cv::Point2d> CameraRenderer::project(const Pose& pose, double x_m, double y_m,
-                                                   double z_m) const {
-  const Vec2 eye = eye_position(pose);
-  const Vec2 f = unit(pose.theta_rad), l{-f.y, f.x};
-  const Vec2 rel = Vec2{x_m, y_m} - eye;
-  const double fr = dot(rel, f), lr = dot(rel, l), ur = z_m - camera_.height_m;
-  const double ct = std::cos(tilt_rad_), st = std::sin(tilt_rad_);
-  const double zc = fr * ct - ur * st;
-  if (zc <= 1e-9) return std::nullopt;
-  const double xr = -lr, yd = -fr * st - ur * ct;
-  if (!lens_.distorted()) return cv::Point2d(lens_.cx + lens_.fx * xr / zc, lens_.cy + lens_.fy * yd / zc);
-  const auto p = lens_.pixel_of_ray(xr / zc, yd / zc);
-  return cv::Point2d(p[0], p[1]);
-}
-
-std::array<double, 2> CameraRenderer::pixel_ray(int u, int v) const {
-  // The pixel's centre, through the lens (exactly (u + 0.5 − cx) / fx, … without distortion).
-  const auto ray = lens_.ray_of_pixel(u + 0.5, v + 0.5);
-  if (!ray) throw std::invalid_argument("CameraRenderer: a pixel's ray does not undistort");
-  return *ray;
-}
-
-namespace {
-
-// The camera's frame on the floor: forward f and left l unit vectors at `eye`.
-struct EyeFrame {
-  Vec2 eye, f, l;
-  Vec2 to_local(Vec2 p) const {
-    const Vec2 r = p - eye;
-    return Vec2{dot(r, f), dot(r, l)};
+    nearest_[k] = out.count > 0 ? out.s[0].t : kNoHit;
   }
-};
+}
 
-// Keeps the nearest kMaxCylindersPerBin hits of a bin, sorted by distance.
-template <class Bin, class Hit>
-void insert_cylinder(Bin& bh, const Hit& hit, int max_hits) {
-  int pos = bh.cylinders;
-  if (pos == max_hits) {
-    if (hit.t >= bh.cyl[pos - 1].t) return;
-    --pos;
+int CameraRenderer::shade_vertical(size_t i, int u, float floor_dist, const std::vector<TargetInstance>& targets,
+                                   float* lum) const {
+  const BinSurfaces& b = surfaces_[bin_[i]];
+  const float cam_h = static_cast<float>(geo_.camera().height_m);
+  for (int j = 0; j < b.count; ++j) {
+    const Surface& x = b.s[j];
+    if (x.t >= floor_dist) break;
+    if (cam_h + slope_[i] * x.t > x.top_z) continue;
+    if (x.patched) return geo_.shade_vertical(geo_.rays()[i], geo_.bins()[bin_[i]], targets, lum + 3 * u);
+    const float e = gain_[i] * (ambient_ + vertical_light_[i] * x.light);
+    for (size_t ch = 0; ch < 3; ++ch) lum[3 * u + static_cast<int>(ch)] = (*x.albedo)[ch] * e * cast_[ch];
+    if (x.glossy) {
+      const float spec = geo_.highlight(gain_[i], vertical_light_[i], *x.hit);
+      for (int ch = 0; ch < 3; ++ch) lum[3 * u + ch] += spec * cast_[ch];
+    }
+    return x.label;
+  }
+  return -1;
+}
+
+ROBOCOP_MULTIVERSION
+void CameraRenderer::floor_points(int v, const Pose& pose) {
+  const float fc = static_cast<float>(std::cos(pose.theta_rad)), fs = static_cast<float>(std::sin(pose.theta_rad));
+  const float px = static_cast<float>(pose.x_m), py = static_cast<float>(pose.y_m);
+  const int width = geo_.width();
+  float* __restrict wx = world_x_.data();
+  float* __restrict wy = world_y_.data();
+  float* __restrict fd = floor_dist_row_.data();
+  if (pinhole_) {
+    const PinholeRow& r = rows_[static_cast<size_t>(v)];
+    const float* __restrict x = column_x_.data();
+    const float ahead_x = px + fc * r.floor_x, ahead_y = py + fs * r.floor_x;
+    const float k = r.k, fwd2 = r.fwd2, eye = r.eye_offset;
+    for (int u = 0; u < width; ++u) {
+      const float left = eye - k * x[u];  // the floor point's left of the axle [m]
+      wx[u] = ahead_x - fs * left;
+      wy[u] = ahead_y + fc * left;
+      fd[u] = k * std::sqrt(fwd2 + x[u] * x[u]);
+    }
+    if (k <= 0.0f) std::fill(fd, fd + width, kNoHit);  // the row looks above the horizon
   } else {
-    ++bh.cylinders;
-  }
-  while (pos > 0 && bh.cyl[pos - 1].t > hit.t) {
-    bh.cyl[pos] = bh.cyl[pos - 1];
-    --pos;
-  }
-  bh.cyl[pos] = hit;
-}
-
-}  // namespace
-
-void CameraRenderer::bin_range(double az_lo, double az_hi, int& k0, int& k1) const {
-  k0 = std::max(0, static_cast<int>(std::floor((az_lo - azimuth_min_) / azimuth_step_)));
-  k1 = std::min(bins_count_ - 1, static_cast<int>(std::floor((az_hi - azimuth_min_) / azimuth_step_)));
-}
-
-void CameraRenderer::cast_bins(const Pose& pose, const std::vector<TargetInstance>& targets) {
-  for (BinHits& b : bins_) {
-    b.wall_t = kInf;
-    b.wall = -1;
-    b.cylinders = 0;
-  }
-  const Vec2 f = unit(pose.theta_rad);
-  const EyeFrame frame{eye_position(pose), f, {-f.y, f.x}};
-  const auto& walls = world_.walls();
-  for (size_t w = 0; w < walls.size(); ++w) cast_wall(walls[w], static_cast<std::int32_t>(w), frame.to_local(walls[w].a),
-                                                      frame.to_local(walls[w].b), frame.f, frame.l);
-  for (size_t i = 0; i < targets.size(); ++i) cast_cylinder(targets[i], i, frame.to_local(targets[i].position_m));
-}
-
-void CameraRenderer::cast_wall(const WallSegment& wall, std::int32_t w, Vec2 a, Vec2 b, Vec2 f, Vec2 l) {
-  constexpr double kNear = 0.01;  // [m] the part of a wall nearer than this to the eye plane is clipped
-  if (a.x < kNear && b.x < kNear) return;
-  // Clip the part behind the camera (forward < kNear).
-  Vec2 ca = a, cb = b;
-  if (ca.x < kNear) ca = a + (b - a) * ((kNear - a.x) / (b.x - a.x));
-  if (cb.x < kNear) cb = b + (a - b) * ((kNear - b.x) / (a.x - b.x));
-  double az0 = std::atan2(ca.y, ca.x), az1 = std::atan2(cb.y, cb.x);
-  if (az0 > az1) std::swap(az0, az1);
-  int k0, k1;
-  bin_range(az0, az1, k0, k1);
-  const Vec2 e = b - a;
-  const double len = norm(e);
-  // Walls are one-sided: seen only from inside their room (joined rooms
-  // share a wall line, and the shared segments must not fight).
-  const Vec2 inward = inward_normal(wall.side);
-  const Vec2 n{dot(inward, f), dot(inward, l)};
-  for (int k = k0; k <= k1; ++k) {
-    const Vec2 d{bin_fwd_[static_cast<size_t>(k)], bin_left_[static_cast<size_t>(k)]};
-    // Solve a + s·e = t·d.
-    const double den = cross(d, e);
-    if (std::fabs(den) < 1e-12 || dot(d, n) >= 0) continue;
-    const double t = cross(a, e) / den;
-    const double s = cross(a, d) / den;
-    if (t <= 0 || s < 0 || s > 1) continue;
-    BinHits& bh = bins_[static_cast<size_t>(k)];
-    if (t < bh.wall_t) {
-      bh.wall_t = static_cast<float>(t);
-      bh.wall_u = static_cast<float>(s * len);
-      bh.wall = w;
-      bh.wall_light = static_cast<float>(std::fabs(dot(d, n)) / (t * t));
+    const size_t row = static_cast<size_t>(v) * static_cast<size_t>(width);
+    const float *fx = &floor_x_[row], *fy = &floor_y_[row];
+    for (int u = 0; u < width; ++u) {
+      wx[u] = px + fc * fx[u] - fs * fy[u];
+      wy[u] = py + fs * fx[u] + fc * fy[u];
     }
+    std::copy(&floor_dist_[row], &floor_dist_[row] + width, fd);
   }
+  geo_.world().floor().levels(wx, wy, width, 1.0f / 255.0f, cells_.data(), reflect_.data());
 }
 
-void CameraRenderer::cast_cylinder(const TargetInstance& target, size_t i, Vec2 c) {
-  const double r = world_.arena().target_diameter_m / 2;
-  const double dist = norm(c);
-  if (c.x < -r || dist <= r + 1e-6) return;
-  const double centre_az = std::atan2(c.y, c.x), half = std::asin(r / dist);
-  int k0, k1;
-  bin_range(centre_az - half, centre_az + half, k0, k1);
-  const float top =
-      static_cast<float>(target.fallen ? world_.arena().target_diameter_m : world_.arena().target_height_m);
-  for (int k = k0; k <= k1; ++k) {
-    const Vec2 d{bin_fwd_[static_cast<size_t>(k)], bin_left_[static_cast<size_t>(k)]};
-    const double along = dot(c, d);
-    const double perp2 = dist * dist - along * along;
-    if (perp2 >= r * r || along <= 0) continue;
-    const double t = along - std::sqrt(r * r - perp2);
-    if (t <= 0) continue;
-    const double cos_in = std::sqrt(1.0 - perp2 / (r * r));
-    const CylinderHit hit{static_cast<float>(t), static_cast<float>(cos_in / (t * t)), top, static_cast<float>(cos_in),
-                          static_cast<std::uint16_t>(i)};
-    insert_cylinder(bins_[static_cast<size_t>(k)], hit, kMaxCylindersPerBin);
+void CameraRenderer::classify_row(int v, const std::vector<TargetInstance>& targets, std::uint8_t* labels) {
+  const float sky = geo_.world().materials().sky * ambient_;
+  const int width = geo_.width();
+  const size_t row = static_cast<size_t>(v) * static_cast<size_t>(width);
+  const float* fd = floor_dist_row_.data();
+  float* lum = luminance_.data();
+  if (labels) std::fill(labels, labels + width, std::uint8_t{0});
+  const std::uint16_t* bin = &bin_[row];
+  for (int u = 0; u < width; ++u) {
+    if (fd[u] <= nearest_[bin[u]] && fd[u] < kNoHit) continue;  // the floor (most pixels): reflect_ has it
+    const int hit = shade_vertical(row + static_cast<size_t>(u), u, fd[u], targets, lum);
+    if (hit > 0 && labels) labels[u] = static_cast<std::uint8_t>(hit);
+    if (hit < 0 && !(fd[u] < kNoHit)) {  // over every surface, to the sky
+      const float e = sky * gain_[row + static_cast<size_t>(u)];
+      for (int ch = 0; ch < 3; ++ch) lum[3 * u + ch] = e * cast_[ch];
+    }
   }
 }
 
 ROBOCOP_MULTIVERSION
-void CameraRenderer::shade_surfaces(const Pose& pose, const std::vector<TargetInstance>& targets,
-                                    Rng& rng, cv::Mat& bgr, cv::Mat* labels) {
-  const Materials& mat = world_.materials();
-  const auto& walls = world_.walls();
-  const auto& patches = world_.patches();
-  const FloorMap& floor = world_.floor();
-  const float cam_h = static_cast<float>(camera_.height_m);
-  const float wall_h = static_cast<float>(world_.arena().wall_height_m);
-  const float ambient = static_cast<float>(light_.ambient);
-  const float cast[3] = {static_cast<float>(light_.colour_cast[0]), static_cast<float>(light_.colour_cast[1]),
-                         static_cast<float>(light_.colour_cast[2])};
-  const float fc = static_cast<float>(std::cos(pose.theta_rad)), fs = static_cast<float>(std::sin(pose.theta_rad));
-  const float px = static_cast<float>(pose.x_m), py = static_cast<float>(pose.y_m);
-  const float sky = mat.sky * ambient;
-
-  for (int v = 0; v < height_; ++v) {
-    const PixelRay* ray = &rays_[static_cast<size_t>(v) * static_cast<size_t>(width_)];
-    float* lum = luminance_.data();
-    std::uint8_t* lab = labels ? labels->ptr<std::uint8_t>(v) : nullptr;
-    for (int u = 0; u < width_; ++u, ++ray, lum += 3) {
-      const BinHits& bh = bins_[ray->bin];
-      std::uint8_t label = 0;
-      const float limit = std::min(ray->floor_dist, bh.wall_t);
-      bool done = false;
-      for (int c = 0; c < bh.cylinders; ++c) {
-        const CylinderHit& hit = bh.cyl[c];
-        if (hit.t >= limit) break;
-        const float z = cam_h + ray->slope * hit.t;
-        if (z > hit.top_z) continue;
-        const Albedo& al = albedo_of(mat, targets[hit.target].kind);
-        const float e = ray->gain * (ambient + ray->vertical_light * hit.light);
-        for (int ch = 0; ch < 3; ++ch) lum[ch] = al[static_cast<size_t>(ch)] * e * cast[ch];
-        if (targets[hit.target].glossy) add_highlight(*ray, hit, lum);
-        label = static_cast<std::uint8_t>(1 + hit.target);
-        done = true;
-        break;
-      }
-      if (!done && bh.wall_t < ray->floor_dist) {
-        const float z = cam_h + ray->slope * bh.wall_t;
-        if (z <= wall_h) {
-          const WallSegment& w = walls[static_cast<size_t>(bh.wall)];
-          const Albedo* al = w.material == WallMaterial::DoorFrame ? &mat.door_frame : &mat.wall;
-          bool emissive = false;
-          for (int pi : wall_patches_[static_cast<size_t>(bh.wall)]) {
-            const PlacedPatch& p = patches[static_cast<size_t>(pi)];
-            if (bh.wall_u < p.u0_m || bh.wall_u > p.u1_m || z < p.z0_m || z > p.z1_m) continue;
-            if (p.kind == PatchKind::RedLight) emissive = true;
-            al = p.kind == PatchKind::GreenPatch ? &mat.green_patch : &mat.red_patch;
-          }
-          if (emissive) {
-            for (int ch = 0; ch < 3; ++ch)
-              lum[ch] = mat.red_light_dn[static_cast<size_t>(ch)] * ray->gain * (1.0f / 255.0f);
-          } else {
-            const float e = ray->gain * (ambient + ray->vertical_light * bh.wall_light);
-            for (int ch = 0; ch < 3; ++ch) lum[ch] = (*al)[static_cast<size_t>(ch)] * e * cast[ch];
-          }
-          done = true;
-        }
-      }
-      if (!done) {
-        if (ray->floor_dist < kInf) {
-          const float wx = px + fc * ray->floor_x - fs * ray->floor_y;
-          const float wy = py + fs * ray->floor_x + fc * ray->floor_y;
-          const float e = floor.level(wx, wy) * (1.0f / 255.0f) * ray->floor_scale + ray->floor_sheen;
-          for (int ch = 0; ch < 3; ++ch) lum[ch] = e * cast[ch];
-        } else {
-          for (int ch = 0; ch < 3; ++ch) lum[ch] = sky * ray->gain * cast[ch];
-        }
-      }
-      if (lab) lab[u] = label;
-    }
-    add_noise_and_quantise(rng, bgr.ptr<std::uint8_t>(v));
+void CameraRenderer::light_floor(int v) {
+  const int width = geo_.width();
+  const size_t row = static_cast<size_t>(v) * static_cast<size_t>(width);
+  const float* __restrict scale = &floor_scale_[row];
+  const float* __restrict sheen = &floor_sheen_[row];
+  const float* __restrict reflect = reflect_.data();
+  float* __restrict lum = luminance_.data();
+  const float c0 = cast_[0], c1 = cast_[1], c2 = cast_[2];
+  // Every pixel as if it saw the floor; classify_row then overwrites the others.
+  for (int u = 0; u < width; ++u) {
+    const float e = reflect[u] * scale[u] + sheen[u];
+    lum[3 * u] = e * c0;
+    lum[3 * u + 1] = e * c1;
+    lum[3 * u + 2] = e * c2;
   }
-}
-
-void CameraRenderer::add_highlight(const PixelRay& ray, const CylinderHit& hit, float* lum) const {
-  // Headlight irradiance facing the light (cos(incidence) / t² over its cosine) times cos^shininess.
-  const float facing = ray.vertical_light * hit.light / std::max(hit.cos_in, 1e-3f);
-  const float spec = ray.gain * static_cast<float>(light_.specular) * facing *
-                     std::pow(hit.cos_in, static_cast<float>(light_.shininess));
-  const auto& cast = light_.colour_cast;
-  for (size_t ch = 0; ch < 3; ++ch) lum[ch] += spec * static_cast<float>(cast[ch]);
-}
-
-void CameraRenderer::add_noise_and_quantise(Rng& rng, std::uint8_t* out) {
-  const float* noise = &noise_[static_cast<size_t>(rng.uniform_int(0, kNoiseTableSize - 1))];
-  sensor_.quantise_row(luminance_.data(), noise, out, width_ * 3);
 }
 
 void CameraRenderer::render(const Pose& pose, const std::vector<TargetInstance>& targets, Rng& rng,
                             cv::Mat& bgr, cv::Mat* labels, double yaw_rate_radps) {
-  if (bgr.rows != height_ || bgr.cols != width_ || bgr.type() != CV_8UC3) bgr.create(height_, width_, CV_8UC3);
-  if (labels && (labels->rows != height_ || labels->cols != width_ || labels->type() != CV_8UC1))
-    labels->create(height_, width_, CV_8UC1);
-  cast_bins(pose, targets);
-  shade_surfaces(pose, targets, rng, bgr, labels);
-  sensor_.end_frame(static_cast<long>(width_) * height_);
-  sensor_.finish(bgr, yaw_rate_radps, focal_px_);
+  const int w = geo_.width(), h = geo_.height();
+  if (bgr.rows != h || bgr.cols != w || bgr.type() != CV_8UC3) bgr.create(h, w, CV_8UC3);
+  if (labels && (labels->rows != h || labels->cols != w || labels->type() != CV_8UC1)) labels->create(h, w, CV_8UC1);
+  geo_.cast_bins(pose, targets);
+  cast_surfaces(targets);
+  for (int v = 0; v < h; ++v) {
+    floor_points(v, pose);
+    light_floor(v);
+    classify_row(v, targets, labels ? labels->ptr<std::uint8_t>(v) : nullptr);
+    sensor_.quantise_row(luminance_.data(), sensor_.noise_row(rng), bgr.ptr<std::uint8_t>(v), w * 3);
+  }
+  sensor_.end_frame(static_cast<long>(w) * h);
+  sensor_.finish(bgr, yaw_rate_radps, geo_.focal_px());
 }
 
 }  // namespace robocop::sim

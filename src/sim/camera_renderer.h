@@ -1,34 +1,22 @@
-// What the robot's camera sees: a pinhole camera in a dark arena.
+// What the robot's camera sees, fast: the renderer the simulation uses.
 //
-// Model. Pinhole with the camera's intrinsics (robot/lens.h: by default
-// square pixels, principal point at the image centre, focal length
-// f = (width/2) / tan(hfov/2)), mounted `forward_m` ahead of the axle at
-// `height_m`, pitched down by `tilt_deg` (stereo: shifted sideways by the eye
-// offset). Lens distortion: each pixel's ray is the one the lens brings to the
-// pixel's centre (Lens::ray_of_pixel, worked out once per camera), so a
-// distorted image is point-sampled at pixel centres exactly as an ideal one —
-// no resampling of a rendered ideal image, no blur, no per-frame cost, and the
-// labels stay exact. A lens whose model folds inside the image
-// (robot::lens_issue) throws std::invalid_argument. Surfaces: the floor raster (floor_map.h), vertical walls of
-// height `wall_height_m` with door frames and distractor patches, and upright
-// cylinders (fallen ones are drawn as a stub as high as the cylinder is wide,
-// where they fell). Light: irradiance = ambient + headlight, the headlight
-// sitting at the camera, aimed along its axis, with inverse-square fall-off,
-// Lambert's cosine, and a cone that is full out to 70 % of its half-angle and
-// fades smoothly to nothing at the half-angle. A pixel's level is
-// 255 · albedo · irradiance · colour cast · vignetting (+ emission for the red
-// light; + the headlight's Blinn-Phong highlight on glossy cylinders and the
-// floor's sheen, uncoloured); the sensor (camera_sensor.h) then applies
-// exposure and white balance, noise of variance read² + shot_gain · level,
-// the camera's response into 8 bits, motion blur and JPEG.
-//
-// Horizontal ray directions are quantised into `3 × width` azimuth bins, which
-// the walls and cylinders are ray-cast against once per frame; each pixel then
-// only tests its bin's few hits against its own elevation. Rendering allocates
+// It draws the image of camera_geometry.h's model — the same rays, bins and
+// light as the reference renderer (reference_renderer.h), within ±1 level on
+// 99.9 % of pixels without noise (tests/unit/sim/test_renderer_match.cpp) —
+// and spends its time where the pixels are: on the floor, most of a
+// down-tilted camera's image. Once per camera it keeps, per pixel and in
+// separate arrays, only what the floor needs (the ray's bin, its floor
+// distance, the floor point, the fixed light factors: vignetting, the
+// headlight's cone, fall-off and cosine, the sheen); per frame, each bin's
+// nearest vertical hit, so that a floor pixel is known as such by one
+// comparison. A row is shaded in two passes: the floor's reflectance is
+// looked up pixel by pixel (vertical surfaces and the sky shaded as the
+// reference does), then the floor's light is applied to the whole row in one
+// loop the compiler vectorises. The sensor (camera_sensor.h) then adds
+// noise, gains, the response, motion blur and JPEG. Rendering allocates
 // nothing after the first frame of a given size.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -36,19 +24,10 @@
 #include <opencv2/core.hpp>
 
 #include "common/rng.h"
-#include "robot/lens.h"
+#include "sim/camera_geometry.h"
 #include "sim/camera_sensor.h"
-#include "sim/world.h"
 
 namespace robocop::sim {
-
-// A target as the renderer and physics see it now.
-struct TargetInstance {
-  Vec2 position_m;
-  TargetKind kind = TargetKind::Criminal;
-  bool fallen = false;
-  bool glossy = false;  // shiny plastic: a headlight highlight (Lighting::specular)
-};
 
 class CameraRenderer {
 public:
@@ -64,73 +43,77 @@ public:
 
   // Where a world point appears, by the pinhole equations and the lens's
   // distortion; nullopt if behind.
-  std::optional<cv::Point2d> project(const Pose& pose, double x_m, double y_m, double z_m) const;
+  std::optional<cv::Point2d> project(const Pose& pose, double x_m, double y_m, double z_m) const {
+    return geo_.project(pose, x_m, y_m, z_m);
+  }
 
-  double focal_px() const { return focal_px_; }
-  int width() const { return width_; }
-  int height() const { return height_; }
+  double focal_px() const { return geo_.focal_px(); }
+  int width() const { return geo_.width(); }
+  int height() const { return geo_.height(); }
 
 private:
-  struct PixelRay {
-    float slope;             // rise per metre of horizontal travel
-    float floor_dist;        // horizontal distance to the floor hit (inf if none)
-    float floor_x, floor_y;  // floor hit in the robot frame [m]
-    float floor_scale;       // 255 · (ambient + headlight on that floor point) · vignetting
-    float vertical_light;    // headlight on a vertical surface: E = this · cos / t²
-    float gain;              // 255 · vignetting
-    float floor_sheen;       // 255 · vignetting · the floor's headlight highlight there
-    std::uint16_t bin;
+  // Row v's floor points in the world and the floor's reflectance (0..1)
+  // there, into reflect_, for every pixel (vectorised; a pixel that does not
+  // see the floor looks up a point of no matter).
+  void floor_points(int v, const Pose& pose);
+  // The pixels of row v that do not see the floor: their light into
+  // luminance_, -1 into reflect_, their labels.
+  void classify_row(int v, const std::vector<TargetInstance>& targets, std::uint8_t* labels);
+  // Pass 2: the floor's light on the pixels pass 1 left to it.
+  void light_floor(int v);
+  // Per bin, this frame: its vertical surfaces nearest first, ready to shade.
+  void cast_surfaces(const std::vector<TargetInstance>& targets);
+  // A pixel whose floor is farther than its bin's nearest vertical surface:
+  // that surface's light into lum, as the reference shades it; the label, or -1
+  // if the pixel looks over every surface (to the floor or the sky).
+  int shade_vertical(size_t pixel, int u, float floor_dist, const std::vector<TargetInstance>& targets, float* lum) const;
+  // rows_ and column_x_ of an undistorted lens.
+  void pinhole_rows();
+
+  // A vertical surface that a bin's rays meet, with what shading it needs.
+  struct Surface {
+    float t;               // [m] horizontal distance from the eye
+    float top_z;           // [m] its top: the cylinder's or the wall's height
+    float light;           // the headlight's cos(incidence) / t² there
+    const Albedo* albedo;  // B G R reflectance
+    const CameraGeometry::CylinderHit* hit;  // cylinders: the hit, for the highlight
+    std::uint8_t label;    // 1 + i for flat target i, 0 for a wall
+    bool glossy;           // a highlight to add
+    bool patched;          // a wall with patches at this bin: shaded as the reference does
   };
-  struct CylinderHit {
-    float t, light, top_z;   // light = cos(incidence) / t²
-    float cos_in;            // cos(incidence), horizontally
-    std::uint16_t target;
-  };
-  static constexpr int kMaxCylindersPerBin = 4;
-  struct BinHits {
-    float wall_t, wall_u, wall_light;
-    std::int32_t wall;
-    int cylinders;
-    CylinderHit cyl[kMaxCylindersPerBin];
+  static constexpr int kMaxSurfaces = CameraGeometry::kMaxCylindersPerBin + 1;
+  struct BinSurfaces {
+    int count;
+    Surface s[kMaxSurfaces];
   };
 
-  void cast_bins(const Pose& pose, const std::vector<TargetInstance>& targets);
-  // One wall segment (end points a, b in the camera's floor frame f, l) and
-  // one cylinder (centre c in that frame) cast into the azimuth bins.
-  void cast_wall(const WallSegment& wall, std::int32_t index, Vec2 a, Vec2 b, Vec2 f, Vec2 l);
-  void cast_cylinder(const TargetInstance& target, size_t index, Vec2 c);
-  // The bins k0..k1 that azimuths az_lo..az_hi [rad] fall in, clamped to the image.
-  void bin_range(double az_lo, double az_hi, int& k0, int& k1) const;
-  // Shades row by row; each finished row gets its noise and is quantised
-  // while it is still in cache.
-  void shade_surfaces(const Pose& pose, const std::vector<TargetInstance>& targets, Rng& rng,
-                      cv::Mat& bgr, cv::Mat* labels);
-  void add_noise_and_quantise(Rng& rng, std::uint8_t* out_row);
-  // The Blinn-Phong highlight of a glossy cylinder hit, added to every channel.
-  void add_highlight(const PixelRay& ray, const CylinderHit& hit, float* lum) const;
-  Vec2 eye_position(const Pose& pose) const;
-  // Ideal normalised ray (x right, y down) of pixel (u, v)'s centre.
-  std::array<double, 2> pixel_ray(int u, int v) const;
-  // The least and greatest azimuth [rad] of any pixel's ray, for a camera
-  // pitched down with cos and sin of the tilt ct, st.
-  void azimuth_range(double ct, double st, double& lo, double& hi) const;
-
-  const World& world_;
-  robot::CameraParams camera_;
-  Lighting light_;
+  CameraGeometry geo_;
+  // Through an undistorted lens (pinhole_), a row's floor points are on a
+  // line: per row, the floor's distance k per metre of the ray's horizontal
+  // travel (< 0: the row does not see the floor), the forward part² of the
+  // ray, the floor points' forward coordinate [m] and sideways offset [m];
+  // per column, the ray's x (right) per unit forward.
+  struct PinholeRow {
+    float k, fwd2, floor_x, eye_offset;
+  };
+  bool pinhole_;
+  std::vector<PinholeRow> rows_;
+  std::vector<float> column_x_;
+  // Per pixel, row-major (SoA): the ray's bin, the floor's fixed light factors
+  // (PixelRay); through a distorting lens also its floor distance and point [m].
+  std::vector<std::uint16_t> bin_;
+  std::vector<float> floor_scale_, floor_sheen_, floor_dist_, floor_x_, floor_y_;
+  std::vector<float> slope_, gain_, vertical_light_;  // the rest of PixelRay, for vertical surfaces
+  std::vector<float> nearest_;      // per bin: distance of its nearest vertical hit (inf if none) [m]
+  std::vector<BinSurfaces> surfaces_;  // per bin
+  std::vector<float> reflect_;      // one row: the floor's reflectance, or -1
+  std::vector<float> world_x_, world_y_;  // one row: floor points in the world [m]
+  std::vector<float> floor_dist_row_;     // one row: the floor's horizontal distance [m] (inf: none)
+  std::vector<std::int32_t> cells_;       // one row: their cells, FloorMap::levels' scratch
   double eye_offset_m_;
-  int width_, height_;
-  robot::Lens lens_;
-  double focal_px_;
-  double tilt_rad_;
-  int bins_count_;
-  double azimuth_min_, azimuth_step_;
-  std::vector<PixelRay> rays_;
-  std::vector<BinHits> bins_;
-  std::vector<float> bin_fwd_, bin_left_;   // robot-frame unit direction of each bin
-  std::vector<float> luminance_;            // one row: 3 floats per pixel, noise-free level
-  std::vector<float> noise_;                // standard normal table
-  std::vector<std::vector<int>> wall_patches_;  // per wall segment: indices into patches
+  std::vector<float> luminance_;    // one row: 3 floats per pixel, noise-free level
+  float cast_[3];                   // the light's colour cast, B G R
+  float ambient_;                   // the ambient light
   CameraSensor sensor_;
 };
 

@@ -6,14 +6,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "common/multiversion.h"
+#include "sim/camera_quantise.h"
 
 namespace robocop::sim {
 
 namespace {
 
-constexpr int kEncodeSteps = 16;            // table entries per linear level
-constexpr int kEncodeSize = 256 * kEncodeSteps;
+constexpr int kNoiseTableSize = 1 << 16;   // offsets a row's noise may start at
 // Auto exposure aims the frame's mean linear level at middle grey (18 % of
 // full scale, 118 in sRGB), as webcams' metering does.
 constexpr double kExposureTarget_levels = 0.18 * 255.0;
@@ -41,32 +40,33 @@ CameraSensor::CameraSensor(const robot::CameraParams& camera, const Lighting& li
     const double level = std::round(255.0 * encode(response, (i + 0.5) / kEncodeSteps / 255.0));
     encode_[static_cast<size_t>(i)] = static_cast<std::uint8_t>(std::clamp(level, 0.0, 255.0));
   }
+  Rng noise_rng(0x5eedc0ffee ^ static_cast<std::uint64_t>(camera.width_px * 7919 + camera.height_px));
+  noise_.resize(static_cast<size_t>(kNoiseTableSize + 3 * camera.width_px));
+  for (float& n : noise_) n = static_cast<float>(noise_rng.normal());
 }
 
-ROBOCOP_MULTIVERSION
+const float* CameraSensor::noise_row(Rng& rng) const {
+  return &noise_[static_cast<size_t>(rng.uniform_int(0, kNoiseTableSize - 1))];
+}
+
 void CameraSensor::quantise_row(const float* linear, const float* noise, std::uint8_t* out, int n) {
+  quantise(linear, noise, out, n, true);
+}
+
+void CameraSensor::quantise_row_reference(const float* linear, const float* noise, std::uint8_t* out, int n) {
+  quantise(linear, noise, out, n, false);
+}
+
+void CameraSensor::quantise(const float* linear, const float* noise, std::uint8_t* out, int n, bool vector) {
   if (gain_row_.size() < static_cast<size_t>(n)) {
     gain_row_.resize(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) gain_row_[static_cast<size_t>(i)] = gains_[static_cast<size_t>(i % 3)];
   }
-  const float* gain = gain_row_.data();
   if (camera_.auto_exposure || camera_.auto_white_balance)
     for (int i = 0; i < n; ++i) sums_[static_cast<size_t>(i % 3)] += linear[i];
-  constexpr float kTop = static_cast<float>(kEncodeSize - 1);
-  if (linear_) {  // the old renderer's rounding, bit for bit (vectorised)
-    for (int i = 0; i < n; ++i) {
-      const float l = linear[i];
-      const float value = gain[i] * (l + std::sqrt(read2_ + shot_ * std::max(l, 0.0f)) * noise[i]);
-      out[i] = static_cast<std::uint8_t>(std::clamp(value + 0.5f, 0.0f, 255.0f));
-    }
-    return;
-  }
-  for (int i = 0; i < n; ++i) {
-    const float l = linear[i];
-    const float value = gain[i] * (l + std::sqrt(read2_ + shot_ * std::max(l, 0.0f)) * noise[i]);
-    const float index = std::clamp(value * static_cast<float>(kEncodeSteps), 0.0f, kTop);
-    out[i] = encode_[static_cast<size_t>(index)];
-  }
+  const QuantiseArgs args{linear, noise, gain_row_.data(), read2_, shot_, linear_ ? nullptr : encode_.data()};
+  if (vector && quantise_avx2(args, out, n)) return;
+  quantise_plain(args, out, 0, n);
 }
 
 void CameraSensor::end_frame(long pixels) {

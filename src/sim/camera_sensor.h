@@ -38,9 +38,16 @@ class CameraSensor {
 public:
   CameraSensor(const robot::CameraParams& camera, const Lighting& light);
 
+  // `n` standard normal numbers for a row of up to 3 × width values: a
+  // stretch of a fixed table (seeded by the image size) at an offset drawn
+  // from `rng`, one draw a row.
+  const float* noise_row(Rng& rng) const;
   // Noise, gains and encoding of one row of n packed B, G, R linear levels
   // (noise-free) into `out`; `noise` holds n standard normal numbers.
   void quantise_row(const float* linear, const float* noise, std::uint8_t* out, int n);
+  // The same, bit for bit, by the plain loop alone (camera_quantise.h): the
+  // reference renderer's, so that the benchmark's peer stays today's code.
+  void quantise_row_reference(const float* linear, const float* noise, std::uint8_t* out, int n);
   // Ends a frame of `pixels` pixels: auto exposure and white balance adjust.
   void end_frame(long pixels);
   // Motion blur for a yaw rate [rad/s] at focal length `focal_px`, then JPEG.
@@ -50,6 +57,7 @@ public:
 
 private:
   void update_gains();
+  void quantise(const float* linear, const float* noise, std::uint8_t* out, int n, bool vector);
 
   robot::CameraParams camera_;
   float read2_, shot_;
@@ -60,6 +68,7 @@ private:
   std::array<float, 3> gains_{1.0f, 1.0f, 1.0f};  // exposure · balance, this frame's
   std::array<double, 3> sums_{0.0, 0.0, 0.0};     // this frame's sum of noise-free light per channel
   std::vector<float> gain_row_;        // gains_ repeated along a row (B G R B G R ...), for the vector loop
+  std::vector<float> noise_;           // standard normal table
   std::vector<std::uint8_t> jpeg_;
   cv::Mat blurred_;
 };

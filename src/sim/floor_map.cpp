@@ -1,8 +1,11 @@
 #include "sim/floor_map.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+
+#include "common/multiversion.h"
 
 namespace robocop::sim {
 
@@ -53,6 +56,17 @@ void FloorMap::build_tiles() {
   tile_cols_ = tcols;
   tile_index_.assign(static_cast<size_t>(tcols) * static_cast<size_t>(trows), 0);
   detail_.clear();
+  // Uniform tiles of one level share one tile of cells, so a look-up never branches on the kind of tile.
+  std::array<std::int32_t, 256> uniform_tile;
+  uniform_tile.fill(-1);
+  const auto shared_tile = [&](std::uint8_t level) {
+    if (uniform_tile[level] < 0) {
+      uniform_tile[level] = static_cast<std::int32_t>(detail_.size() / kTileCells);
+      detail_.insert(detail_.end(), kTileCells, level);
+    }
+    return uniform_tile[level];
+  };
+  outside_tile_ = shared_tile(outside_level_);
   for (int ty = 0; ty < trows; ++ty)
     for (int tx = 0; tx < tcols; ++tx) {
       const cv::Mat tile = padded(cv::Rect(tx * kTileSize, ty * kTileSize, kTileSize, kTileSize));
@@ -60,7 +74,7 @@ void FloorMap::build_tiles() {
       cv::minMaxLoc(tile, &lo, &hi);
       std::int32_t& entry = tile_index_[static_cast<size_t>(ty * tcols + tx)];
       if (lo == hi) {
-        entry = -static_cast<std::int32_t>(lo) - 1;
+        entry = shared_tile(static_cast<std::uint8_t>(lo));
         continue;
       }
       entry = static_cast<std::int32_t>(detail_.size() / kTileCells);
@@ -74,6 +88,33 @@ void FloorMap::build_tiles() {
   inv_cellf_ = static_cast<float>(inv_cell_);
   cols_f_ = static_cast<float>(cells_.cols);
   rows_f_ = static_cast<float>(cells_.rows);
+}
+
+ROBOCOP_MULTIVERSION
+void FloorMap::levels(const float* x_m, const float* y_m, int n, float scale, std::int32_t* cell, float* out) const {
+  // Two loops: the cells' places (vectorised: no gathers, no branches), then the look-ups (two
+  // independent loads a point). The members are copied first: stores through `cell` and `out`
+  // could otherwise alias them. A point off the raster reads cell 0 of the outside tile.
+  const float ox = origin_xf_, oy = origin_yf_, inv = inv_cellf_, cols = cols_f_, rows = rows_f_;
+  const std::int32_t tile_cols = tile_cols_, off_raster = -1;
+  for (int i = 0; i < n; ++i) {
+    const float fx = (x_m[i] - ox) * inv, fy = (y_m[i] - oy) * inv;
+    const bool inside = (fx >= 0.0f) & (fy >= 0.0f) & (fx < cols) & (fy < rows);  // no branches
+    const int cx = static_cast<int>(inside ? fx : 0.0f), cy = static_cast<int>(inside ? fy : 0.0f);
+    // tile number · 256 + the cell's place in its tile
+    const std::int32_t place = (((cy >> kTileShift) * tile_cols + (cx >> kTileShift)) << (2 * kTileShift)) |
+                               ((cy & kTileMask) << kTileShift) | (cx & kTileMask);
+    cell[i] = inside ? place : off_raster;
+  }
+  const std::int32_t* tiles = tile_index_.data();
+  const std::uint8_t* cells = detail_.data();
+  const std::int32_t outside = outside_tile_ * static_cast<std::int32_t>(kTileCells);
+  for (int i = 0; i < n; ++i) {
+    const std::int32_t c = cell[i];
+    const std::int32_t at = c < 0 ? outside : tiles[c >> (2 * kTileShift)] * static_cast<std::int32_t>(kTileCells) +
+                                                  (c & static_cast<std::int32_t>(kTileCells - 1));
+    out[i] = static_cast<float>(cells[at]) * scale;
+  }
 }
 
 }  // namespace robocop::sim

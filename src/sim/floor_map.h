@@ -6,9 +6,10 @@
 // dense line (arena_geometry.h): cells on the line edge get intermediate values.
 // Outside the rooms the floor has the `outside` reflectance.
 //
-// For speed the raster is also stored in 16 × 16-cell tiles: a tile that is
-// all one value (most of the floor) is a single number, the others (along the
-// line and the room edges) keep their cells, 256 bytes each. The renderer's
+// For speed the raster is also stored in 16 × 16-cell tiles: the tiles that
+// are all one value (most of the floor) share one tile of cells per value,
+// the others (along the line and the room edges) keep their own, 256 bytes
+// each, so a look-up is two loads and no branch on the kind of tile. The renderer's
 // per-pixel look-ups then stay in cache; level() and reflectance() read the
 // tiles and agree with cells() exactly.
 #pragma once
@@ -40,9 +41,12 @@ public:
     if (!(fx >= 0.0f && fy >= 0.0f && fx < cols_f_ && fy < rows_f_)) return outside_level_;
     const int cx = static_cast<int>(fx), cy = static_cast<int>(fy);
     const std::int32_t t = tile_index_[static_cast<size_t>((cy >> kTileShift) * tile_cols_ + (cx >> kTileShift))];
-    if (t < 0) return static_cast<std::uint8_t>(-t - 1);
     return detail_[static_cast<size_t>(t) * kTileCells + static_cast<size_t>(((cy & kTileMask) << kTileShift) | (cx & kTileMask))];
   }
+
+  // level(x[i], y[i]) · scale into out[i], i < n, in loops that vectorise;
+  // `cell` is n ints of scratch space.
+  void levels(const float* x_m, const float* y_m, int n, float scale, std::int32_t* cell, float* out) const;
 
   const cv::Mat& cells() const { return cells_; }  // CV_8UC1, row 0 = south
   double origin_x_m() const { return origin_x_; }
@@ -54,7 +58,8 @@ private:
   void build_tiles();
 
   cv::Mat cells_;
-  std::vector<std::int32_t> tile_index_;  // < 0: uniform tile of level -t-1; else detail tile index
+  std::vector<std::int32_t> tile_index_;  // the tile's cells in detail_ (uniform tiles of a level share theirs)
+  std::int32_t outside_tile_ = 0;          // a tile of the outside level, for points off the raster
   std::vector<std::uint8_t> detail_;
   int tile_cols_ = 0;
   float origin_xf_ = 0, origin_yf_ = 0, inv_cellf_ = 0, cols_f_ = 0, rows_f_ = 0;
