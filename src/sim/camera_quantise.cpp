@@ -5,9 +5,8 @@
 
 #include "common/multiversion.h"
 
-#if defined(__GNUC__) && defined(__x86_64__)
+#ifdef ROBOCOP_AVX2_PATH
 #include <immintrin.h>
-#define ROBOCOP_HAVE_AVX2_PATH 1
 #endif
 
 namespace robocop::sim {
@@ -39,23 +38,23 @@ void quantise_plain(const QuantiseArgs& a, std::uint8_t* out, int from, int to) 
   }
 }
 
-#ifdef ROBOCOP_HAVE_AVX2_PATH
+#ifdef ROBOCOP_AVX2_PATH
 
 namespace {
 
 // Eight values' noisy levels, in the plain loop's order of operations (no FMA).
-__attribute__((target("avx2"))) __m256 noisy8(const QuantiseArgs& a, int i) {
+ROBOCOP_AVX2 __m256 noisy8(const QuantiseArgs& a, int i) {
   const __m256 l = _mm256_loadu_ps(a.linear + i);
   const __m256 sd = _mm256_sqrt_ps(
       _mm256_add_ps(_mm256_set1_ps(a.read2), _mm256_mul_ps(_mm256_set1_ps(a.shot), _mm256_max_ps(l, _mm256_setzero_ps()))));
   return _mm256_mul_ps(_mm256_loadu_ps(a.gain + i), _mm256_add_ps(l, _mm256_mul_ps(sd, _mm256_loadu_ps(a.noise + i))));
 }
 
-__attribute__((target("avx2"))) __m256 clamp8(__m256 v, float top) {
+ROBOCOP_AVX2 __m256 clamp8(__m256 v, float top) {
   return _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(top));
 }
 
-__attribute__((target("avx2"))) void quantise_avx2_body(const QuantiseArgs& a, std::uint8_t* out, int n) {
+ROBOCOP_AVX2 void quantise_avx2_body(const QuantiseArgs& a, std::uint8_t* out, int n) {
   constexpr int kBlock = 32;  // values per step: four vectors packed into 32 bytes
   int i = 0;
   if (!a.encode) {
@@ -81,8 +80,7 @@ __attribute__((target("avx2"))) void quantise_avx2_body(const QuantiseArgs& a, s
 }  // namespace
 
 bool quantise_avx2(const QuantiseArgs& a, std::uint8_t* out, int n) {
-  static const bool has_avx2 = __builtin_cpu_supports("avx2");
-  if (!has_avx2) return false;
+  if (!cpu_has_avx2()) return false;
   quantise_avx2_body(a, out, n);
   return true;
 }

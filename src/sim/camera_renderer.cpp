@@ -26,16 +26,18 @@ CameraRenderer::CameraRenderer(const World& world, const robot::CameraParams& ca
   const size_t n = rays.size();
   pinhole_ = !geo_.lens().distorted();
   bin_.resize(n);
-  for (auto* a : {&floor_scale_, &floor_sheen_, &slope_, &gain_, &vertical_light_}) a->resize(n);
+  floor_scale_.resize(n);
+  // Without a sheen (the classic look) one row of zeros serves every row: no table to stream.
+  sheen_ = geo_.light().floor_sheen > 0.0;
+  floor_sheen_.assign(sheen_ ? n : static_cast<size_t>(geo_.width()), 0.0f);
+  upright_.resize(n);
   if (!pinhole_)
     for (auto* a : {&floor_dist_, &floor_x_, &floor_y_}) a->resize(n);
   for (size_t i = 0; i < n; ++i) {
     bin_[i] = rays[i].bin;
     floor_scale_[i] = rays[i].floor_scale;
-    floor_sheen_[i] = rays[i].floor_sheen;
-    slope_[i] = rays[i].slope;
-    gain_[i] = rays[i].gain;
-    vertical_light_[i] = rays[i].vertical_light;
+    if (sheen_) floor_sheen_[i] = rays[i].floor_sheen;
+    upright_[i] = {rays[i].slope, rays[i].gain, rays[i].vertical_light};
     if (pinhole_) continue;
     floor_dist_[i] = rays[i].floor_dist;
     floor_x_[i] = rays[i].floor_x;
@@ -97,16 +99,17 @@ void CameraRenderer::cast_surfaces(const std::vector<TargetInstance>& targets) {
 int CameraRenderer::shade_vertical(size_t i, int u, float floor_dist, const std::vector<TargetInstance>& targets,
                                    float* lum) const {
   const BinSurfaces& b = surfaces_[bin_[i]];
+  const UprightRay& ray = upright_[i];
   const float cam_h = static_cast<float>(geo_.camera().height_m);
   for (int j = 0; j < b.count; ++j) {
     const Surface& x = b.s[j];
     if (x.t >= floor_dist) break;
-    if (cam_h + slope_[i] * x.t > x.top_z) continue;
+    if (cam_h + ray.slope * x.t > x.top_z) continue;
     if (x.patched) return geo_.shade_vertical(geo_.rays()[i], geo_.bins()[bin_[i]], targets, lum + 3 * u);
-    const float e = gain_[i] * (ambient_ + vertical_light_[i] * x.light);
+    const float e = ray.gain * (ambient_ + ray.vertical_light * x.light);
     for (size_t ch = 0; ch < 3; ++ch) lum[3 * u + static_cast<int>(ch)] = (*x.albedo)[ch] * e * cast_[ch];
     if (x.glossy) {
-      const float spec = geo_.highlight(gain_[i], vertical_light_[i], *x.hit);
+      const float spec = geo_.highlight(ray.gain, ray.vertical_light, *x.hit);
       for (int ch = 0; ch < 3; ++ch) lum[3 * u + ch] += spec * cast_[ch];
     }
     return x.label;
@@ -159,7 +162,7 @@ void CameraRenderer::classify_row(int v, const std::vector<TargetInstance>& targ
     const int hit = shade_vertical(row + static_cast<size_t>(u), u, fd[u], targets, lum);
     if (hit > 0 && labels) labels[u] = static_cast<std::uint8_t>(hit);
     if (hit < 0 && !(fd[u] < kNoHit)) {  // over every surface, to the sky
-      const float e = sky * gain_[row + static_cast<size_t>(u)];
+      const float e = sky * upright_[row + static_cast<size_t>(u)].gain;
       for (int ch = 0; ch < 3; ++ch) lum[3 * u + ch] = e * cast_[ch];
     }
   }
@@ -170,7 +173,7 @@ void CameraRenderer::light_floor(int v) {
   const int width = geo_.width();
   const size_t row = static_cast<size_t>(v) * static_cast<size_t>(width);
   const float* __restrict scale = &floor_scale_[row];
-  const float* __restrict sheen = &floor_sheen_[row];
+  const float* __restrict sheen = &floor_sheen_[sheen_ ? row : 0];
   const float* __restrict reflect = reflect_.data();
   float* __restrict lum = luminance_.data();
   const float c0 = cast_[0], c1 = cast_[1], c2 = cast_[2];

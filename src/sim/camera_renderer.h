@@ -97,13 +97,17 @@ private:
     float k, fwd2, floor_x, eye_offset;
   };
   bool pinhole_;
+  bool sheen_;  // the floor has a sheen: floor_sheen_ is per pixel (else one row of zeros)
   std::vector<PinholeRow> rows_;
   std::vector<float> column_x_;
   // Per pixel, row-major (SoA): the ray's bin, the floor's fixed light factors
   // (PixelRay); through a distorting lens also its floor distance and point [m].
   std::vector<std::uint16_t> bin_;
   std::vector<float> floor_scale_, floor_sheen_, floor_dist_, floor_x_, floor_y_;
-  std::vector<float> slope_, gain_, vertical_light_;  // the rest of PixelRay, for vertical surfaces
+  struct UprightRay {
+    float slope, gain, vertical_light;  // the rest of PixelRay, for vertical surfaces (one cache line read)
+  };
+  std::vector<UprightRay> upright_;
   std::vector<float> nearest_;      // per bin: distance of its nearest vertical hit (inf if none) [m]
   std::vector<BinSurfaces> surfaces_;  // per bin
   std::vector<float> reflect_;      // one row: the floor's reflectance, or -1

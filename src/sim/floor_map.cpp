@@ -7,6 +7,10 @@
 
 #include "common/multiversion.h"
 
+#ifdef ROBOCOP_AVX2_PATH
+#include <immintrin.h>
+#endif
+
 namespace robocop::sim {
 
 FloorMap::FloorMap(const Arena& arena, const DenseLine& line, const Materials& materials) {
@@ -83,6 +87,7 @@ void FloorMap::build_tiles() {
         detail_.insert(detail_.end(), row, row + kTileSize);
       }
     }
+  detail_.insert(detail_.end(), kGatherPad, 0);  // a 4-byte gather at the last cell stays inside
   origin_xf_ = static_cast<float>(origin_x_);
   origin_yf_ = static_cast<float>(origin_y_);
   inv_cellf_ = static_cast<float>(inv_cell_);
@@ -90,14 +95,52 @@ void FloorMap::build_tiles() {
   rows_f_ = static_cast<float>(cells_.rows);
 }
 
-ROBOCOP_MULTIVERSION
+#ifdef ROBOCOP_AVX2_PATH
+// Eight points a step, the plain loops' arithmetic in the same order; the
+// tiles and then the cells gathered (a cell read as the low byte of 4).
+ROBOCOP_AVX2 int FloorMap::levels_avx2(const float* x_m, const float* y_m, int n, float scale, float* out) const {
+  const __m256 ox = _mm256_set1_ps(origin_xf_), oy = _mm256_set1_ps(origin_yf_), inv = _mm256_set1_ps(inv_cellf_);
+  const __m256 cols = _mm256_set1_ps(cols_f_), rows = _mm256_set1_ps(rows_f_), zero = _mm256_setzero_ps();
+  const __m256i tile_cols = _mm256_set1_epi32(tile_cols_), mask = _mm256_set1_epi32(kTileMask);
+  const __m256i outside = _mm256_set1_epi32(outside_tile_ * static_cast<std::int32_t>(kTileCells));
+  const auto* cells = reinterpret_cast<const int*>(detail_.data());
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256 fx = _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(x_m + i), ox), inv);
+    const __m256 fy = _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(y_m + i), oy), inv);
+    const __m256 inside = _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(fx, zero, _CMP_GE_OQ), _mm256_cmp_ps(fy, zero, _CMP_GE_OQ)),
+                                        _mm256_and_ps(_mm256_cmp_ps(fx, cols, _CMP_LT_OQ), _mm256_cmp_ps(fy, rows, _CMP_LT_OQ)));
+    const __m256i cx = _mm256_cvttps_epi32(_mm256_and_ps(fx, inside)), cy = _mm256_cvttps_epi32(_mm256_and_ps(fy, inside));
+    const __m256i tile = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_srai_epi32(cy, kTileShift), tile_cols),
+                                          _mm256_srai_epi32(cx, kTileShift));
+    const __m256i t = _mm256_i32gather_epi32(tile_index_.data(), tile, 4);
+    const __m256i place = _mm256_or_si256(_mm256_slli_epi32(_mm256_and_si256(cy, mask), kTileShift), _mm256_and_si256(cx, mask));
+    const __m256i at = _mm256_blendv_epi8(outside, _mm256_add_epi32(_mm256_slli_epi32(t, 2 * kTileShift), place),
+                                          _mm256_castps_si256(inside));
+    const __m256i level = _mm256_and_si256(_mm256_i32gather_epi32(cells, at, 1), _mm256_set1_epi32(0xff));
+    _mm256_storeu_ps(out + i, _mm256_mul_ps(_mm256_cvtepi32_ps(level), _mm256_set1_ps(scale)));
+  }
+  return i;
+}
+#endif
+
 void FloorMap::levels(const float* x_m, const float* y_m, int n, float scale, std::int32_t* cell, float* out) const {
+  int from = 0;
+#ifdef ROBOCOP_AVX2_PATH
+  if (cpu_has_avx2()) from = levels_avx2(x_m, y_m, n, scale, out);
+#endif
+  levels_plain(x_m, y_m, from, n, scale, cell, out);
+}
+
+ROBOCOP_MULTIVERSION
+void FloorMap::levels_plain(const float* x_m, const float* y_m, int from, int n, float scale, std::int32_t* cell,
+                            float* out) const {
   // Two loops: the cells' places (vectorised: no gathers, no branches), then the look-ups (two
   // independent loads a point). The members are copied first: stores through `cell` and `out`
   // could otherwise alias them. A point off the raster reads cell 0 of the outside tile.
   const float ox = origin_xf_, oy = origin_yf_, inv = inv_cellf_, cols = cols_f_, rows = rows_f_;
   const std::int32_t tile_cols = tile_cols_, off_raster = -1;
-  for (int i = 0; i < n; ++i) {
+  for (int i = from; i < n; ++i) {
     const float fx = (x_m[i] - ox) * inv, fy = (y_m[i] - oy) * inv;
     const bool inside = (fx >= 0.0f) & (fy >= 0.0f) & (fx < cols) & (fy < rows);  // no branches
     const int cx = static_cast<int>(inside ? fx : 0.0f), cy = static_cast<int>(inside ? fy : 0.0f);
@@ -109,7 +152,7 @@ void FloorMap::levels(const float* x_m, const float* y_m, int n, float scale, st
   const std::int32_t* tiles = tile_index_.data();
   const std::uint8_t* cells = detail_.data();
   const std::int32_t outside = outside_tile_ * static_cast<std::int32_t>(kTileCells);
-  for (int i = 0; i < n; ++i) {
+  for (int i = from; i < n; ++i) {
     const std::int32_t c = cell[i];
     const std::int32_t at = c < 0 ? outside : tiles[c >> (2 * kTileShift)] * static_cast<std::int32_t>(kTileCells) +
                                                   (c & static_cast<std::int32_t>(kTileCells - 1));

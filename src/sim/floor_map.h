@@ -44,8 +44,9 @@ public:
     return detail_[static_cast<size_t>(t) * kTileCells + static_cast<size_t>(((cy & kTileMask) << kTileShift) | (cx & kTileMask))];
   }
 
-  // level(x[i], y[i]) · scale into out[i], i < n, in loops that vectorise;
-  // `cell` is n ints of scratch space.
+  // level(x[i], y[i]) · scale into out[i], i < n, in loops that vectorise
+  // (with AVX2, gathers); `cell` is n ints of scratch space. The same values
+  // as level() (tests/unit/sim: FloorMap.RowLookUpsEqualLevel).
   void levels(const float* x_m, const float* y_m, int n, float scale, std::int32_t* cell, float* out) const;
 
   const cv::Mat& cells() const { return cells_; }  // CV_8UC1, row 0 = south
@@ -56,7 +57,12 @@ private:
   static constexpr int kTileShift = 4, kTileSize = 1 << kTileShift, kTileMask = kTileSize - 1;
   static constexpr size_t kTileCells = kTileSize * kTileSize;
   void build_tiles();
-
+  // levels() by the plain loops over [from, n), and (x86-64 with AVX2) by the
+  // vector instructions over a prefix, returning its length.
+  void levels_plain(const float* x_m, const float* y_m, int from, int n, float scale, std::int32_t* cell,
+                    float* out) const;
+  int levels_avx2(const float* x_m, const float* y_m, int n, float scale, float* out) const;
+  static constexpr int kGatherPad = 3;  // bytes after the last tile
   cv::Mat cells_;
   std::vector<std::int32_t> tile_index_;  // the tile's cells in detail_ (uniform tiles of a level share theirs)
   std::int32_t outside_tile_ = 0;          // a tile of the outside level, for points off the raster
