@@ -1,6 +1,10 @@
 // Detection on a real photograph: OpenCV's smarties.png (tests/data/README.md),
 // calibrated the tutorial's way by one click on a red and one on a green
-// sweet, with positions checked by hand in the image.
+// sweet, with positions checked by hand in the image. The photograph and its
+// clicks are read as sRGB, as every camera encodes them (`detect` and
+// `calibrate` do so by default): read as linear light, the red sweets' whole
+// colour comes out 6-9 degrees off the click's, and the object test
+// (object_colour.h) rejects two of them.
 #include <algorithm>
 #include <cmath>
 
@@ -37,11 +41,13 @@ TEST(RealPhotos, SmartiesRedAndGreenAfterTwoClicks) {
   ASSERT_EQ(img.rows, 356);
   ColourSet set;
   set.model = ModelKind::Chroma;
+  set.samples_srgb = true;
   add_sample(set, ColourClass::Criminal, sample_at(img, 33, 228, 4, SampleStat::Mean), false);
   add_sample(set, ColourClass::Hostage, sample_at(img, 268, 117, 4, SampleStat::Mean), false);
   CameraModel cam;
   cam.width_px = img.cols;
   cam.height_px = img.rows;
+  cam.response = {true, 1.0};
   PerceptionOptions po;
   po.targets.filter = ShapeFilter::Any;  // sweets are not cylinders
   po.targets.min_area = 1000;            // whole sweets (about 1700-2000 px each)
@@ -54,11 +60,12 @@ TEST(RealPhotos, SmartiesRedAndGreenAfterTwoClicks) {
       {ColourClass::Criminal, 32, 230}, {ColourClass::Criminal, 98, 261}, {ColourClass::Criminal, 218, 306},
       {ColourClass::Hostage, 269, 117}, {ColourClass::Criminal, 285, 214}, {ColourClass::Hostage, 387, 170}};
   ASSERT_EQ(found.size(), std::size(want));
-  // Measured at most 0.44 px from the centres read by hand; margin 1.06 px.
+  // Measured at most 1.72 px from the centres read by hand (through the
+  // sRGB response the sweets' darkest rims carry less colour); margin 0.48 px.
   for (std::size_t i = 0; i < found.size(); ++i) {
     EXPECT_EQ(found[i].kind, want[i].kind) << i;
-    EXPECT_NEAR(found[i].cx, want[i].x, 1.5) << i;
-    EXPECT_NEAR(found[i].cy, want[i].y, 1.5) << i;
+    EXPECT_NEAR(found[i].cx, want[i].x, 2.2) << i;
+    EXPECT_NEAR(found[i].cy, want[i].y, 2.2) << i;
   }
   // The tutorial's BGR ± 10 box from the same clicks: the shaded and
   // highlighted parts of each sweet fall outside it, so it finds far less of
@@ -84,6 +91,7 @@ TEST(RealPhotos, SmartiesStillFoundWhenTheLightDims) {
   const cv::Mat img = load_bgr_image(std::string(ROBOCOP_TEST_DATA) + "/smarties.png");
   ColourSet set;
   set.model = ModelKind::Chroma;
+  set.samples_srgb = true;
   add_sample(set, ColourClass::Criminal, sample_at(img, 33, 228, 4, SampleStat::Mean), false);
   add_sample(set, ColourClass::Hostage, sample_at(img, 268, 117, 4, SampleStat::Mean), false);
   ColourSet box = set;
@@ -92,6 +100,7 @@ TEST(RealPhotos, SmartiesStillFoundWhenTheLightDims) {
   CameraModel cam;
   cam.width_px = img.cols;
   cam.height_px = img.rows;
+  cam.response = {true, 1.0};
   PerceptionOptions po;
   po.targets.filter = ShapeFilter::Any;
   po.targets.min_area = 1000;
@@ -103,12 +112,14 @@ TEST(RealPhotos, SmartiesStillFoundWhenTheLightDims) {
     const cv::Mat dark = dimmed(img, light, 2.0);
     const auto found = perception.process(dark);
     ASSERT_EQ(found.size(), std::size(want)) << "light " << light;
-    // Measured at most 2.11 px (cx) and 1.06 px (cy) from the centres read
-    // by hand, at both lights; margins 0.9 px.
+    // Measured at most 3.57 px (cx) and 6.11 px (cy) from the centres read
+    // by hand, at a quarter of the light: the sRGB levels scaled by 1/4 are
+    // a twentieth of the light, and each sweet's shaded lower half falls
+    // under the colours' min_value, lifting its centroid; margins 0.45 px.
     for (std::size_t i = 0; i < found.size(); ++i) {
       EXPECT_EQ(found[i].kind, want[i].kind) << i << " at light " << light;
-      EXPECT_NEAR(found[i].cx, want[i].x, 3.0) << i << " at light " << light;
-      EXPECT_NEAR(found[i].cy, want[i].y, 2.0) << i << " at light " << light;
+      EXPECT_NEAR(found[i].cx, want[i].x, 4.0) << i << " at light " << light;
+      EXPECT_NEAR(found[i].cy, want[i].y, 6.6) << i << " at light " << light;
     }
     EXPECT_EQ(tutorial.process(dark).size(), 0u) << "light " << light;
   }
