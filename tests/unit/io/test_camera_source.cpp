@@ -216,7 +216,10 @@ constexpr int kSilence_ms = 1000;
 TEST(MjpegServer, LimitsClientsRequestsAndBacklog) {
   robocop::io::MjpegServerLimits limits;
   limits.max_clients = 2;
-  limits.request_timeout_s = 0.2;
+  // 1 s, not less: under ASan on a loaded machine the server thread was
+  // starved past 0.2 s between a connection and its request, and closed the
+  // 404 client as silent before reading what it had sent.
+  limits.request_timeout_s = 1.0;
   robocop::io::MjpegServer server(0, limits);
   const int a = connect_to(server.port()), b = connect_to(server.port());
   ASSERT_GE(a, 0);
