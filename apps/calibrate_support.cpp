@@ -5,6 +5,7 @@
 
 #include "common/errors.h"
 #include "vision/calibration_report.h"
+#include "vision/colour_lut.h"
 #include "vision/colours_file.h"
 
 namespace robocop::cli {
@@ -134,9 +135,11 @@ void print_report(const vision::ColourSet& set, const Response& image, const std
   for (const auto& s : sep)
     std::printf("  %s - %s: %.2f%s\n", vision::class_name(s.a), vision::class_name(s.b), s.ratio,
                 s.ratio <= 1.0 ? "  OVERLAP: pixels between them go to the nearer; click further apart" : "");
-  if (!picks.empty()) std::printf("each sample's pixels as the colours classify them:\n");
+  if (picks.empty()) return;
+  std::printf("each sample's pixels as the colours classify them:\n");
+  const vision::ColourLut lut(set, image);
   for (const Pick& p : picks) {
-    const vision::Coverage c = vision::coverage(set, image, images.at(p.image), p.rect);
+    const vision::Coverage c = vision::coverage(lut, images.at(p.image), p.rect);
     std::printf("  %s on image %zu at (%d,%d) %dx%d:", vision::class_name(p.cls), p.image + 1, p.rect.x, p.rect.y,
                 p.rect.width, p.rect.height);
     for (int k = 0; k <= vision::kNumClasses; ++k) {

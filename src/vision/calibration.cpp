@@ -50,6 +50,8 @@ std::vector<double> spread_of(const cv::Mat& bgr, const cv::Rect& r, const std::
   need.reserve(static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height));
   double c_lin[3], c_sum = 0.0;
   for (std::size_t k = 0; k < 3; ++k) c_sum += c_lin[k] = linear_level(response, colour[k]);
+  std::array<double, 256> lin{};  // raw level -> linear level, decoded once
+  for (std::size_t v = 0; v < 256; ++v) lin[v] = linear_level(response, static_cast<double>(v));
   for (int yy = r.y; yy < r.y + r.height; ++yy) {
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(yy);
     for (int xx = r.x; xx < r.x + r.width; ++xx) {
@@ -62,7 +64,7 @@ std::vector<double> spread_of(const cv::Mat& bgr, const cv::Rect& r, const std::
         continue;
       }
       double x[3], sum = 0.0;
-      for (std::size_t k = 0; k < 3; ++k) sum += x[k] = linear_level(response, q[k]);
+      for (std::size_t k = 0; k < 3; ++k) sum += x[k] = lin[q[k]];
       if (std::max({x[0], x[1], x[2]}) < set.min_value || sum <= 0.0 || c_sum <= 0.0) continue;
       double d = 0.0;
       for (std::size_t k = 0; k < 3; ++k) d = std::max(d, std::abs(x[k] / sum - c_lin[k] / c_sum));

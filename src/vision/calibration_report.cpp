@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "vision/colour_lut.h"
 
 namespace robocop::vision {
 
@@ -46,8 +45,7 @@ std::vector<Separation> class_separation(const ColourSet& set) {
   return out;
 }
 
-Coverage coverage(const ColourSet& set, const Response& response, const cv::Mat& bgr, const cv::Rect& r) {
-  const ColourLut lut(set, response);
+Coverage coverage(const ColourLut& lut, const cv::Mat& bgr, const cv::Rect& r) {
   Coverage c;
   const cv::Rect in = r & cv::Rect(0, 0, bgr.cols, bgr.rows);
   for (int y = in.y; y < in.y + in.height; ++y) {

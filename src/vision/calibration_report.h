@@ -18,6 +18,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "vision/colour_lut.h"
 #include "vision/colour_model.h"
 
 namespace robocop::vision {
@@ -32,7 +33,7 @@ struct Coverage {
   long pixels = 0;
   std::array<long, kNumClasses + 1> by_class{};  // [0]: no class; [1 + c]: class c
 };
-// `response`: the image's camera's.
-Coverage coverage(const ColourSet& set, const Response& response, const cv::Mat& bgr, const cv::Rect& r);
+// `lut`: the colours through the image's camera's response (built once for all the picks).
+Coverage coverage(const ColourLut& lut, const cv::Mat& bgr, const cv::Rect& r);
 
 }  // namespace robocop::vision

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vision/colour_bands.h"
+#include "vision/colour_lut.h"
 
 namespace robocop::vision {
 
@@ -26,6 +27,11 @@ constexpr long kMaxSamples = 256;
 // its blob's (a sweet or a near cylinder clipped by the light) is not judged:
 // what is left is its shaded rim, whose hue says little.
 constexpr double kMinJudgedFrac = 0.25;
+
+struct Near {  // a class's pixel band widened to take in its object's other pixels
+  ColourClass cls;
+  double hue_lo_deg, hue_hi_deg, saturation_min, min_value;
+};
 
 bool is_target(ColourClass c) { return c == ColourClass::Criminal || c == ColourClass::Hostage; }
 
@@ -95,10 +101,10 @@ ObjectColour::ObjectColour(const ColourSet& set, const std::array<float, 256>& l
   if (near.empty()) return;
   std::array<float, 64> lin{}, perceptual{};  // of each cell's representative level
   for (std::size_t c = 0; c < 64; ++c) {
-    lin[c] = linear[(c << 2) | 2];
+    lin[c] = linear[static_cast<std::size_t>(ColourLut::representative(static_cast<int>(c) << 2))];
     perceptual[c] = static_cast<float>(std::pow(std::max(lin[c], 0.0f) / 255.0, 1.0 / kBandsGamma));
   }
-  near_cells_.assign(std::size_t{1} << 18, 0);
+  near_cells_.assign(static_cast<std::size_t>(ColourLut::kCells), 0);
   for (std::size_t b = 0; b < 64; ++b)
     for (std::size_t g = 0; g < 64; ++g)
       for (std::size_t r = 0; r < 64; ++r) {
@@ -109,7 +115,8 @@ ObjectColour::ObjectColour(const ColourSet& set, const std::array<float, 256>& l
           if (brightest >= n.min_value && hsv.saturation >= n.saturation_min &&
               hue_in_band(hsv.hue_deg, n.hue_lo_deg, n.hue_hi_deg))
             bits |= class_bit(n.cls);
-        near_cells_[(b << 12) | (g << 6) | r] = bits;
+        near_cells_[static_cast<std::size_t>(ColourLut::index(static_cast<int>(b) << 2, static_cast<int>(g) << 2,
+                                                               static_cast<int>(r) << 2))] = bits;
       }
 }
 
@@ -127,8 +134,7 @@ std::array<double, 3> ObjectColour::mean(const cv::Mat& bgr, ColourClass cls, in
     for (int xx = x; xx < x + w; xx += step) {
       const std::uint8_t* p = row + 3 * xx;
       if (std::max({p[0], p[1], p[2]}) >= clip_level_) continue;  // a clipped channel: its hue is wrong
-      const std::size_t cell = (std::size_t{p[0]} >> 2 << 12) | (std::size_t{p[1]} >> 2 << 6) | (std::size_t{p[2]} >> 2);
-      if (!(near_cells_[cell] & bit)) continue;
+      if (!(near_cells_[static_cast<std::size_t>(ColourLut::index(p[0], p[1], p[2]))] & bit)) continue;
       for (int k = 0; k < 3; ++k) sum[k] += linear_[p[k]];
       ++n;
     }

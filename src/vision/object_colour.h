@@ -29,7 +29,6 @@
 
 #include <array>
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -60,13 +59,8 @@ public:
   // `judged`: how many of the box's pixels it is the mean of (estimated on a grid).
   std::array<double, 3> mean(const cv::Mat& bgr, ColourClass cls, int x, int y, int w, int h,
                              long* judged = nullptr) const;
-  std::span<const ObjectBand> bands() const { return bands_; }
 
 private:
-  struct Near {  // a class's pixel band widened to take in its object's other pixels
-    ColourClass cls;
-    double hue_lo_deg, hue_hi_deg, saturation_min, min_value;
-  };
   std::vector<ObjectBand> bands_;
   std::array<float, 256> linear_;
   // Per 6-bit cell of B, G, R (as ColourLut's, at its representative

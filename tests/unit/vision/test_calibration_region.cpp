@@ -7,6 +7,7 @@
 #include "common/rng.h"
 #include "vision/calibration.h"
 #include "vision/calibration_report.h"
+#include "vision/colour_lut.h"
 
 using namespace robocop::vision;
 
@@ -57,7 +58,7 @@ TEST(CalibrationRegion, ToleranceTakesInTheRegionsSpread) {
   // the pixels at the tolerance's edge that the colour table's cells (4
   // levels a channel) move out — measured 2880 of 3200 (90 %); margin 2 %.
   add_sample(tight, ColourClass::Criminal, t.bgr, false, t.tolerance);
-  const Coverage c = coverage(tight, {false, 1.0}, img, cv::Rect(10, 10, 80, 40));
+  const Coverage c = coverage(ColourLut(tight, {false, 1.0}), img, cv::Rect(10, 10, 80, 40));
   EXPECT_EQ(c.pixels, 3200);
   EXPECT_GE(c.by_class[1 + static_cast<int>(ColourClass::Criminal)], 0.88 * 3200);
   EXPECT_EQ(c.by_class[1 + static_cast<int>(ColourClass::Hostage)], 0);
